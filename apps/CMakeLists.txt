@@ -1,0 +1,2 @@
+add_executable(neuraltailor main.cpp)
+target_link_libraries(neuraltailor PRIVATE neuraltailor_stages neuraltailor_core)

@@ -1,0 +1,172 @@
+// The neuraltailor command: run a pipeline over scans, check a configuration,
+// list the stages.
+
+#include "pipeline/errors.hpp"
+#include "pipeline/pipeline.hpp"
+#include "pipeline/registry.hpp"
+#include "pipeline/runner.hpp"
+#include "pipeline/version.hpp"
+#include "stages/builtin.hpp"
+
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+const char* kUsage = R"(neuraltailor )" NT_VERSION R"( - sewing patterns from 3D garment scans
+
+usage:
+  neuraltailor run CONFIG --input DIR|FILE --output DIR [options]
+      Run the pipeline of CONFIG on every scan under DIR (recursively, sorted),
+      one output folder per input.
+        --threads N     inputs processed at once (default 1)
+        --shard I/N     only the I-th of N slices of the input list (0 <= I < N);
+                        taken from SLURM_ARRAY_TASK_ID/COUNT when those are set
+        --overwrite     redo inputs whose output folder already exists
+        --set S.O=V     override option O of stage S (repeatable)
+        --quiet         no progress output
+  neuraltailor validate CONFIG [--set S.O=V ...]
+      Check a configuration (stages, options, the chain) without running it.
+  neuraltailor stages [--verbose]
+      List the registered stages; --verbose adds every option with its type,
+      default and help.
+  neuraltailor --help | --version
+
+Plugins: folders or .so files under `plugins:` in the config, and the
+':'-separated NEURALTAILOR_PLUGIN_PATH.
+Exit status: 0 success, 1 some inputs failed, 2 usage or configuration error.
+)";
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Args {
+  std::vector<std::string> positional;
+  std::vector<std::string> overrides;
+  std::string input, output, shard;
+  int threads = 1;
+  bool overwrite = false, verbose = false, quiet = false;
+};
+
+Args parse(int argc, char** argv, int first) {
+  Args a;
+  auto value = [&](int& i, const char* flag) -> std::string {
+    if (i + 1 >= argc) throw UsageError(std::string(flag) + " needs a value");
+    return argv[++i];
+  };
+  for (int i = first; i < argc; ++i) {
+    const std::string s = argv[i];
+    if (s == "--input") a.input = value(i, "--input");
+    else if (s == "--output") a.output = value(i, "--output");
+    else if (s == "--set") a.overrides.push_back(value(i, "--set"));
+    else if (s == "--shard") a.shard = value(i, "--shard");
+    else if (s == "--threads") {
+      const std::string t = value(i, "--threads");
+      char* end = nullptr;
+      const long n = std::strtol(t.c_str(), &end, 10);
+      if (*end || n < 1 || n > 256) throw UsageError("--threads expects a whole number from 1 to 256, got \"" + t + "\"");
+      a.threads = int(n);
+    } else if (s == "--overwrite") a.overwrite = true;
+    else if (s == "--verbose" || s == "-v") a.verbose = true;
+    else if (s == "--quiet" || s == "-q") a.quiet = true;
+    else if (s.rfind("--", 0) == 0) throw UsageError("unknown option " + s);
+    else a.positional.push_back(s);
+  }
+  return a;
+}
+
+void parse_shard(const std::string& text, nt::RunOptions& o) {
+  int i = 0, n = 0;
+  char extra = 0;
+  if (std::sscanf(text.c_str(), "%d/%d%c", &i, &n, &extra) != 2 || n < 1 || i < 0 || i >= n)
+    throw UsageError("--shard expects I/N with 0 <= I < N, got \"" + text + "\"");
+  o.shard_index = i;
+  o.shard_count = n;
+}
+
+int list_stages(bool verbose) {
+  for (const nt::StageInfo* info : nt::Registry::instance().all()) {
+    std::printf("%-24s %s%s\n", info->name.c_str(), info->description.c_str(),
+                info->origin == "built-in" ? "" : ("  [" + info->origin + "]").c_str());
+    if (!verbose) continue;
+    nt::Params params;
+    nt::Registry::instance().create(info->name, params);
+    for (const auto& o : params.options()) {
+      std::string bounds = o.bounds_text();
+      std::printf("    %-16s %-15s default %s%s\n        %s\n", o.name().c_str(), o.type_name().c_str(),
+                  o.default_text().c_str(), bounds.empty() ? "" : ("  " + bounds).c_str(), o.help().c_str());
+    }
+    if (params.options().empty()) std::printf("    (no options)\n");
+  }
+  return 0;
+}
+
+int run(const Args& a) {
+  if (a.positional.size() != 1) throw UsageError("run takes one CONFIG");
+  if (a.input.empty() || a.output.empty()) throw UsageError("run needs --input and --output");
+  nt::Pipeline pipeline = nt::Pipeline::load(a.positional[0], a.overrides);
+  nt::RunOptions o;
+  o.input = a.input;
+  o.output = a.output;
+  o.threads = a.threads;
+  o.overwrite = a.overwrite;
+  if (a.quiet) o.progress = nt::RunOptions::Progress::Quiet;
+  if (!a.shard.empty()) parse_shard(a.shard, o);
+  else if (nt::shard_from_slurm(o.shard_index, o.shard_count) &&
+           (o.shard_count < 1 || o.shard_index < 0 || o.shard_index >= o.shard_count))
+    throw UsageError("Slurm array variables give shard " + std::to_string(o.shard_index) + "/" +
+                     std::to_string(o.shard_count) + ", which is not valid");
+  nt::RunSummary s = nt::run_folder(pipeline, o);
+  std::fprintf(stderr, "%d ok, %d skipped, %d failed; report: %s\n", s.ok, s.skipped, s.failed, s.report.c_str());
+  return s.failed ? 1 : 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  nt::link_builtin_stages();
+  if (argc < 2) {
+    std::fputs(kUsage, stderr);
+    return 2;
+  }
+  const std::string command = argv[1];
+  if (command == "--help" || command == "-h" || command == "help") {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
+  if (command == "--version") {
+    std::printf("neuraltailor %s (plugin ABI %d)\n", NT_VERSION, NT_ABI_VERSION);
+    return 0;
+  }
+  try {
+    nt::Registry::instance().load_plugins_from_environment();
+    const Args a = parse(argc, argv, 2);
+    if (command == "stages") return list_stages(a.verbose);
+    if (command == "validate") {
+      if (a.positional.size() != 1) throw UsageError("validate takes one CONFIG");
+      nt::Pipeline p = nt::Pipeline::load(a.positional[0], a.overrides);
+      std::printf("%s: valid, %zu stages:", a.positional[0].c_str(), p.stages().size());
+      for (const auto& s : p.stages()) std::printf(" %s", s.stage->name().c_str());
+      std::printf("\n");
+      return 0;
+    }
+    if (command == "run") return run(a);
+    throw UsageError("unknown command \"" + command + "\"");
+  } catch (const UsageError& e) {
+    std::fprintf(stderr, "neuraltailor: %s\n(neuraltailor --help for usage)\n", e.what());
+    return 2;
+  } catch (const nt::ConfigError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const nt::PluginError& e) {
+    std::fprintf(stderr, "%s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "neuraltailor: %s\n", e.what());
+    return 2;
+  }
+}

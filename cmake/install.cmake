@@ -1,0 +1,29 @@
+# Installation: libraries, the command, headers, and a CMake package with which
+# outside authors build plugins (find_package(neuraltailor) +
+# neuraltailor_add_stage_plugin).
+include(CMakePackageConfigHelpers)
+
+set_target_properties(neuraltailor_core PROPERTIES EXPORT_NAME core)
+set_target_properties(neuraltailor_stages PROPERTIES EXPORT_NAME stages)
+set_target_properties(neuraltailor_garment PROPERTIES EXPORT_NAME garment)
+
+install(TARGETS neuraltailor_core neuraltailor_stages EXPORT neuraltailorTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS neuraltailor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS neuraltailor_stage_crop_box LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/neuraltailor/plugins)
+
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/pipeline/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/neuraltailor/pipeline
+  FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${PROJECT_BINARY_DIR}/pipeline/include/pipeline/version.hpp
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/neuraltailor/pipeline)
+
+set(NT_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/neuraltailor)
+install(EXPORT neuraltailorTargets NAMESPACE neuraltailor:: DESTINATION ${NT_CMAKE_DIR})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/neuraltailorConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/neuraltailorConfig.cmake INSTALL_DESTINATION ${NT_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/neuraltailorConfigVersion.cmake
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/neuraltailorConfig.cmake ${PROJECT_BINARY_DIR}/neuraltailorConfigVersion.cmake
+  ${PROJECT_SOURCE_DIR}/cmake/NeuraltailorPlugin.cmake DESTINATION ${NT_CMAKE_DIR})

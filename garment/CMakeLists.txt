@@ -1,0 +1,52 @@
+# The garment domain library: patterns, placement math, panel classes,
+# specification.json read/write, SVG drawing. Eigen and nlohmann-json only.
+add_library(neuraltailor_garment SHARED
+  atomic_file.cpp
+  edge_loops.cpp
+  geometry.cpp
+  json_io.cpp
+  panel_classes.cpp
+  pattern.cpp
+  placement.cpp
+  specification.cpp
+  svg.cpp
+  validate.cpp
+)
+add_library(neuraltailor::garment ALIAS neuraltailor_garment)
+
+target_compile_features(neuraltailor_garment PUBLIC cxx_std_17)
+target_compile_options(neuraltailor_garment PRIVATE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow>)
+target_include_directories(neuraltailor_garment PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/neuraltailor>
+)
+target_link_libraries(neuraltailor_garment
+  PUBLIC Eigen3::Eigen
+  PRIVATE nlohmann_json::nlohmann_json
+)
+set_target_properties(neuraltailor_garment PROPERTIES
+  OUTPUT_NAME neuraltailor_garment
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${NT_ABI_VERSION}
+)
+
+# Public headers only: json_io.hpp exposes nlohmann-json and stays private.
+set(NT_GARMENT_PUBLIC_HEADERS
+  atomic_file.hpp
+  edge_loops.hpp
+  errors.hpp
+  geometry.hpp
+  panel_classes.hpp
+  pattern.hpp
+  placement.hpp
+  specification.hpp
+  svg.hpp
+  validate.hpp
+)
+install(TARGETS neuraltailor_garment EXPORT neuraltailorTargets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+)
+install(FILES ${NT_GARMENT_PUBLIC_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/neuraltailor/garment)

@@ -1,0 +1,17 @@
+#pragma once
+// Writing a file so that readers see either the old content or the complete
+// new content, never a half-written file: write a temporary file in the same
+// folder, flush it to disk, then rename it over the destination.
+//
+//   nt::write_file_atomic(out_dir / "specification.json", text);
+
+#include <filesystem>
+#include <string>
+
+namespace nt {
+
+// Throws nt::FileError naming `path` and the operating system's reason; on
+// failure the temporary file is removed and `path` is left as it was.
+void write_file_atomic(const std::filesystem::path& path, const std::string& content);
+
+}  // namespace nt

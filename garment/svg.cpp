@@ -1,0 +1,220 @@
+#include "garment/svg.hpp"
+
+#include "garment/atomic_file.hpp"
+#include "garment/geometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <utility>
+
+namespace nt {
+namespace {
+
+constexpr double kMarginCm = 3.0;      // free space around each panel's box
+constexpr double kScaleBandCm = 8.0;   // strip at the bottom holding the scale bar
+constexpr double kScaleBarCm = 10.0;
+constexpr double kLabelInsetCm = 1.2;  // stitch numbers sit this far inside the edge
+
+std::string number(double v) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%.3f", v);
+  std::string s = text;
+  while (!s.empty() && s.back() == '0') s.pop_back();
+  if (!s.empty() && s.back() == '.') s.pop_back();
+  return s == "-0" ? "0" : s;
+}
+
+std::string point(const Eigen::Vector2d& p) { return number(p.x()) + " " + number(p.y()); }
+
+std::string escaped(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      case '\'': out += "&apos;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+// Well-separated colours first; beyond them, hues spaced by the golden angle.
+std::string stitch_colour(int stitch) {
+  static const char* const palette[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd",
+                                        "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#0a5f38"};
+  constexpr int kPalette = sizeof palette / sizeof palette[0];
+  if (stitch < kPalette) return palette[stitch];
+  const double hue = std::fmod(stitch * 137.50776, 360.0) / 60.0;  // HSL with S = 0.7, L = 0.42
+  const double chroma = (1 - std::abs(2 * 0.42 - 1)) * 0.7;
+  const double x = chroma * (1 - std::abs(std::fmod(hue, 2.0) - 1));
+  double rgb[3] = {0, 0, 0};
+  const int sector = static_cast<int>(hue) % 6;
+  const int order[6][3] = {{0, 1, 2}, {1, 0, 2}, {2, 0, 1}, {2, 1, 0}, {1, 2, 0}, {0, 2, 1}};
+  rgb[order[sector][0]] = chroma;
+  rgb[order[sector][1]] = x;
+  const double m = 0.42 - chroma / 2;
+  char text[8];
+  std::snprintf(text, sizeof text, "#%02x%02x%02x", static_cast<int>(std::lround((rgb[0] + m) * 255)),
+                static_cast<int>(std::lround((rgb[1] + m) * 255)), static_cast<int>(std::lround((rgb[2] + m) * 255)));
+  return text;
+}
+
+struct Box {
+  Eigen::Vector2d low = Eigen::Vector2d::Zero(), high = Eigen::Vector2d::Zero();
+  double width() const { return high.x() - low.x(); }
+  double height() const { return high.y() - low.y(); }
+};
+
+// Vertices and control points: a quadratic Bezier lies inside their hull.
+Box panel_box(const Panel& panel) {
+  Box box;
+  if (panel.vertices.empty()) return box;
+  box.low = box.high = panel.vertices.front();
+  auto grow = [&](const Eigen::Vector2d& p) {
+    box.low = box.low.cwiseMin(p);
+    box.high = box.high.cwiseMax(p);
+  };
+  for (const Eigen::Vector2d& v : panel.vertices) grow(v);
+  for (int e = 0; e < static_cast<int>(panel.edges.size()); ++e)
+    if (panel.edges[e].curved) grow(control_point(panel, e));
+  return box;
+}
+
+struct Placement {
+  const Panel* panel;
+  Box box;                 // in panel space
+  Eigen::Vector2d corner;  // page position of the box's top-left corner
+};
+
+struct Layout {
+  std::vector<Placement> panels;
+  double width = 0, height = 0;
+};
+
+// Shelf packing: tallest panels first, rows about 1.5x as wide as a square of
+// the same area would be.
+Layout lay_out(const Pattern& pattern) {
+  Layout layout;
+  std::vector<Placement> items;
+  double area = 0, widest = 0;
+  for (const Panel& panel : pattern.panels) {
+    const Box box = panel_box(panel);
+    items.push_back({&panel, box, Eigen::Vector2d::Zero()});
+    area += (box.width() + 2 * kMarginCm) * (box.height() + 2 * kMarginCm);
+    widest = std::max(widest, box.width() + 2 * kMarginCm);
+  }
+  std::stable_sort(items.begin(), items.end(),
+                   [](const Placement& a, const Placement& b) { return a.box.height() > b.box.height(); });
+  const double row_width = std::max(widest, 1.5 * std::sqrt(area));
+  double x = 0, row_top = 0, row_height = 0;
+  for (Placement& item : items) {
+    const double cell_w = item.box.width() + 2 * kMarginCm, cell_h = item.box.height() + 2 * kMarginCm;
+    if (x > 0 && x + cell_w > row_width) {
+      row_top += row_height;
+      x = 0;
+      row_height = 0;
+    }
+    item.corner = {x + kMarginCm, row_top + kMarginCm};
+    x += cell_w;
+    row_height = std::max(row_height, cell_h);
+    layout.width = std::max(layout.width, x);
+  }
+  layout.width = std::max(layout.width, kScaleBarCm + 4 * kMarginCm);
+  layout.height = row_top + row_height + kScaleBandCm;
+  layout.panels = std::move(items);
+  return layout;
+}
+
+void draw_panel(const Placement& placed, const std::map<std::pair<std::string, int>, int>& stitch_of_edge, std::string& svg) {
+  const Panel& panel = *placed.panel;
+  const Box& box = placed.box;
+  // Panel space has y up, the page y down: flip inside the box.
+  auto local = [&](const Eigen::Vector2d& p) { return Eigen::Vector2d(p.x() - box.low.x(), box.high.y() - p.y()); };
+
+  svg += "  <g class=\"panel\" data-name=\"" + escaped(panel.name) + "\" transform=\"translate(" +
+         point(placed.corner) + ")\">\n";
+  std::string outline;
+  for (int e = 0; e < static_cast<int>(panel.edges.size()); ++e) {
+    const int samples = panel.edges[e].curved ? 16 : 2;
+    const std::vector<Eigen::Vector2d> points = sample_edge(panel, e, samples);
+    for (int i = 0; i + 1 < samples; ++i) outline += (outline.empty() ? "" : " ") + point(local(points[i]));
+  }
+  if (!outline.empty()) svg += "    <polygon class=\"panel-fill\" points=\"" + outline + "\"/>\n";
+
+  const double inward = signed_area(panel) < 0 ? -1.0 : 1.0;  // the left of a counter-clockwise loop
+  std::string labels;
+  for (int e = 0; e < static_cast<int>(panel.edges.size()); ++e) {
+    const Edge& edge = panel.edges[e];
+    const Eigen::Vector2d s = panel.vertices[edge.start], t = panel.vertices[edge.end];
+    std::string d = "M " + point(local(s));
+    d += edge.curved ? " Q " + point(local(control_point(panel, e))) + " " + point(local(t)) : " L " + point(local(t));
+    const auto stitch = stitch_of_edge.find({panel.name, e});
+    const std::string colour = stitch == stitch_of_edge.end() ? "#000000" : stitch_colour(stitch->second);
+    svg += "    <path class=\"edge" + std::string(stitch == stitch_of_edge.end() ? "" : " stitched") +
+           "\" data-panel=\"" + escaped(panel.name) + "\" data-edge=\"" + std::to_string(e) + "\"";
+    if (stitch != stitch_of_edge.end()) svg += " data-stitch=\"" + std::to_string(stitch->second) + "\"";
+    svg += " stroke=\"" + colour + "\" d=\"" + d + "\"/>\n";
+    if (stitch == stitch_of_edge.end()) continue;
+    const Eigen::Vector2d direction = t - s;
+    const Eigen::Vector2d normal =
+        direction.norm() > 0 ? Eigen::Vector2d(-direction.y(), direction.x()).normalized() : Eigen::Vector2d::Zero();
+    const Eigen::Vector2d at = local(edge_point(panel, e, 0.5) + inward * kLabelInsetCm * normal);
+    labels += "    <text class=\"stitch-label\" x=\"" + number(at.x()) + "\" y=\"" + number(at.y()) + "\" fill=\"" +
+              colour + "\">" + std::to_string(stitch->second + 1) + "</text>\n";
+  }
+  svg += labels;
+  const double name_size = std::clamp(std::min(box.width(), box.height()) * 0.15, 1.2, 4.0);
+  svg += "    <text class=\"panel-name\" x=\"" + number(box.width() / 2) + "\" y=\"" + number(box.height() / 2) +
+         "\" font-size=\"" + number(name_size) + "\">" + escaped(panel.name) + "</text>\n";
+  svg += "  </g>\n";
+}
+
+}  // namespace
+
+std::string draw_svg(const Pattern& pattern) {
+  std::map<std::pair<std::string, int>, int> stitch_of_edge;
+  for (std::size_t k = 0; k < pattern.stitches.size(); ++k) {
+    const Stitch& s = pattern.stitches[k];
+    stitch_of_edge.emplace(std::make_pair(s.a.panel, s.a.edge), static_cast<int>(k));
+    stitch_of_edge.emplace(std::make_pair(s.b.panel, s.b.edge), static_cast<int>(k));
+  }
+  const Layout layout = lay_out(pattern);
+  const std::string w = number(layout.width), h = number(layout.height);
+
+  std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+  svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + w + "cm\" height=\"" + h + "cm\" viewBox=\"0 0 " + w +
+         " " + h + "\">\n";
+  if (!pattern.name.empty()) svg += "  <title>" + escaped(pattern.name) + "</title>\n";
+  svg +=
+      "  <style>\n"
+      "    .edge { fill: none; stroke-width: 0.25; stroke-linecap: round; }\n"
+      "    .stitched { stroke-width: 0.45; }\n"
+      "    .panel-fill { fill: #eef1f5; stroke: none; }\n"
+      "    text { font-family: sans-serif; text-anchor: middle; dominant-baseline: middle; }\n"
+      "    .stitch-label { font-size: 1.4px; font-weight: bold; }\n"
+      "  </style>\n";
+  svg += "  <rect class=\"background\" width=\"" + w + "\" height=\"" + h + "\" fill=\"#ffffff\"/>\n";
+  for (const Placement& placed : layout.panels) draw_panel(placed, stitch_of_edge, svg);
+
+  const double bar_y = layout.height - kScaleBandCm / 2, bar_x = kMarginCm;
+  svg += "  <g class=\"scale-bar\">\n";
+  svg += "    <path d=\"M " + point({bar_x, bar_y}) + " L " + point({bar_x + kScaleBarCm, bar_y}) + " M " +
+         point({bar_x, bar_y - 0.5}) + " L " + point({bar_x, bar_y + 0.5}) + " M " +
+         point({bar_x + kScaleBarCm, bar_y - 0.5}) + " L " + point({bar_x + kScaleBarCm, bar_y + 0.5}) +
+         "\" fill=\"none\" stroke=\"#000000\" stroke-width=\"0.2\"/>\n";
+  svg += "    <text x=\"" + number(bar_x + kScaleBarCm / 2) + "\" y=\"" + number(bar_y + 1.5) +
+         "\" font-size=\"1.4\">10 cm</text>\n";
+  svg += "  </g>\n</svg>\n";
+  return svg;
+}
+
+void write_svg(const Pattern& pattern, const std::filesystem::path& file) {
+  write_file_atomic(file, draw_svg(pattern));
+}
+
+}  // namespace nt

@@ -1,0 +1,113 @@
+#include "pipeline/config.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <sstream>
+
+namespace nt {
+namespace {
+
+SourceLocation at(const YAML::Mark& mark, const std::string& file) {
+  SourceLocation where{file, 0, 0};
+  if (mark.line >= 0) {
+    where.line = mark.line + 1;
+    where.column = mark.column + 1;
+  }
+  return where;
+}
+
+ConfigValue convert(const YAML::Node& node, const std::string& file, const std::string& base_dir) {
+  ConfigValue v;
+  v.where = at(node.Mark(), file);
+  v.base_dir = base_dir;
+  switch (node.Type()) {
+    case YAML::NodeType::Scalar:
+      v.kind = ConfigValue::Kind::Scalar;
+      v.scalar = node.Scalar();
+      break;
+    case YAML::NodeType::Sequence:
+      v.kind = ConfigValue::Kind::List;
+      for (const auto& item : node) v.items.push_back(convert(item, file, base_dir));
+      break;
+    case YAML::NodeType::Map:
+      v.kind = ConfigValue::Kind::Map;
+      for (const auto& kv : node) {
+        ConfigValue::Field field;
+        field.key_where = at(kv.first.Mark(), file);
+        if (!kv.first.IsScalar())
+          throw ConfigError(field.key_where, "", "", "a map key must be a plain name");
+        field.key = kv.first.Scalar();
+        for (const auto& earlier : v.fields)
+          if (earlier.key == field.key)
+            throw ConfigError(field.key_where, "", "",
+                              "key \"" + field.key + "\" appears twice in the same map (first at line " +
+                                  std::to_string(earlier.key_where.line) + ")");
+        field.value = convert(kv.second, file, base_dir);
+        v.fields.push_back(std::move(field));
+      }
+      break;
+    default:
+      v.kind = ConfigValue::Kind::Null;
+  }
+  return v;
+}
+
+}  // namespace
+
+std::string SourceLocation::str() const {
+  std::string s = file.empty() ? "<config>" : file;
+  if (line > 0) s += ":" + std::to_string(line) + ":" + std::to_string(column);
+  return s;
+}
+
+ConfigError::ConfigError(const SourceLocation& where, const std::string& stage, const std::string& option,
+                         const std::string& message)
+    : std::runtime_error([&] {
+        std::string s = where.str() + ": ";
+        if (!stage.empty()) s += "stage '" + stage + "'" + (option.empty() ? ": " : ", ");
+        if (!option.empty()) s += "option '" + option + "': ";
+        return s + message;
+      }()),
+      where_(where), stage_(stage), option_(option), message_(message) {}
+
+const char* ConfigValue::kind_name() const {
+  switch (kind) {
+    case Kind::Scalar: return "value";
+    case Kind::List: return "list";
+    case Kind::Map: return "map";
+    default: return "empty value";
+  }
+}
+
+const ConfigValue* ConfigValue::get(const std::string& key) const {
+  for (const auto& f : fields)
+    if (f.key == key) return &f.value;
+  return nullptr;
+}
+
+ConfigValue parse_yaml(const std::string& text, const std::string& file, const std::string& base_dir) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(at(e.mark, file), "", "", "YAML syntax error: " + e.msg);
+  }
+  ConfigValue v = convert(root, file, base_dir);
+  if (v.where.line == 0) v.where = SourceLocation{file, 1, 1};
+  return v;
+}
+
+ConfigValue read_yaml(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw ConfigError({file.string()}, "", "", "is a folder, expected a YAML file");
+  if (!in) throw ConfigError({file.string()}, "", "", "cannot read the file (does it exist?)");
+  std::stringstream text;
+  text << in.rdbuf();
+  const auto base = std::filesystem::absolute(file).parent_path().string();
+  return parse_yaml(text.str(), file.string(), base);
+}
+
+}  // namespace nt

@@ -1,0 +1,57 @@
+#pragma once
+// One garment travelling through the pipeline. Plain data only: stages that
+// need PCL include it themselves; the cloud is held through a forward declaration
+// so that this header stays cheap to include.
+
+#include "garment/pattern.hpp"
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace pcl {
+struct PointXYZ;
+template <typename PointT>
+class PointCloud;
+}  // namespace pcl
+
+namespace nt {
+
+using Cloud = pcl::PointCloud<pcl::PointXYZ>;
+
+// Triangle mesh in cm. `labels` (optional) index `label_names`, one per vertex.
+struct Mesh {
+  Eigen::MatrixX3f vertices;
+  Eigen::MatrixX3i faces;
+  std::vector<int> labels;
+  std::vector<std::string> label_names;
+};
+
+struct Packet {
+  std::string id;                    // unique within a run: the input path relative to the input root
+  std::filesystem::path source;      // the input file
+  std::filesystem::path output_dir;  // where stages write this packet's files (a staging folder during a run)
+  std::map<std::string, std::string> metadata;  // free-form, stages may add
+  std::vector<std::string> warnings;            // reported with the packet's result
+
+  std::optional<Mesh> mesh;
+  std::shared_ptr<Cloud> cloud;  // cm
+  std::vector<int> cloud_labels; // optional, index mesh->label_names or truth panels
+
+  std::optional<Pattern> truth;
+  Eigen::MatrixXf codes;      // panel classes x code size
+  Eigen::MatrixXf attention;  // points x panel classes
+  std::optional<Pattern> pattern;
+  std::map<std::string, double> metrics;
+
+  // A seed for a stage's random numbers on this packet: the same for the same
+  // stage seed and packet id whatever the thread or order in which packets run.
+  std::uint64_t seed_for(std::uint64_t stage_seed) const;
+};
+
+}  // namespace nt

@@ -1,0 +1,70 @@
+#pragma once
+// A chain of configured stages, built from YAML and checked before anything runs:
+//
+//   plugins: [../build/plugins]          # folders or .so files, relative to this file
+//   inputs: {include: ["*.ply"], exclude: ["*_segmentation.txt"]}
+//   pipeline:
+//     - stage: io.load_scan
+//     - stage: pcl.resample
+//       with: {points: 2000}
+//
+// Overrides ("noise.gaussian.sigma=0.3", or "<id>.<option>=..." for a stage given
+// an `id:`) are applied after the file, and reported at "--set" when wrong.
+
+#include "pipeline/config_value.hpp"
+#include "pipeline/params.hpp"
+#include "pipeline/stage.hpp"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace nt {
+
+struct StageSlot {
+  std::string id;      // from `id:`, or the stage name
+  std::string label;   // "pipeline[2] noise.gaussian" for messages
+  SourceLocation where;
+  std::unique_ptr<Stage> stage;
+  std::unique_ptr<Params> params;
+};
+
+// Which files of an input folder are inputs (shell globs on the file name).
+struct InputSelection {
+  std::vector<std::string> include{"*.ply", "*.obj", "*.pcd", "*.xyz", "*.txt"};
+  std::vector<std::string> exclude{"*_segmentation.txt"};
+};
+
+class Pipeline {
+ public:
+  static Pipeline load(const std::filesystem::path& config, const std::vector<std::string>& overrides = {});
+  // `given`: what the packets carry before the first stage (None when a loader stage reads them).
+  static Pipeline from_config(const ConfigValue& root, const std::vector<std::string>& overrides = {},
+                              Data given = Data::None);
+
+  Pipeline(Pipeline&&) = default;
+  Pipeline& operator=(Pipeline&&) = default;
+
+  // Every stage in order on one packet. An exception names the stage that threw.
+  void run(Packet& packet) const;
+
+  const std::vector<StageSlot>& stages() const { return stages_; }
+  const InputSelection& inputs() const { return inputs_; }
+  const std::string& file() const { return file_; }
+
+ private:
+  Pipeline() = default;
+  void check_chain(Data given) const;
+  std::vector<StageSlot> stages_;
+  InputSelection inputs_;
+  std::string file_;
+};
+
+// Split "stage.name.option=value" into target ("stage.name"), option and value.
+struct Override {
+  std::string target, option, value;
+};
+Override parse_override(const std::string& text);
+
+}  // namespace nt

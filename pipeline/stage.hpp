@@ -1,0 +1,64 @@
+#pragma once
+// A pipeline stage. One file per stage: options in declare(), the work in run().
+// run() may be called from several threads at once on different packets, so it
+// must not change the stage's members; prepare() is the place for one-off work.
+//
+//   class GaussianNoise : public nt::Stage {
+//     double sigma_cm_ = 0;
+//     void declare(nt::Params& p) override { p.add("sigma", &sigma_cm_, 0.5, "cm").min(0); }
+//     nt::Needs needs() const override { return nt::Data::Cloud; }
+//     void run(nt::Packet& packet) override;
+//   };
+//   NT_REGISTER_STAGE(GaussianNoise, "noise.gaussian", "Add Gaussian noise to point positions");
+
+#include "pipeline/data.hpp"
+#include "pipeline/packet.hpp"
+#include "pipeline/params.hpp"
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#define NT_ABI_VERSION 1
+
+namespace nt {
+
+class Stage {
+ public:
+  virtual ~Stage() = default;
+  virtual void declare(Params& params) { (void)params; }
+  // Called once after the options are set: check what crosses options, load models.
+  virtual void prepare() {}
+  virtual Needs needs() const { return {}; }
+  virtual Data provides() const { return Data::None; }
+  virtual void run(Packet& packet) = 0;
+  virtual void run(std::vector<Packet>& batch);  // default: one by one
+
+  const std::string& name() const { return name_; }  // the registered name
+
+ private:
+  friend class Registry;
+  std::string name_;
+};
+
+// An error a stage throws when its options do not fit together (prepare) or when
+// a packet cannot be processed (run). The framework adds the stage and input.
+class StageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+using StageFactory = std::function<std::unique_ptr<Stage>()>;
+
+struct StageRegistration {
+  StageRegistration(const char* name, const char* description, StageFactory factory);
+};
+
+}  // namespace nt
+
+#define NT_REGISTER_STAGE(Class, Name, Description)                                 \
+  namespace {                                                                       \
+  const ::nt::StageRegistration nt_stage_registration_##Class(                       \
+      Name, Description, [] { return std::unique_ptr<::nt::Stage>(new Class()); }); \
+  }

@@ -1,0 +1,8 @@
+#!/usr/bin/env bash
+# Installs, builds, and runs the default job on the shipped examples into out/examples.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh
+build=${BUILD_DIR:-build}
+"$build/apps/neuraltailor" run configs/pointcloud.yaml --input examples --output out/examples "$@"
+echo "results: out/examples (one folder per input; run_report.json lists them)"

@@ -1,0 +1,16 @@
+add_library(neuraltailor_stages SHARED
+  builtin.cpp
+  io/load_scan.cpp
+  io/scan_io.cpp
+  io/write_cloud.cpp
+  io/write_pattern.cpp
+  noise/gaussian.cpp
+  pcl/filter.cpp
+  pcl/resample.cpp
+  pcl/sampling.cpp)
+add_library(neuraltailor::stages ALIAS neuraltailor_stages)
+target_include_directories(neuraltailor_stages PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+target_include_directories(neuraltailor_stages SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(neuraltailor_stages PRIVATE ${PCL_DEFINITIONS})
+target_link_libraries(neuraltailor_stages PUBLIC neuraltailor_core PRIVATE ${PCL_LIBRARIES})
+set_target_properties(neuraltailor_stages PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${NT_ABI_VERSION})

@@ -1,0 +1,4 @@
+#include "stages/builtin.hpp"
+namespace nt {
+void link_builtin_stages() {}
+}  // namespace nt

@@ -1,0 +1,6 @@
+#pragma once
+namespace nt {
+// Referencing this keeps the built-in stage library linked (its stages register
+// themselves when it loads).
+void link_builtin_stages();
+}  // namespace nt

@@ -1,0 +1,188 @@
+#include "stages/io/scan_io.hpp"
+
+#include <pcl/PolygonMesh.h>
+#include <pcl/common/io.h>
+#include <pcl/conversions.h>
+#include <pcl/console/print.h>
+#include <pcl/io/ascii_io.h>
+#include <pcl/io/obj_io.h>
+#include <pcl/io/pcd_io.h>
+#include <pcl/io/ply_io.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <mutex>
+#include <sstream>
+
+namespace fs = std::filesystem;
+
+namespace nt {
+namespace {
+
+[[noreturn]] void fail(const fs::path& file, const std::string& why) {
+  throw std::runtime_error(file.string() + ": " + why);
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return s;
+}
+
+void quiet_pcl() {
+  // PCL prints its own complaints and carries on; we check its results and say what is wrong.
+  static std::once_flag once;
+  std::call_once(once, [] { pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS); });
+}
+
+// Columns of the first data line of an ASCII cloud.
+size_t ascii_columns(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::replace(line.begin(), line.end(), ',', ' ');
+    std::istringstream tokens(line);
+    std::string t;
+    size_t n = 0;
+    while (tokens >> t) ++n;
+    if (n > 0 && line.find_first_not_of(" \t\r") != std::string::npos && line[line.find_first_not_of(" \t")] != '#')
+      return n;
+  }
+  return 0;
+}
+
+pcl::PointCloud<pcl::PointXYZ> read_ascii(const fs::path& file) {
+  const size_t columns = ascii_columns(file);
+  if (columns < 3) fail(file, "expected at least 3 numbers (x y z) per line, found " + std::to_string(columns));
+  std::vector<pcl::PCLPointField> fields;
+  for (size_t c = 0; c < columns; ++c) {
+    pcl::PCLPointField f;
+    f.name = c == 0 ? "x" : c == 1 ? "y" : c == 2 ? "z" : "column" + std::to_string(c);
+    f.offset = std::uint32_t(4 * c);
+    f.datatype = pcl::PCLPointField::FLOAT32;
+    f.count = 1;
+    fields.push_back(f);
+  }
+  pcl::ASCIIReader reader;
+  reader.setInputFields(fields);
+  reader.setSepChars(" ,\t");
+  reader.setExtension(file.extension().string());
+  pcl::PCLPointCloud2 blob;
+  Eigen::Vector4f origin;
+  Eigen::Quaternionf orientation;
+  int version = 0;
+  if (reader.read(file.string(), blob, origin, orientation, version) < 0)
+    fail(file, "PCL could not read the points (malformed ASCII cloud)");
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  pcl::fromPCLPointCloud2(blob, cloud);
+  return cloud;
+}
+
+void check_finite(const fs::path& file, const pcl::PointCloud<pcl::PointXYZ>& cloud) {
+  for (size_t i = 0; i < cloud.size(); ++i) {
+    const auto& p = cloud[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+      std::ostringstream s;
+      s << "point " << i << " has a non-finite coordinate (" << p.x << ", " << p.y << ", " << p.z << ")";
+      fail(file, s.str());
+    }
+  }
+}
+
+Mesh to_mesh(const fs::path& file, const pcl::PointCloud<pcl::PointXYZ>& vertices,
+             const std::vector<pcl::Vertices>& polygons) {
+  Mesh mesh;
+  mesh.vertices.resize(Eigen::Index(vertices.size()), 3);
+  for (size_t i = 0; i < vertices.size(); ++i) mesh.vertices.row(Eigen::Index(i)) << vertices[i].x, vertices[i].y, vertices[i].z;
+  std::vector<Eigen::Vector3i> triangles;
+  for (size_t f = 0; f < polygons.size(); ++f) {
+    const auto& idx = polygons[f].vertices;
+    if (idx.size() < 3) fail(file, "face " + std::to_string(f) + " has " + std::to_string(idx.size()) + " vertices");
+    for (auto v : idx)
+      if (v >= vertices.size())
+        fail(file, "face " + std::to_string(f) + " references vertex " + std::to_string(v) + " of " +
+                       std::to_string(vertices.size()));
+    for (size_t k = 1; k + 1 < idx.size(); ++k)  // a fan splits polygons into triangles
+      triangles.emplace_back(int(idx[0]), int(idx[k]), int(idx[k + 1]));
+  }
+  mesh.faces.resize(Eigen::Index(triangles.size()), 3);
+  for (size_t t = 0; t < triangles.size(); ++t) mesh.faces.row(Eigen::Index(t)) = triangles[t].transpose();
+  return mesh;
+}
+
+}  // namespace
+
+const std::vector<std::string>& scan_extensions() {
+  static const std::vector<std::string> ext{".ply", ".obj", ".pcd", ".xyz", ".txt"};
+  return ext;
+}
+
+Scan read_scan(const fs::path& file, double to_cm) {
+  quiet_pcl();
+  std::error_code ec;
+  if (!fs::exists(file, ec)) fail(file, "file not found");
+  if (fs::is_directory(file, ec)) fail(file, "is a folder, expected a scan file");
+  const std::string ext = lower(file.extension().string());
+  const auto& known = scan_extensions();
+  if (std::find(known.begin(), known.end(), ext) == known.end())
+    fail(file, "unknown extension '" + ext + "' (supported: .ply .obj .pcd .xyz .txt)");
+  if (fs::file_size(file, ec) == 0) fail(file, "file is empty");
+  if (!std::ifstream(file).good()) fail(file, "cannot open the file for reading");
+
+  pcl::PointCloud<pcl::PointXYZ> points;
+  std::vector<pcl::Vertices> polygons;
+  if (ext == ".ply" || ext == ".obj") {
+    pcl::PolygonMesh poly;
+    const int rc = ext == ".ply" ? pcl::io::loadPLYFile(file.string(), poly) : pcl::io::loadOBJFile(file.string(), poly);
+    if (rc < 0) fail(file, "PCL could not read the file (malformed or truncated " + ext.substr(1) + ")");
+    if (poly.cloud.data.size() < size_t(poly.cloud.width) * poly.cloud.height * poly.cloud.point_step)
+      fail(file, "the file is truncated: fewer vertex data than its header declares");
+    pcl::fromPCLPointCloud2(poly.cloud, points);
+    polygons = std::move(poly.polygons);
+  } else if (ext == ".pcd") {
+    if (pcl::io::loadPCDFile(file.string(), points) < 0) fail(file, "PCL could not read the file (malformed or truncated pcd)");
+  } else {
+    points = read_ascii(file);
+  }
+  if (points.empty()) fail(file, "holds no points");
+  check_finite(file, points);
+  for (auto& p : points) {
+    p.x = float(p.x * to_cm);
+    p.y = float(p.y * to_cm);
+    p.z = float(p.z * to_cm);
+  }
+  Scan scan;
+  if (!polygons.empty()) scan.mesh = to_mesh(file, points, polygons);
+  else scan.cloud = std::make_shared<Cloud>(std::move(points));
+  return scan;
+}
+
+std::vector<std::string> read_segmentation(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw std::runtime_error(file.string() + ": cannot read the segmentation file");
+  std::vector<std::string> labels;
+  std::string line;
+  while (std::getline(in, line)) {
+    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+    labels.push_back(line);
+  }
+  while (!labels.empty() && labels.back().empty()) labels.pop_back();
+  return labels;
+}
+
+Eigen::MatrixX3f cloud_points(const Cloud& cloud) {
+  Eigen::MatrixX3f m(Eigen::Index(cloud.size()), 3);
+  for (size_t i = 0; i < cloud.size(); ++i) m.row(Eigen::Index(i)) << cloud[i].x, cloud[i].y, cloud[i].z;
+  return m;
+}
+
+std::shared_ptr<Cloud> make_cloud(const Eigen::MatrixX3f& points) {
+  auto cloud = std::make_shared<Cloud>();
+  cloud->resize(size_t(points.rows()));
+  for (Eigen::Index i = 0; i < points.rows(); ++i) (*cloud)[size_t(i)] = pcl::PointXYZ(points(i, 0), points(i, 1), points(i, 2));
+  return cloud;
+}
+
+}  // namespace nt

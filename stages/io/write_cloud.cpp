@@ -1,0 +1,42 @@
+#include "pipeline/registry.hpp"
+#include "stages/io/output_file.hpp"
+
+#include <pcl/io/ply_io.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <unistd.h>
+
+namespace nt {
+namespace fs = std::filesystem;
+
+class WriteCloud : public Stage {
+  std::string file_;
+  bool binary_ = true;
+
+  void declare(Params& p) override {
+    p.add("file", &file_, "points.ply", "File name in the input's output folder");
+    p.add("binary", &binary_, true, "Binary PLY (false: ASCII)");
+  }
+  void prepare() override {
+    if (file_.empty() || fs::path(file_).has_parent_path() || fs::path(file_).extension() != ".ply")
+      throw StageError("option 'file' must be a plain file name ending in .ply, got \"" + file_ + "\"");
+  }
+  Needs needs() const override { return Data::Cloud; }
+
+  void run(Packet& packet) override {
+    const fs::path target = output_file(packet, file_);
+    const fs::path temp = target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()));
+    pcl::PLYWriter writer;
+    if (writer.write(temp.string(), *packet.cloud, binary_, false) < 0) {
+      std::error_code ec;
+      fs::remove(temp, ec);
+      throw StageError("cannot write " + target.string());
+    }
+    fs::rename(temp, target);
+  }
+};
+
+NT_REGISTER_STAGE(WriteCloud, "io.write_cloud", "Write the point cloud as PLY");
+
+}  // namespace nt

@@ -1,0 +1,54 @@
+set(NT_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/tests/data)
+
+add_subdirectory(garment)
+
+if(NOT NEURALTAILOR_WITH_PCL)
+  return()
+endif()
+
+function(nt_add_test name)
+  cmake_parse_arguments(ARG "PCL" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE neuraltailor_stages neuraltailor_core GTest::gtest_main ${ARG_LIBS})
+  target_compile_definitions(${name} PRIVATE
+    NT_TEST_DATA_DIR="${NT_TEST_DATA_DIR}"
+    NT_PLUGIN_DIR="${NT_PLUGIN_DIR}"
+    NT_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins"
+    NT_EXECUTABLE="$<TARGET_FILE:neuraltailor>"
+    NT_VERSION_TEXT="${PROJECT_VERSION}")
+  if(ARG_PCL)
+    target_include_directories(${name} SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+    target_link_libraries(${name} PRIVATE ${PCL_LIBRARIES})
+  endif()
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# Plugins the loader must refuse: one without the ABI symbols, one built for another ABI.
+add_library(nt_test_no_abi MODULE plugins/no_abi.cpp)
+target_link_libraries(nt_test_no_abi PRIVATE neuraltailor::core)
+set_target_properties(nt_test_no_abi PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+add_library(nt_test_wrong_abi MODULE plugins/wrong_abi.cpp)
+target_link_libraries(nt_test_wrong_abi PRIVATE neuraltailor::core)
+set_target_properties(nt_test_wrong_abi PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins)
+
+nt_add_test(test_pipeline SOURCES
+  pipeline/test_params.cpp
+  pipeline/test_config_errors.cpp
+  pipeline/test_registry.cpp
+  pipeline/test_runner.cpp
+  pipeline/fake_stages.cpp)
+add_dependencies(test_pipeline nt_test_no_abi nt_test_wrong_abi neuraltailor_stage_crop_box)
+
+nt_add_test(test_stages PCL SOURCES
+  stages/test_scan_io.cpp
+  stages/test_sampling.cpp
+  stages/test_stages.cpp)
+add_dependencies(test_stages neuraltailor_stage_crop_box)
+
+nt_add_test(test_command SOURCES command/test_command.cpp)
+add_dependencies(test_command neuraltailor neuraltailor_stage_crop_box)
+
+# An outside author's plugin, built against the installed tree.
+add_test(NAME plugin_out_of_tree
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_project/check.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/out_of_tree ${NT_TEST_DATA_DIR})
+set_tests_properties(plugin_out_of_tree PROPERTIES TIMEOUT 600)

@@ -1,0 +1,158 @@
+// The neuraltailor command end to end on tests/data/.
+#include "../pipeline/fake_stages.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const fs::path data = NT_TEST_DATA_DIR;
+
+struct Result {
+  int code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result nt_command(const std::string& args) {
+  const std::string cmd = std::string(NT_EXECUTABLE) + " " + args + " 2>&1";
+  Result r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf{};
+  size_t n = 0;
+  while ((n = fread(buf.data(), 1, buf.size(), pipe)) > 0) r.output.append(buf.data(), n);
+  const int status = pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+std::string read(const fs::path& f) {
+  std::ifstream s(f);
+  return std::string(std::istreambuf_iterator<char>(s), {});
+}
+
+// The vertex count a PLY header declares.
+int ply_points(const fs::path& f) {
+  const std::string text = read(f);
+  const auto at = text.find("element vertex ");
+  return at == std::string::npos ? -1 : std::stoi(text.substr(at + 15));
+}
+
+TEST(Command, VersionAndHelp) {
+  Result v = nt_command("--version");
+  EXPECT_EQ(v.code, 0);
+  EXPECT_EQ(v.output, "neuraltailor " NT_VERSION_TEXT " (plugin ABI 1)\n");
+  Result h = nt_command("--help");
+  EXPECT_EQ(h.code, 0);
+  EXPECT_NE(h.output.find("neuraltailor run CONFIG --input DIR|FILE --output DIR"), std::string::npos);
+  Result bad = nt_command("frobnicate");
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_EQ(bad.output, "neuraltailor: unknown command \"frobnicate\"\n(neuraltailor --help for usage)\n");
+}
+
+TEST(Command, StagesVerboseListsEveryOption) {
+  Result r = nt_command("stages --verbose");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.output.find("noise.gaussian           Add Gaussian noise"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("    sigma            double          default 0  [0, 100]\n"
+                          "        Standard deviation of the noise added to each coordinate, cm"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("    method           choice          default \"auto\"  one of: auto, area, random, fps"),
+            std::string::npos);
+  Result plain = nt_command("stages");
+  EXPECT_EQ(plain.output.find("default"), std::string::npos);
+}
+
+TEST(Command, ValidateReportsTheFirstMistake) {
+  EXPECT_EQ(nt_command("validate " + (data / "configs/points.yaml").string()).output,
+            (data / "configs/points.yaml").string() +
+                ": valid, 4 stages: io.load_scan pcl.resample noise.gaussian io.write_cloud\n");
+  const auto dir = nt::test::temp_dir("cmd");
+  nt::test::write_text(dir / "bad.yaml", "pipeline:\n  - stage: io.load_scan\n  - stage: pcl.resample\n    with: {points: many}\n");
+  Result r = nt_command("validate " + (dir / "bad.yaml").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.output, (dir / "bad.yaml").string() +
+                          ":4:20: stage 'pcl.resample', option 'points': expected a whole number, got \"many\"\n");
+  nt::test::write_text(dir / "broken.yaml", "pipeline:\n  - stage: [io.load_scan\n");
+  r = nt_command("validate " + (dir / "broken.yaml").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.output.substr(0, (dir / "broken.yaml").string().size() + 25),
+            (dir / "broken.yaml").string() + ":3:1: YAML syntax error: ");
+}
+
+TEST(Command, RunsTheFolderAndResumes) {
+  const auto out = nt::test::temp_dir("cmd") / "out";
+  const std::string args = "run " + (data / "configs/points.yaml").string() + " --input " + (data / "scans").string() +
+                           " --output " + out.string();
+  Result r = nt_command(args + " --threads 2");
+  EXPECT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"tube_mesh", "tube_points_pcd", "tube_points_xyz", "skirt_sample/skirt_sample_sim"})
+    EXPECT_EQ(ply_points(out / f / "points.ply"), 100) << f;
+  EXPECT_NE(r.output.find("4 ok, 0 skipped, 0 failed"), std::string::npos) << r.output;
+  auto report = nlohmann::json::parse(read(out / "run_report.json"));
+  EXPECT_EQ(report["inputs"].size(), 4u);
+
+  r = nt_command(args);
+  EXPECT_NE(r.output.find("0 ok, 4 skipped, 0 failed"), std::string::npos) << r.output;
+  r = nt_command(args + " --overwrite --set pcl.resample.points=42");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(ply_points(out / "tube_mesh" / "points.ply"), 42);
+}
+
+TEST(Command, BadInputsAreReportedAndTheRestGoesOn) {
+  const auto dir = nt::test::temp_dir("cmd");
+  const fs::path in = dir / "in", out = dir / "out";
+  fs::create_directories(in);
+  for (const char* f : {"empty.ply", "nan.xyz", "truncated.ply", "no_faces.obj"}) fs::copy(data / "bad" / f, in / f);
+  fs::copy(data / "scans/tube_mesh.ply", in / "good.ply");
+  nt::test::write_text(dir / "c.yaml", "pipeline:\n  - stage: io.load_scan\n  - stage: pcl.resample\n"
+                                       "    with: {points: 50, method: area}\n  - stage: io.write_cloud\n");
+  Result r = nt_command("run " + (dir / "c.yaml").string() + " --input " + in.string() + " --output " + out.string());
+  EXPECT_EQ(r.code, 1) << r.output;
+  EXPECT_NE(r.output.find("1 ok, 0 skipped, 4 failed"), std::string::npos) << r.output;
+  EXPECT_EQ(ply_points(out / "good" / "points.ply"), 50);
+  std::vector<std::string> left;
+  for (const auto& e : fs::directory_iterator(out)) left.push_back(e.path().filename().string());
+  std::sort(left.begin(), left.end());
+  EXPECT_EQ(left, (std::vector<std::string>{"good", "run_report.json"}));  // nothing of the failures
+  const auto report = nlohmann::json::parse(read(out / "run_report.json"));
+  std::map<std::string, std::string> error;
+  for (const auto& i : report["inputs"]) error[fs::path(i["input"].get<std::string>()).filename().string()] = i.value("error", "");
+  EXPECT_EQ(error["empty.ply"], "io.load_scan: " + (in / "empty.ply").string() + ": file is empty");
+  EXPECT_EQ(error["nan.xyz"], "io.load_scan: " + (in / "nan.xyz").string() + ": point 1 has a non-finite coordinate (4, nan, 6)");
+  EXPECT_NE(error["truncated.ply"].find("truncated"), std::string::npos) << error["truncated.ply"];
+  EXPECT_EQ(error["no_faces.obj"], "pcl.resample: " + (in / "no_faces.obj").string() +
+                                       ": mesh has no faces; area sampling needs triangles (use method: random or fps)");
+}
+
+TEST(Command, UnknownExtensionGivenAsAFile) {
+  const auto out = nt::test::temp_dir("cmd") / "out";
+  Result r = nt_command("run " + (data / "configs/points.yaml").string() + " --input " + (data / "bad/unknown.stl").string() +
+                        " --output " + out.string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.output.find((data / "bad/unknown.stl").string() + ": unknown extension '.stl'"), std::string::npos) << r.output;
+}
+
+TEST(Command, ShardsSplitTheInputs) {
+  const auto out = nt::test::temp_dir("cmd") / "out";
+  const std::string args = "run " + (data / "configs/points.yaml").string() + " --input " + (data / "scans").string() +
+                           " --output " + out.string();
+  EXPECT_EQ(nt_command(args + " --shard 0/2").code, 0);
+  EXPECT_EQ(nt_command(args + " --shard 1/2").code, 0);
+  const auto a = nlohmann::json::parse(read(out / "run_report.shard-0-of-2.json"));
+  const auto b = nlohmann::json::parse(read(out / "run_report.shard-1-of-2.json"));
+  EXPECT_EQ(a["counts"]["ok"].get<int>() + b["counts"]["ok"].get<int>(), 4);
+  Result r = nt_command(args + " --shard 2/2");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.output, "neuraltailor: --shard expects I/N with 0 <= I < N, got \"2/2\"\n(neuraltailor --help for usage)\n");
+}
+
+}  // namespace

@@ -1,0 +1,108 @@
+#include "garment/geometry.hpp"
+
+#include "test_support.hpp"
+
+#include <cmath>
+
+namespace nt {
+namespace {
+
+Panel one_edge(const Eigen::Vector2d& s, const Eigen::Vector2d& e, bool curved, const Eigen::Vector2d& curvature) {
+  Panel p;
+  p.name = "p";
+  p.vertices = {s, e};
+  p.edges = {{0, 1, curved, curvature}};
+  return p;
+}
+
+double polyline_length(const std::vector<Eigen::Vector2d>& points) {
+  double length = 0;
+  for (std::size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
+  return length;
+}
+
+TEST(Geometry, StraightEdgeLengthIsChordLength) {
+  const Panel p = one_edge({1, 2}, {4, 6}, false, Eigen::Vector2d::Zero());
+  EXPECT_DOUBLE_EQ(edge_length(p, 0), 5.0);
+}
+
+TEST(Geometry, ControlPointFollowsRelativeCurvature) {
+  // d = (10, 0), perp(d) = (0, 10): control = s + 0.3 d + 0.2 perp(d).
+  const Panel p = one_edge({1, 1}, {11, 1}, true, {0.3, 0.2});
+  EXPECT_TRUE(control_point(p, 0).isApprox(Eigen::Vector2d(4, 3)));
+  const Eigen::Vector2d back = relative_curvature({1, 1}, {11, 1}, {4, 3});
+  EXPECT_NEAR(back.x(), 0.3, 1e-15);
+  EXPECT_NEAR(back.y(), 0.2, 1e-15);
+  // A straight edge's control point is its midpoint.
+  EXPECT_TRUE(control_point(one_edge({0, 0}, {2, 4}, false, {0.9, 0.9}), 0).isApprox(Eigen::Vector2d(1, 2)));
+}
+
+TEST(Geometry, SymmetricCurveLengthMatchesClosedForm) {
+  // Control (5, 2): the curve is the parabola y = 0.4 x - 0.04 x^2 on [0, 10],
+  // whose arc length is 12.5 * (0.4 * sqrt(1.16) + asinh(0.4)).
+  const Panel p = one_edge({0, 0}, {10, 0}, true, {0.5, 0.2});
+  const double exact = 12.5 * (0.4 * std::sqrt(1.16) + std::asinh(0.4));
+  EXPECT_NEAR(edge_length(p, 0), exact, 1e-9 * exact);
+  EXPECT_GT(edge_length(p, 0), 10.0 + 1e-3);
+}
+
+TEST(Geometry, AsymmetricCurveLengthMatchesFinePolyline) {
+  const Panel p = one_edge({-3, 2}, {7, -5}, true, {0.2, -0.6});
+  const double fine = polyline_length(sample_edge(p, 0, 200001));
+  EXPECT_NEAR(edge_length(p, 0), fine, 1e-8 * fine);
+}
+
+TEST(Geometry, CurveDoublingBackHasExactLength) {
+  // Control (2, 0) beyond the end (1, 0): x(t) = 4t - 3t^2 runs to 4/3 and back to 1.
+  const Panel p = one_edge({0, 0}, {1, 0}, true, {2.0, 0.0});
+  EXPECT_NEAR(edge_length(p, 0), 5.0 / 3.0, 1e-9);
+}
+
+TEST(Geometry, SampleEdgeIncludesBothEndpoints) {
+  const Panel p = one_edge({0, 0}, {10, 0}, true, {0.5, 0.2});
+  const auto points = sample_edge(p, 0, 5);
+  ASSERT_EQ(points.size(), 5u);
+  EXPECT_EQ(points.front(), Eigen::Vector2d(0, 0));
+  EXPECT_EQ(points.back(), Eigen::Vector2d(10, 0));
+  EXPECT_TRUE(points[2].isApprox(Eigen::Vector2d(5, 1)));  // B(0.5) = (s + 2c + e) / 4
+  EXPECT_THROW(sample_edge(p, 0, 1), std::invalid_argument);
+  EXPECT_THROW(sample_edge(p, 1, 5), std::out_of_range);
+}
+
+TEST(Geometry, SignedAreaCountsCurvesAndOrientation) {
+  Panel square = test::rectangle("square", 10, 10);
+  EXPECT_DOUBLE_EQ(signed_area(square), 100.0);
+  // The bottom edge bulges inward to control (5, 2): the parabolic segment
+  // removed is 2/3 of the triangle of base 10 and height 2.
+  square.edges[0].curved = true;
+  square.edges[0].curvature = {0.5, 0.2};
+  EXPECT_NEAR(signed_area(square), 100.0 - 20.0 / 3.0, 1e-12);
+
+  // The same against the area of a finely sampled polygon.
+  std::vector<Eigen::Vector2d> ring;
+  for (int e = 0; e < 4; ++e) {
+    const auto points = sample_edge(square, e, 4001);
+    ring.insert(ring.end(), points.begin(), points.end() - 1);
+  }
+  double twice = 0;
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const auto& a = ring[i];
+    const auto& b = ring[(i + 1) % ring.size()];
+    twice += a.x() * b.y() - a.y() * b.x();
+  }
+  EXPECT_NEAR(signed_area(square), twice / 2, 1e-5);
+
+  // Reversed (clockwise) loop: edges swapped, curvature (1 - cx, -cy), area negated.
+  Panel reversed = square;
+  reversed.edges.clear();
+  for (int e = 3; e >= 0; --e) {
+    Edge edge = square.edges[e];
+    std::swap(edge.start, edge.end);
+    if (edge.curved) edge.curvature = {1 - edge.curvature.x(), -edge.curvature.y()};
+    reversed.edges.push_back(edge);
+  }
+  EXPECT_NEAR(signed_area(reversed), -(100.0 - 20.0 / 3.0), 1e-12);
+}
+
+}  // namespace
+}  // namespace nt

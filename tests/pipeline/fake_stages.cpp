@@ -1,0 +1,61 @@
+// Stages that exist only in the tests: they exercise the framework without PCL.
+#include "fake_stages.hpp"
+
+#include "garment/atomic_file.hpp"
+#include "pipeline/registry.hpp"
+
+#include <fstream>
+#include <sstream>
+
+namespace nt::test {
+
+std::atomic<int> text_runs{0};
+
+class ReadText : public Stage {
+  std::string output_;
+  void declare(Params& p) override { p.add("output", &output_, "copy.txt", "file written per input"); }
+  Data provides() const override { return Data::Mesh; }
+  void run(Packet& packet) override {
+    ++text_runs;
+    std::ifstream in(packet.source);
+    std::stringstream text;
+    text << in.rdbuf();
+    // A first file, then the failure: the staging folder must vanish with it.
+    write_file_atomic(packet.output_dir / "first.txt", "written before the failure\n");
+    if (text.str().find("bad") != std::string::npos) throw StageError(packet.source.string() + ": marked bad");
+    write_file_atomic(packet.output_dir / output_, text.str());
+    packet.mesh = Mesh{};
+  }
+};
+NT_REGISTER_STAGE(ReadText, "test.read_text", "Copy the input text to the output (fails on 'bad')")
+
+class Model : public Stage {
+  std::filesystem::path model_;
+  double scale_ = 0.5;
+  int count_ = 1;
+  std::string mode_;
+  std::vector<double> box_;
+  bool flag_ = false;
+  std::vector<std::string> tags_;
+  void declare(Params& p) override {
+    p.add("model", &model_, std::filesystem::path(), "model folder").must_exist();
+    p.add("scale", &scale_, 0.5, "a fraction").range(0, 1);
+    p.add("count", &count_, 1, "how many").min(1);
+    p.add_choice("mode", &mode_, "fast", {"fast", "exact"}, "how");
+    p.add("box", &box_, {0, 0, 0}, "a corner").length(3);
+    p.add("flag", &flag_, false, "a switch");
+    p.add("tags", &tags_, {}, "labels");
+  }
+  Needs needs() const override { return Data::Geometry; }
+  Data provides() const override { return Data::Codes; }
+  void run(Packet&) override {}
+};
+NT_REGISTER_STAGE(Model, "test.model", "Options of every kind")
+
+class NeedsPanels : public Stage {
+  Needs needs() const override { return Data::Panels; }
+  void run(Packet&) override {}
+};
+NT_REGISTER_STAGE(NeedsPanels, "test.needs_panels", "Needs predicted panels")
+
+}  // namespace nt::test

@@ -1,0 +1,8 @@
+// A shared object that registers a stage but lacks the plugin ABI symbols, as a
+// library built without neuraltailor_add_stage_plugin would.
+#include "pipeline/registry.hpp"
+
+class Nothing : public nt::Stage {
+  void run(nt::Packet&) override {}
+};
+NT_REGISTER_STAGE(Nothing, "test.no_abi", "Does nothing")

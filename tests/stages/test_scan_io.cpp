@@ -1,0 +1,77 @@
+// Reading scans: every format, and every kind of bad file with its message.
+#include "stages/io/scan_io.hpp"
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <gtest/gtest.h>
+
+namespace fs = std::filesystem;
+
+namespace nt {
+namespace {
+
+const fs::path data = NT_TEST_DATA_DIR;
+
+std::string error_of(const fs::path& f) {
+  try {
+    read_scan(f);
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(ScanIO, ReadsAMeshFromPlyAndObjAlike) {
+  const Scan ply = read_scan(data / "scans/tube_mesh.ply");
+  const Scan obj = read_scan(data / "scans/skirt_sample/skirt_sample_sim.obj");
+  ASSERT_TRUE(ply.mesh && obj.mesh);
+  EXPECT_EQ(ply.mesh->vertices.rows(), 16 * 9);
+  EXPECT_EQ(ply.mesh->faces.rows(), 2 * 16 * 8);
+  EXPECT_EQ(obj.mesh->faces, ply.mesh->faces);
+  EXPECT_TRUE(obj.mesh->vertices.isApprox(ply.mesh->vertices, 1e-6f));
+  // First vertex: radius 20 * 1.25 at angle 0, height 60 (see make_scans.py).
+  EXPECT_NEAR(ply.mesh->vertices(0, 0), 25.0f, 1e-4f);
+  EXPECT_NEAR(ply.mesh->vertices(0, 1), 60.0f, 1e-4f);
+}
+
+TEST(ScanIO, ReadsCloudsAndConvertsUnits) {
+  const Scan xyz = read_scan(data / "scans/tube_points.xyz", /*to_cm=*/100.0);
+  const Scan pcd = read_scan(data / "scans/tube_points.pcd");
+  ASSERT_TRUE(xyz.cloud && pcd.cloud);
+  EXPECT_FALSE(xyz.mesh);
+  ASSERT_EQ(xyz.cloud->size(), 144u);
+  ASSERT_EQ(pcd.cloud->size(), 144u);
+  EXPECT_NEAR((*xyz.cloud)[0].x, 2500.0f, 1e-2f);
+  EXPECT_NEAR((*pcd.cloud)[0].x, 25.0f, 1e-4f);
+  EXPECT_NEAR((*pcd.cloud)[143].y, 100.0f, 1e-4f);
+}
+
+TEST(ScanIO, BadFilesSayWhatIsWrong) {
+  const fs::path bad = data / "bad";
+  EXPECT_EQ(error_of(bad / "empty.ply"), (bad / "empty.ply").string() + ": file is empty");
+  EXPECT_EQ(error_of(bad / "nan.xyz"), (bad / "nan.xyz").string() + ": point 1 has a non-finite coordinate (4, nan, 6)");
+  EXPECT_EQ(error_of(bad / "unknown.stl"),
+            (bad / "unknown.stl").string() + ": unknown extension '.stl' (supported: .ply .obj .pcd .xyz .txt)");
+  EXPECT_EQ(error_of(bad / "missing.ply"), (bad / "missing.ply").string() + ": file not found");
+  EXPECT_EQ(error_of(bad), bad.string() + ": is a folder, expected a scan file");
+  const std::string truncated = error_of(bad / "truncated.ply");
+  EXPECT_EQ(truncated.substr(0, (bad / "truncated.ply").string().size() + 2), (bad / "truncated.ply").string() + ": ");
+  EXPECT_TRUE(truncated.find("truncated") != std::string::npos) << truncated;
+}
+
+TEST(ScanIO, AFacelessObjIsACloud) {
+  const Scan s = read_scan(data / "bad/no_faces.obj");
+  EXPECT_FALSE(s.mesh);
+  ASSERT_TRUE(s.cloud);
+  EXPECT_EQ(s.cloud->size(), 20u);
+}
+
+TEST(ScanIO, Segmentation) {
+  const auto labels = read_segmentation(data / "scans/skirt_sample/skirt_sample_sim_segmentation.txt");
+  ASSERT_EQ(labels.size(), 144u);
+  EXPECT_EQ(labels[0], "front");
+}
+
+}  // namespace
+}  // namespace nt

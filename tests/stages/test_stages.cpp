@@ -1,0 +1,154 @@
+// The built-in stages and the example plugin, run through a pipeline on packets.
+#include "../pipeline/fake_stages.hpp"
+
+#include "garment/specification.hpp"
+#include "pipeline/config.hpp"
+#include "pipeline/pipeline.hpp"
+#include "stages/builtin.hpp"
+#include "stages/io/scan_io.hpp"
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace fs = std::filesystem;
+
+namespace nt {
+namespace {
+
+const fs::path data = NT_TEST_DATA_DIR;
+
+Pipeline pipeline(const std::string& yaml, Data given = Data::None) {
+  link_builtin_stages();
+  return Pipeline::from_config(parse_yaml(yaml, "test.yaml", data.string()), {}, given);
+}
+
+Packet packet_for(const fs::path& source, const std::string& id = "sample") {
+  Packet p;
+  p.id = id;
+  p.source = source;
+  p.output_dir = test::temp_dir("stage");
+  return p;
+}
+
+std::string run_error(const Pipeline& p, Packet& packet) {
+  try {
+    p.run(packet);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Stages, GaussianNoiseHasTheRequestedStatistics) {
+  const Pipeline p = pipeline("pipeline:\n  - stage: noise.gaussian\n    with: {sigma: 0.5, seed: 3}\n", Data::Cloud);
+  auto run = [&](const std::string& id) {
+    Packet packet;
+    packet.id = id;
+    packet.cloud = make_cloud(Eigen::MatrixX3f::Zero(20000, 3));
+    p.run(packet);
+    return cloud_points(*packet.cloud);
+  };
+  const Eigen::MatrixX3f a = run("a");
+  const Eigen::ArrayXf flat = Eigen::Map<const Eigen::ArrayXf>(a.data(), a.size());
+  const double mean = flat.mean();
+  const double std = std::sqrt((flat - float(mean)).square().mean());
+  EXPECT_NEAR(mean, 0.0, 0.01);
+  EXPECT_NEAR(std, 0.5, 0.01);
+  EXPECT_NEAR((flat.abs() < 0.5f).cast<float>().mean(), 0.6827, 0.01);  // Gaussian, not uniform
+  EXPECT_TRUE(run("a").isApprox(a));   // seeded by stage seed and input
+  EXPECT_FALSE(run("b").isApprox(a));  // another input, other noise
+}
+
+TEST(Stages, LoadScanReadsMeshLabelsAndTruth) {
+  const Pipeline p = pipeline("pipeline:\n  - stage: io.load_scan\n  - stage: pcl.resample\n    with: {points: 300}\n");
+  Packet packet = packet_for(data / "scans/skirt_sample/skirt_sample_sim.obj");
+  p.run(packet);
+  ASSERT_TRUE(packet.mesh);
+  EXPECT_EQ(packet.mesh->label_names, (std::vector<std::string>{"front", "back"}));
+  ASSERT_TRUE(packet.truth);
+  EXPECT_EQ(packet.truth->panels.size(), 2u);
+  EXPECT_EQ(packet.truth->stitches.size(), 2u);
+  ASSERT_EQ(packet.cloud->size(), 300u);
+  ASSERT_EQ(packet.cloud_labels.size(), 300u);
+  // Labels follow the points: "front" (0) vertices are those at z >= 0 (make_scans.py).
+  double z[2] = {0, 0};
+  int n[2] = {0, 0};
+  for (size_t i = 0; i < 300; ++i) {
+    z[packet.cloud_labels[i]] += (*packet.cloud)[i].z;
+    ++n[packet.cloud_labels[i]];
+  }
+  EXPECT_GT(z[0] / n[0], 8.0);
+  EXPECT_LT(z[1] / n[1], -8.0);
+}
+
+TEST(Stages, LoadScanUnits) {
+  const Pipeline p = pipeline("pipeline:\n  - stage: io.load_scan\n    with: {units: m}\n");
+  Packet packet = packet_for(data / "scans/tube_points.xyz");
+  p.run(packet);
+  EXPECT_NEAR((*packet.cloud)[0].x, 2500.f, 0.01f);
+}
+
+TEST(Stages, ResampleMethods) {
+  Packet cloud_packet = packet_for(data / "scans/tube_points.pcd");
+  const Pipeline fps = pipeline("pipeline:\n  - stage: io.load_scan\n  - stage: pcl.resample\n    with: {points: 100, method: fps}\n");
+  fps.run(cloud_packet);
+  EXPECT_EQ(cloud_packet.cloud->size(), 100u);
+
+  const Pipeline area = pipeline("pipeline:\n  - stage: io.load_scan\n  - stage: pcl.resample\n    with: {method: area}\n");
+  Packet faceless = packet_for(data / "bad/no_faces.obj");
+  EXPECT_EQ(run_error(area, faceless), "pcl.resample: " + (data / "bad/no_faces.obj").string() +
+                                           ": mesh has no faces; area sampling needs triangles (use method: random or fps)");
+  const Pipeline mesh_only = pipeline("pipeline:\n  - stage: io.load_scan\n    with: {expect: mesh}\n");
+  Packet again = packet_for(data / "bad/no_faces.obj");
+  EXPECT_EQ(run_error(mesh_only, again), "io.load_scan: " + (data / "bad/no_faces.obj").string() +
+                                             ": mesh has no faces (20 vertices only); expect: mesh needs a triangle mesh");
+}
+
+TEST(Stages, WritePatternWritesTheTruthWhenThereIsNoPrediction) {
+  const Pipeline p = pipeline("pipeline:\n  - stage: io.load_scan\n  - stage: io.write_pattern\n");
+  Packet packet = packet_for(data / "scans/skirt_sample/skirt_sample_sim.obj");
+  p.run(packet);
+  const Pattern written = read_specification(packet.output_dir / "specification.json");
+  const Pattern truth = read_specification(data / "scans/skirt_sample/specification.json");
+  ASSERT_EQ(written.panels.size(), truth.panels.size());
+  EXPECT_TRUE(written.panels[1].vertices[2].isApprox(truth.panels[1].vertices[2]));
+  EXPECT_EQ(written.stitches.size(), 2u);
+  EXPECT_TRUE(fs::exists(packet.output_dir / "pattern.svg"));
+
+  Packet no_truth = packet_for(data / "scans/tube_mesh.ply");
+  EXPECT_EQ(run_error(p, no_truth),
+            "io.write_pattern: " + (data / "scans/tube_mesh.ply").string() +
+                ": no predicted or ground-truth pattern to write (no prediction stage, and no specification.json beside "
+                "the input)");
+  EXPECT_FALSE(fs::exists(no_truth.output_dir / "specification.json"));
+}
+
+TEST(Stages, WriteCloudWritesAReadablePly) {
+  const Pipeline p = pipeline(
+      "pipeline:\n  - stage: io.load_scan\n  - stage: pcl.resample\n    with: {points: 64}\n  - stage: io.write_cloud\n");
+  Packet packet = packet_for(data / "scans/tube_mesh.ply");
+  p.run(packet);
+  const Scan back = read_scan(packet.output_dir / "points.ply");
+  ASSERT_TRUE(back.cloud);
+  EXPECT_TRUE(cloud_points(*back.cloud).isApprox(cloud_points(*packet.cloud)));
+  for (const auto& e : fs::directory_iterator(packet.output_dir))  // no temporary file left behind
+    EXPECT_EQ(e.path().filename(), "points.ply");
+}
+
+TEST(Stages, CropBoxPluginRunsFromYaml) {
+  const Pipeline p = pipeline(std::string("plugins: [") + NT_PLUGIN_DIR +
+                              "]\npipeline:\n  - stage: io.load_scan\n    with: {expect: cloud}\n  - stage: pcl.crop_box\n"
+                              "    with: {min: [-100, 0, -100], max: [100, 80, 100]}\n");
+  Packet packet = packet_for(data / "scans/tube_points.xyz");
+  p.run(packet);
+  // Of 9 rings at heights 60, 65, ..., 100, those up to 80 remain: 5 rings of 16.
+  EXPECT_EQ(packet.cloud->size(), 80u);
+  for (const auto& pt : *packet.cloud) EXPECT_LE(pt.y, 80.f);
+}
+
+}  // namespace
+}  // namespace nt
