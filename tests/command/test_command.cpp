@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -131,6 +132,34 @@ TEST(Command, BadInputsAreReportedAndTheRestGoesOn) {
   EXPECT_NE(error["truncated.ply"].find("truncated"), std::string::npos) << error["truncated.ply"];
   EXPECT_EQ(error["no_faces.obj"], "pcl.resample: " + (in / "no_faces.obj").string() +
                                        ": mesh has no faces; area sampling needs triangles (use method: random or fps)");
+}
+
+TEST(Command, UnreadableFolderIsReportedAndTheRestGoesOn) {
+  // Root reads every folder, so the command runs as an unprivileged user here.
+  const std::string as_user = ::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "";
+  if (!as_user.empty() &&
+      std::system((as_user + "test -x " NT_EXECUTABLE " -a -r " + (data / "configs/points.yaml").string()).c_str()) != 0)
+    GTEST_SKIP() << "the unprivileged user cannot reach the build or test data folders";
+  const auto dir = nt::test::temp_dir("cmd");
+  const fs::path in = dir / "in", out = dir / "out";
+  fs::create_directories(in / "locked");
+  fs::copy(data / "scans/tube_mesh.ply", in / "good.ply");
+  fs::copy(data / "scans/tube_mesh.ply", in / "locked" / "hidden.ply");
+  fs::permissions(dir, fs::perms::all);
+  fs::permissions(in / "locked", fs::perms::none);
+  const std::string cmd = as_user + NT_EXECUTABLE + " run " + (data / "configs/points.yaml").string() + " --input " +
+                          in.string() + " --output " + out.string() + " 2>&1";
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::string output;
+  std::array<char, 4096> buf{};
+  for (size_t n; (n = fread(buf.data(), 1, buf.size(), pipe)) > 0;) output.append(buf.data(), n);
+  const int status = pclose(pipe);
+  fs::permissions(in / "locked", fs::perms::owner_all);
+  EXPECT_EQ(WEXITSTATUS(status), 1) << output;
+  EXPECT_NE(output.find("cannot read folder " + (in / "locked").string() + ": Permission denied"), std::string::npos)
+      << output;
+  EXPECT_EQ(ply_points(out / "good" / "points.ply"), 100);
+  EXPECT_NE(output.find("1 ok, 0 skipped, 1 failed"), std::string::npos) << output;
 }
 
 TEST(Command, UnknownExtensionGivenAsAFile) {
