@@ -1,6 +1,12 @@
 set(NT_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/tests/data)
 
 add_subdirectory(garment)
+if(TARGET neuraltailor_nn AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/nn/CMakeLists.txt)
+  add_subdirectory(nn)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/synth/CMakeLists.txt AND NEURALTAILOR_WITH_SYNTH)
+  add_subdirectory(synth)
+endif()
 
 if(NOT NEURALTAILOR_WITH_PCL)
   return()

@@ -1,0 +1,40 @@
+# Synthetic garments: body, garment components and types, panel meshing, cloth
+# draping, scan imitation. No PCL, no torch.
+find_package(CGAL REQUIRED)
+find_package(assimp REQUIRED)
+find_package(embree 3 REQUIRED)
+
+# Two parts, each testable on its own: the body and the cloth simulation
+# ("drape"), and the garment designs with their panel meshing ("design").
+file(GLOB NT_SYNTH_DRAPE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/body*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/landmarks*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/collision*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/drape*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/cloth*.cpp)
+file(GLOB NT_SYNTH_DESIGN_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/component*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/garment_type*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/panel_mesh*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/design*.cpp)
+
+set(NT_SYNTH_PARTS)
+foreach(part drape design)
+  string(TOUPPER ${part} PART)
+  if(NT_SYNTH_${PART}_SOURCES)
+    add_library(nt_synth_${part} OBJECT ${NT_SYNTH_${PART}_SOURCES})
+    target_include_directories(nt_synth_${part} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
+    target_link_libraries(nt_synth_${part}
+      PUBLIC neuraltailor_garment Eigen3::Eigen CGAL::CGAL assimp::assimp embree yaml-cpp
+             nlohmann_json::nlohmann_json Threads::Threads)
+    target_compile_definitions(nt_synth_${part} PRIVATE
+      NT_BODY_MODEL_DEFAULT="/usr/share/assimp/models/Collada/human.zae")
+    list(APPEND NT_SYNTH_PARTS nt_synth_${part})
+  endif()
+endforeach()
+
+if(NT_SYNTH_PARTS)
+  add_library(neuraltailor_synth SHARED)
+  foreach(part ${NT_SYNTH_PARTS})
+    target_sources(neuraltailor_synth PRIVATE $<TARGET_OBJECTS:${part}>)
+  endforeach()
+  add_library(neuraltailor::synth ALIAS neuraltailor_synth)
+  target_link_libraries(neuraltailor_synth PUBLIC ${NT_SYNTH_PARTS})
+  set_target_properties(neuraltailor_synth PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${NT_ABI_VERSION})
+endif()

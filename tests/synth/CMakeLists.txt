@@ -1,0 +1,11 @@
+# One test program per part of synth/, so that each builds on its own.
+foreach(part drape design)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_${part}_*.cpp)
+  if(sources AND TARGET nt_synth_${part})
+    add_executable(test_synth_${part} ${sources})
+    target_link_libraries(test_synth_${part} PRIVATE nt_synth_${part} GTest::gtest_main)
+    target_compile_definitions(test_synth_${part} PRIVATE
+      NT_TEST_DATA_DIR="${NT_TEST_DATA_DIR}" NT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    gtest_discover_tests(test_synth_${part} DISCOVERY_TIMEOUT 60)
+  endif()
+endforeach()
