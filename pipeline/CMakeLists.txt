@@ -18,3 +18,4 @@ target_link_libraries(neuraltailor_core
   PUBLIC neuraltailor_garment Eigen3::Eigen
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads)
 set_target_properties(neuraltailor_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${NT_ABI_VERSION})
+target_compile_options(neuraltailor_core PRIVATE -Wall -Wextra)

@@ -14,3 +14,4 @@ target_include_directories(neuraltailor_stages SYSTEM PRIVATE ${PCL_INCLUDE_DIRS
 target_compile_definitions(neuraltailor_stages PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(neuraltailor_stages PUBLIC neuraltailor_core PRIVATE ${PCL_LIBRARIES})
 set_target_properties(neuraltailor_stages PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${NT_ABI_VERSION})
+target_compile_options(neuraltailor_stages PRIVATE -Wall -Wextra)

@@ -101,7 +101,7 @@ Mesh to_mesh(const fs::path& file, const pcl::PointCloud<pcl::PointXYZ>& vertice
     const auto& idx = polygons[f].vertices;
     if (idx.size() < 3) fail(file, "face " + std::to_string(f) + " has " + std::to_string(idx.size()) + " vertices");
     for (auto v : idx)
-      if (v >= vertices.size())
+      if (static_cast<long long>(v) < 0 || static_cast<size_t>(v) >= vertices.size())
         fail(file, "face " + std::to_string(f) + " references vertex " + std::to_string(v) + " of " +
                        std::to_string(vertices.size()));
     for (size_t k = 1; k + 1 < idx.size(); ++k)  // a fan splits polygons into triangles

@@ -20,6 +20,14 @@ std::string plugin_error(const std::filesystem::path& file) {
   return "no error";
 }
 
+// A config that loads the example plugin and crops to the box from `min` to [1, 1, 1].
+std::filesystem::path crop_box_config(const std::string& min) {
+  return test::write_text(test::temp_dir("plugin") / "c.yaml",
+                          std::string("plugins: [") + NT_PLUGIN_DIR +
+                              "]\npipeline:\n  - stage: test.read_text\n  - stage: pcl.resample\n"
+                              "  - stage: pcl.crop_box\n    with: {min: " + min + ", max: [1, 1, 1]}\n");
+}
+
 TEST(Registry, BuiltInStagesRegisterThemselves) {
   link_builtin_stages();
   const auto names = Registry::instance().names();
@@ -34,11 +42,7 @@ TEST(Registry, BuiltInStagesRegisterThemselves) {
 }
 
 TEST(Registry, LoadsAGoodPluginThroughYaml) {
-  const auto dir = test::temp_dir("plugin");
-  const auto file = test::write_text(dir / "c.yaml", std::string("plugins: [") + NT_PLUGIN_DIR +
-                                                         "]\npipeline:\n  - stage: test.read_text\n"
-                                                         "  - stage: pcl.resample\n  - stage: pcl.crop_box\n"
-                                                         "    with: {min: [-1, -1, -1], max: [1, 1, 1]}\n");
+  const auto file = crop_box_config("[-1, -1, -1]");
   Pipeline p = Pipeline::load(file);
   ASSERT_EQ(p.stages().size(), 3u);
   const StageInfo* info = Registry::instance().find("pcl.crop_box");
@@ -49,11 +53,7 @@ TEST(Registry, LoadsAGoodPluginThroughYaml) {
 }
 
 TEST(Registry, PluginCheckFailuresAreCaughtAtValidation) {
-  const auto dir = test::temp_dir("plugin");
-  const auto file = test::write_text(dir / "c.yaml", std::string("plugins: [") + NT_PLUGIN_DIR +
-                                                         "]\npipeline:\n  - stage: test.read_text\n"
-                                                         "  - stage: pcl.resample\n  - stage: pcl.crop_box\n"
-                                                         "    with: {min: [1, -1, -1], max: [1, 1, 1]}\n");
+  const auto file = crop_box_config("[1, -1, -1]");
   try {
     Pipeline::load(file);
     FAIL() << "no error";
