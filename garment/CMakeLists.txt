@@ -11,6 +11,8 @@ add_library(neuraltailor_garment SHARED
   specification.cpp
   svg.cpp
   validate.cpp
+  mesh_io.cpp
+  dataset.cpp
 )
 add_library(neuraltailor::garment ALIAS neuraltailor_garment)
 
@@ -43,6 +45,8 @@ set(NT_GARMENT_PUBLIC_HEADERS
   specification.hpp
   svg.hpp
   validate.hpp
+  mesh_io.hpp
+  dataset.hpp
 )
 install(TARGETS neuraltailor_garment EXPORT neuraltailorTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}

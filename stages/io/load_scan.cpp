@@ -1,3 +1,4 @@
+#include "garment/mesh_io.hpp"
 #include "garment/panel_classes.hpp"
 #include "garment/specification.hpp"
 #include "pipeline/registry.hpp"
@@ -61,7 +62,7 @@ class LoadScan : public Stage {
     const std::string stem = packet.source.stem().string();
     const fs::path file = packet.source.parent_path() / (stem + "_segmentation.txt");
     if (!fs::exists(file)) return;
-    const std::vector<std::string> labels = read_segmentation(file);
+    const std::vector<std::string> labels = read_segmentation_labels(file);
     Mesh& mesh = *packet.mesh;
     if (Eigen::Index(labels.size()) != mesh.vertices.rows()) {
       packet.warnings.push_back(file.string() + ": " + std::to_string(labels.size()) + " labels for " +

@@ -159,19 +159,6 @@ Scan read_scan(const fs::path& file, double to_cm) {
   return scan;
 }
 
-std::vector<std::string> read_segmentation(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw std::runtime_error(file.string() + ": cannot read the segmentation file");
-  std::vector<std::string> labels;
-  std::string line;
-  while (std::getline(in, line)) {
-    while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
-    labels.push_back(line);
-  }
-  while (!labels.empty() && labels.back().empty()) labels.pop_back();
-  return labels;
-}
-
 Eigen::MatrixX3f cloud_points(const Cloud& cloud) {
   Eigen::MatrixX3f m(Eigen::Index(cloud.size()), 3);
   for (size_t i = 0; i < cloud.size(); ++i) m.row(Eigen::Index(i)) << cloud[i].x, cloud[i].y, cloud[i].z;

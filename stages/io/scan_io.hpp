@@ -28,9 +28,6 @@ const std::vector<std::string>& scan_extensions();
 // faces that reference missing vertices.
 Scan read_scan(const std::filesystem::path& file, double to_cm = 1.0);
 
-// Per-vertex labels of a dataset sample ("<stem>_segmentation.txt"): one name a line.
-std::vector<std::string> read_segmentation(const std::filesystem::path& file);
-
 // Points of a cloud as a plain matrix, and back.
 Eigen::MatrixX3f cloud_points(const Cloud& cloud);
 std::shared_ptr<Cloud> make_cloud(const Eigen::MatrixX3f& points);

@@ -1,5 +1,6 @@
 add_executable(test_garment
   test_atomic_file.cpp
+  test_dataset.cpp
   test_edge_loops.cpp
   test_geometry.cpp
   test_panel_classes.cpp

@@ -67,11 +67,5 @@ TEST(ScanIO, AFacelessObjIsACloud) {
   EXPECT_EQ(s.cloud->size(), 20u);
 }
 
-TEST(ScanIO, Segmentation) {
-  const auto labels = read_segmentation(data / "scans/skirt_sample/skirt_sample_sim_segmentation.txt");
-  ASSERT_EQ(labels.size(), 144u);
-  EXPECT_EQ(labels[0], "front");
-}
-
 }  // namespace
 }  // namespace nt
