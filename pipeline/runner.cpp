@@ -108,13 +108,10 @@ InputList list_inputs(const fs::path& input, const InputSelection& selection) {
   return out;
 }
 
-std::vector<fs::path> shard(const std::vector<fs::path>& all, int index, int count) {
+void check_shard(int index, int count) {
   if (count < 1 || index < 0 || index >= count)
     throw std::invalid_argument("shard " + std::to_string(index) + "/" + std::to_string(count) +
                                 " is not valid: expected 0 <= I < N");
-  std::vector<fs::path> out;
-  for (size_t i = size_t(index); i < all.size(); i += size_t(count)) out.push_back(all[i]);
-  return out;
 }
 
 bool shard_from_slurm(int& index, int& count) {
@@ -146,16 +143,13 @@ std::vector<fs::path> output_folders(const fs::path& input_root, const std::vect
 }
 
 RunSummary run_folder(const Pipeline& pipeline, const RunOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
   const InputList listed = list_inputs(options.input, pipeline.inputs());
   const std::vector<fs::path>& all = listed.files;
   const std::vector<fs::path> all_outputs = output_folders(options.input, all, options.output);
-  std::map<fs::path, fs::path> output_of;
-  for (size_t i = 0; i < all.size(); ++i) output_of[all[i]] = all_outputs[i];
-  const std::vector<fs::path> mine = shard(all, options.shard_index, options.shard_count);
+  std::vector<Job> jobs;
+  for (size_t i = 0; i < all.size(); ++i) jobs.push_back(Job{relative_id(all[i], options.input), all[i], all_outputs[i], {}});
 
-  fs::create_directories(options.output);
-  RunSummary summary;
+  std::vector<InputResult> unreadable;
   if (options.shard_index == 0)  // reported once, by the first shard
     for (const auto& [entry, why] : listed.unreadable) {
       InputResult r;
@@ -163,8 +157,17 @@ RunSummary run_folder(const Pipeline& pipeline, const RunOptions& options) {
       r.status = "failed";
       r.error = why;
       std::fprintf(stderr, "failed %s\n", why.c_str());
-      summary.results.push_back(r);
+      unreadable.push_back(r);
     }
+  return run_jobs(pipeline, shard(jobs, options.shard_index, options.shard_count), options, std::move(unreadable));
+}
+
+RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, const RunOptions& options,
+                    std::vector<InputResult> earlier) {
+  const auto start = std::chrono::steady_clock::now();
+  fs::create_directories(options.output);
+  RunSummary summary;
+  summary.results = std::move(earlier);
   const size_t first = summary.results.size();
   summary.results.resize(first + mine.size());
   auto mode = Progress::Mode::Lines;
@@ -180,8 +183,9 @@ RunSummary run_folder(const Pipeline& pipeline, const RunOptions& options) {
   auto work = [&] {
     for (size_t i = next++; i < mine.size(); i = next++) {
       InputResult& r = summary.results[first + i];
-      r.input = mine[i];
-      r.output = output_of[mine[i]];
+      const Job& job = mine[i];
+      r.input = job.source.empty() ? fs::path(job.id) : job.source;
+      r.output = job.output;
       const auto t0 = std::chrono::steady_clock::now();
       std::error_code ec;
       if (!options.overwrite && fs::is_directory(r.output, ec)) {
@@ -192,8 +196,9 @@ RunSummary run_folder(const Pipeline& pipeline, const RunOptions& options) {
           remove_quietly(staging);  // left over from an interrupted run
           fs::create_directories(staging);
           Packet packet;
-          packet.id = relative_id(mine[i], options.input);
-          packet.source = mine[i];
+          packet.id = job.id;
+          packet.source = job.source;
+          packet.metadata = job.metadata;
           packet.output_dir = staging;
           pipeline.run(packet);
           publish(staging, r.output);
@@ -206,7 +211,7 @@ RunSummary run_folder(const Pipeline& pipeline, const RunOptions& options) {
         }
       }
       r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      progress.done(relative_id(mine[i], options.input), r.status, r.seconds, r.error);
+      progress.done(job.id, r.status, r.seconds, r.error);
     }
   };
   const int threads = std::max(1, std::min<int>(options.threads, int(std::max<size_t>(mine.size(), 1))));
@@ -219,7 +224,7 @@ RunSummary run_folder(const Pipeline& pipeline, const RunOptions& options) {
   nlohmann::json report;
   report["neuraltailor"] = NT_VERSION;
   report["config"] = pipeline.file();
-  report["input"] = options.input.string();
+  if (!options.input.empty()) report["input"] = options.input.string();
   report["output"] = options.output.string();
   report["shard"] = {{"index", options.shard_index}, {"count", options.shard_count}};
   report["threads"] = threads;

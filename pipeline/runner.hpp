@@ -6,6 +6,7 @@
 #include "pipeline/pipeline.hpp"
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -48,7 +49,14 @@ struct InputList {
 InputList list_inputs(const std::filesystem::path& input, const InputSelection& selection);
 
 // A deterministic slice of a sorted list: every count-th item starting at index.
-std::vector<std::filesystem::path> shard(const std::vector<std::filesystem::path>& all, int index, int count);
+void check_shard(int index, int count);  // throws std::invalid_argument unless 0 <= index < count
+template <class T>
+std::vector<T> shard(const std::vector<T>& all, int index, int count) {
+  check_shard(index, count);
+  std::vector<T> out;
+  for (size_t i = size_t(index); i < all.size(); i += size_t(count)) out.push_back(all[i]);
+  return out;
+}
 
 // Shard from Slurm's array variables (SLURM_ARRAY_TASK_ID/MIN/COUNT), if they are set.
 bool shard_from_slurm(int& index, int& count);
@@ -60,5 +68,18 @@ std::vector<std::filesystem::path> output_folders(const std::filesystem::path& i
                                                   const std::filesystem::path& output_root);
 
 RunSummary run_folder(const Pipeline& pipeline, const RunOptions& options);
+
+// One unit of work that is not (only) an input file: a synthetic sample, say.
+struct Job {
+  std::string id;                 // the packet id (seeds are derived from it)
+  std::filesystem::path source;   // may be empty
+  std::filesystem::path output;   // the output folder
+  std::map<std::string, std::string> metadata;  // copied into the packet
+};
+
+// Run the pipeline on each job, as run_folder does for files (threads, skip,
+// staging folders, progress, the report). `earlier` results are reported first.
+RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& jobs, const RunOptions& options,
+                    std::vector<InputResult> earlier = {});
 
 }  // namespace nt
