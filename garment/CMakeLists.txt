@@ -5,6 +5,7 @@ add_library(neuraltailor_garment SHARED
   edge_loops.cpp
   geometry.cpp
   json_io.cpp
+  metrics.cpp
   panel_classes.cpp
   pattern.cpp
   placement.cpp
@@ -12,6 +13,7 @@ add_library(neuraltailor_garment SHARED
   svg.cpp
   validate.cpp
   mesh_io.cpp
+  mesh_sampling.cpp
   dataset.cpp
 )
 add_library(neuraltailor::garment ALIAS neuraltailor_garment)
@@ -39,6 +41,7 @@ set(NT_GARMENT_PUBLIC_HEADERS
   edge_loops.hpp
   errors.hpp
   geometry.hpp
+  metrics.hpp
   panel_classes.hpp
   pattern.hpp
   placement.hpp
@@ -46,6 +49,7 @@ set(NT_GARMENT_PUBLIC_HEADERS
   svg.hpp
   validate.hpp
   mesh_io.hpp
+  mesh_sampling.hpp
   dataset.hpp
 )
 install(TARGETS neuraltailor_garment EXPORT neuraltailorTargets

@@ -3,6 +3,7 @@
 // need PCL include it themselves; the cloud is held through a forward declaration
 // so that this header stays cheap to include.
 
+#include "garment/mesh_io.hpp"
 #include "garment/pattern.hpp"
 
 #include <Eigen/Core>
@@ -25,9 +26,7 @@ namespace nt {
 using Cloud = pcl::PointCloud<pcl::PointXYZ>;
 
 // Triangle mesh in cm. `labels` (optional) index `label_names`, one per vertex.
-struct Mesh {
-  Eigen::MatrixX3f vertices;
-  Eigen::MatrixX3i faces;
+struct Mesh : TriangleMesh {
   std::vector<int> labels;
   std::vector<std::string> label_names;
 };

@@ -5,6 +5,7 @@
 #include "garment/dataset.hpp"
 #include "garment/errors.hpp"
 #include "garment/mesh_io.hpp"
+#include "garment/mesh_sampling.hpp"
 
 namespace nt {
 namespace {
@@ -85,6 +86,39 @@ TEST(MeshIO, Segmentation) {
   test::ScratchDir dir;
   write_segmentation_labels(labels, dir.path() / "s.txt");
   EXPECT_EQ(read_segmentation_labels(dir.path() / "s.txt"), labels);
+}
+
+}  // namespace
+}  // namespace nt
+
+namespace nt {
+namespace {
+
+TEST(MeshSampling, CachedPointsAreTheSampledOnesAndComeFromTheCache) {
+  test::ScratchDir dir;
+  TriangleMesh m;
+  m.vertices.resize(4, 3);
+  m.vertices << 0, 0, 0, 10, 0, 0, 10, 10, 0, 0, 10, 0;
+  m.faces.resize(2, 3);
+  m.faces << 0, 1, 2, 0, 2, 3;
+  write_obj(m, dir.path() / "m.obj");
+  const Eigen::MatrixX3f fresh = sample_surface(m, 300, 4).points;
+  const Eigen::MatrixX3f first = cached_surface_points(dir.path() / "m.obj", 300, 4, dir.path() / "cache");
+  EXPECT_TRUE(first.isApprox(fresh, 1e-5f));  // the OBJ keeps 4 decimals; these are whole numbers
+  ASSERT_EQ(std::distance(std::filesystem::directory_iterator(dir.path() / "cache"), {}), 1);
+  const auto cache = std::filesystem::directory_iterator(dir.path() / "cache")->path();
+  // Scribble over the points in the cache: a second read must return the scribble.
+  {
+    std::fstream f(cache, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(10);
+    const float seven = 7.f;
+    f.write(reinterpret_cast<const char*>(&seven), 4);
+  }
+  const Eigen::MatrixX3f second = cached_surface_points(dir.path() / "m.obj", 300, 4, dir.path() / "cache");
+  EXPECT_EQ(second(0, 0), 7.f);
+  EXPECT_TRUE(second.bottomRows(299).isApprox(fresh.bottomRows(299), 1e-5f));
+  // Another count is another cache entry.
+  EXPECT_EQ(cached_surface_points(dir.path() / "m.obj", 50, 4, dir.path() / "cache").rows(), 50);
 }
 
 }  // namespace

@@ -1,0 +1,28 @@
+#pragma once
+// Points on a mesh surface, uniformly by area (a triangle twice as large gets
+// twice the points): how the networks' input clouds are drawn from garments.
+
+#include "garment/mesh_io.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+namespace nt {
+
+struct SurfaceSample {
+  Eigen::MatrixX3f points;
+  std::vector<int> faces;  // the face each point lies on
+};
+
+// `n` points, seeded. Throws when the mesh has no faces of positive area.
+SurfaceSample sample_surface(const TriangleMesh& mesh, int n, std::uint64_t seed);
+
+// The points of `mesh_file` sampled once and kept in `cache_dir` (a small binary
+// file named after the mesh path, point count and seed), so that training reads
+// each garment's cloud from disk instead of sampling it every epoch. A cache file
+// that does not match is rebuilt.
+Eigen::MatrixX3f cached_surface_points(const std::filesystem::path& mesh_file, int n, std::uint64_t seed,
+                                       const std::filesystem::path& cache_dir);
+
+}  // namespace nt
