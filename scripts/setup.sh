@@ -8,7 +8,7 @@ packages=(
   libtorch-dev libopenblas0-pthread
   libpcl-dev libflann-dev libeigen3-dev
   libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev
-  libassimp-dev assimp-testmodels libcgal-dev libembree-dev librsvg2-bin
+  libassimp-dev assimp-testmodels libcgal-dev libembree-dev libpng-dev librsvg2-bin
 )
 
 missing=()

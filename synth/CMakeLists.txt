@@ -3,13 +3,15 @@
 find_package(CGAL REQUIRED)
 find_package(assimp REQUIRED)
 find_package(embree 3 REQUIRED)
+find_package(PNG REQUIRED)
 
 # Two parts, each testable on its own: the body and the cloth simulation
 # ("drape"), and the garment designs with their panel meshing ("design").
 file(GLOB NT_SYNTH_DRAPE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/body*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/landmarks*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/collision*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/drape*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/cloth*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/scan*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/cloth*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/scan*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/render*.cpp)
 file(GLOB NT_SYNTH_DESIGN_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/component*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/garment_type*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/panel_mesh*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/design*.cpp)
@@ -22,7 +24,7 @@ foreach(part drape design)
     target_include_directories(nt_synth_${part} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
     target_link_libraries(nt_synth_${part}
       PUBLIC neuraltailor_garment Eigen3::Eigen CGAL::CGAL assimp::assimp embree yaml-cpp
-             nlohmann_json::nlohmann_json Threads::Threads)
+             nlohmann_json::nlohmann_json PNG::PNG Threads::Threads)
     target_compile_definitions(nt_synth_${part} PRIVATE
       NT_BODY_MODEL_DEFAULT="/usr/share/assimp/models/Collada/human.zae")
     list(APPEND NT_SYNTH_PARTS nt_synth_${part})
