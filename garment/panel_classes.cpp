@@ -1,4 +1,5 @@
 #include "garment/panel_classes.hpp"
+#include "garment/pattern.hpp"
 
 #include "garment/errors.hpp"
 #include "garment/json_io.hpp"
@@ -125,6 +126,12 @@ std::optional<int> PanelClasses::index_of(const std::string& panel_name_or_class
   const auto it = index_.find(panel_name_or_class);
   if (it == index_.end()) return std::nullopt;
   return it->second;
+}
+
+void assign_panel_classes(Pattern& pattern, const PanelClasses& classes) {
+  for (auto& panel : pattern.panels)
+    if (panel.panel_class.empty())
+      if (auto k = classes.index_of(panel.name)) panel.panel_class = classes.name(*k);
 }
 
 }  // namespace nt

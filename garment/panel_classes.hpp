@@ -51,4 +51,8 @@ class PanelClasses {
   std::unordered_map<std::string, int> index_;  // class names and aliases
 };
 
+// Give every panel without a class the class its name is, or is an alias of.
+struct Pattern;
+void assign_panel_classes(Pattern& pattern, const PanelClasses& classes);
+
 }  // namespace nt

@@ -1,8 +1,10 @@
 add_library(neuraltailor_stages SHARED
   builtin.cpp
+  io/load_pattern.cpp
   io/load_scan.cpp
   io/scan_io.cpp
   io/write_cloud.cpp
+  io/write_mesh.cpp
   io/write_pattern.cpp
   noise/gaussian.cpp
   pcl/filter.cpp

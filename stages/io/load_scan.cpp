@@ -52,9 +52,7 @@ class LoadScan : public Stage {
     const fs::path spec = packet.source.parent_path() / "specification.json";
     if (truth_ && fs::exists(spec)) {
       packet.truth = read_specification(spec);
-      for (auto& panel : packet.truth->panels)
-        if (panel.panel_class.empty())
-          if (auto k = classes_.index_of(panel.name)) panel.panel_class = classes_.names()[size_t(*k)];
+      assign_panel_classes(*packet.truth, classes_);
     }
   }
 

@@ -1,6 +1,7 @@
 // The built-in stages and the example plugin, run through a pipeline on packets.
 #include "../pipeline/fake_stages.hpp"
 
+#include "garment/mesh_io.hpp"
 #include "garment/specification.hpp"
 #include "pipeline/config.hpp"
 #include "pipeline/pipeline.hpp"
@@ -137,6 +138,30 @@ TEST(Stages, WriteCloudWritesAReadablePly) {
   EXPECT_TRUE(cloud_points(*back.cloud).isApprox(cloud_points(*packet.cloud)));
   for (const auto& e : fs::directory_iterator(packet.output_dir))  // no temporary file left behind
     EXPECT_EQ(e.path().filename(), "points.ply");
+}
+
+TEST(Stages, LoadPatternNamesClassesThroughAliases) {
+  const auto dir = test::temp_dir("stage");
+  test::write_text(dir / "classes.json", R"({"classes": [{"name": "skirt_front", "aliases": ["front"]},
+                                                      {"name": "skirt_back", "aliases": ["back"]}]})");
+  const Pipeline p = pipeline("pipeline:\n  - stage: io.load_pattern\n    with: {panel_classes: " +
+                              (dir / "classes.json").string() + "}\n");
+  Packet packet = packet_for(data / "scans/skirt_sample/specification.json");
+  p.run(packet);
+  ASSERT_TRUE(packet.truth);
+  ASSERT_EQ(packet.truth->panels.size(), 2u);
+  EXPECT_EQ(packet.truth->find("front")->panel_class, "skirt_front");
+  EXPECT_EQ(packet.truth->find("back")->panel_class, "skirt_back");
+}
+
+TEST(Stages, WriteMeshWritesObjAndLabels) {
+  const Pipeline p = pipeline("pipeline:\n  - stage: io.load_scan\n    with: {expect: mesh}\n  - stage: io.write_mesh\n");
+  Packet packet = packet_for(data / "scans/skirt_sample/skirt_sample_sim.obj");
+  p.run(packet);
+  const TriangleMesh back = read_obj(packet.output_dir / "mesh.obj");
+  EXPECT_EQ(back.faces, packet.mesh->faces);
+  const auto labels = read_segmentation_labels(packet.output_dir / "mesh_segmentation.txt");
+  EXPECT_EQ(labels, read_segmentation_labels(data / "scans/skirt_sample/skirt_sample_sim_segmentation.txt"));
 }
 
 TEST(Stages, CropBoxPluginRunsFromYaml) {
