@@ -93,16 +93,20 @@ Override parse_override(const std::string& text) {
   return {key.substr(0, dot), key.substr(dot + 1), text.substr(eq + 1)};
 }
 
-Pipeline Pipeline::load(const std::filesystem::path& config, const std::vector<std::string>& overrides) {
-  return from_config(read_yaml(config), overrides);
+Pipeline Pipeline::load(const std::filesystem::path& config, const std::vector<std::string>& overrides,
+                        const std::vector<std::string>& extra_keys) {
+  return from_config(read_yaml(config), overrides, Data::None, extra_keys);
 }
 
-Pipeline Pipeline::from_config(const ConfigValue& root, const std::vector<std::string>& overrides, Data given) {
+Pipeline Pipeline::from_config(const ConfigValue& root, const std::vector<std::string>& overrides, Data given,
+                               const std::vector<std::string>& extra_keys) {
   Pipeline p;
   p.file_ = root.where.file;
   if (root.kind != ConfigValue::Kind::Map)
     throw ConfigError(root.where, "", "", "expected a map with a 'pipeline:' list of stages");
-  check_keys(root, {"plugins", "inputs", "pipeline"}, "the top level");
+  std::vector<std::string> known{"plugins", "inputs", "pipeline"};
+  known.insert(known.end(), extra_keys.begin(), extra_keys.end());
+  check_keys(root, known, "the top level");
 
   if (const ConfigValue* plugins = root.get("plugins")) load_plugins(*plugins);
 

@@ -38,10 +38,12 @@ struct InputSelection {
 
 class Pipeline {
  public:
-  static Pipeline load(const std::filesystem::path& config, const std::vector<std::string>& overrides = {});
+  // `extra_keys`: top-level keys a command reads itself (e.g. "dataset" for `synth`).
+  static Pipeline load(const std::filesystem::path& config, const std::vector<std::string>& overrides = {},
+                       const std::vector<std::string>& extra_keys = {});
   // `given`: what the packets carry before the first stage (None when a loader stage reads them).
   static Pipeline from_config(const ConfigValue& root, const std::vector<std::string>& overrides = {},
-                              Data given = Data::None);
+                              Data given = Data::None, const std::vector<std::string>& extra_keys = {});
 
   Pipeline(Pipeline&&) = default;
   Pipeline& operator=(Pipeline&&) = default;

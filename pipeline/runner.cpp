@@ -192,22 +192,24 @@ RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, cons
         r.status = "skipped";
       } else {
         const fs::path staging = staging_folder(r.output);
+        Packet packet;
+        packet.id = job.id;
+        packet.source = job.source;
+        packet.metadata = job.metadata;
+        packet.output_dir = staging;
         try {
           remove_quietly(staging);  // left over from an interrupted run
           fs::create_directories(staging);
-          Packet packet;
-          packet.id = job.id;
-          packet.source = job.source;
-          packet.metadata = job.metadata;
-          packet.output_dir = staging;
           pipeline.run(packet);
           publish(staging, r.output);
           r.status = "ok";
           r.warnings = packet.warnings;
+          r.metadata = packet.metadata;
         } catch (const std::exception& e) {
           remove_quietly(staging);
           r.status = "failed";
           r.error = e.what();
+          r.metadata = packet.metadata;
         }
       }
       r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -29,6 +29,7 @@ struct InputResult {
   double seconds = 0;
   std::string error;
   std::vector<std::string> warnings;
+  std::map<std::string, std::string> metadata;  // the packet's, at the end
 };
 
 struct RunSummary {

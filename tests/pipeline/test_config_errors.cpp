@@ -88,6 +88,13 @@ TEST(ConfigErrors, UnknownTopLevelKey) {
             ":1:1: unknown key \"pipelines\" in the top level; did you mean \"pipeline\"?");
 }
 
+TEST(ConfigErrors, CommandsMayAllowTheirOwnTopLevelKeys) {
+  std::string file;
+  EXPECT_EQ(error_of("dataset: {seed: 1}\npipeline:\n  - stage: test.read_text\n", {}, &file),
+            ":1:1: unknown key \"dataset\" in the top level; expected one of: plugins, inputs, pipeline");
+  EXPECT_EQ(Pipeline::load(file, {}, {"dataset"}).stages().size(), 1u);
+}
+
 TEST(ConfigErrors, DuplicateKey) {
   EXPECT_EQ(error_of("pipeline:\n  - stage: test.read_text\n    with: {output: a.txt, output: b.txt}\n"),
             ":3:27: key \"output\" appears twice in the same map (first at line 3)");
