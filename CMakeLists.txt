@@ -50,6 +50,10 @@ if(NEURALTAILOR_WITH_PCL)
   include(cmake/install.cmake)
 endif()
 
+if(EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+
 if(NEURALTAILOR_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

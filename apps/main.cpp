@@ -7,6 +7,12 @@
 #include "pipeline/runner.hpp"
 #include "pipeline/version.hpp"
 #include "stages/builtin.hpp"
+#ifdef NT_WITH_SYNTH
+#include "apps/synth_command.hpp"
+#endif
+#ifdef NT_WITH_NN
+#include "apps/learn_commands.hpp"
+#endif
 
 #include <cstdio>
 #include <cstring>
@@ -33,6 +39,19 @@ usage:
   neuraltailor stages [--verbose]
       List the registered stages; --verbose adds every option with its type,
       default and help.
+  neuraltailor synth CONFIG --output DIR [--per-type N] [--threads N] [--shard I/N]
+      Generate synthetic garments as a dataset (configs/synth/dataset.yaml):
+      every garment type of the config's `dataset:` block, sampled, draped on
+      the body and written in the dataset layout, with split.json. Resumable:
+      finished samples are kept. --per-type N makes N samples of every type.
+  neuraltailor train CONFIG --output MODEL_DIR [--set train.OPTION=V ...]
+      Train the shape model on a dataset (configs/train/*.yaml), then the
+      stitch model on its predictions. Checkpoints every epoch: running the
+      same command again resumes.
+  neuraltailor eval MODEL_DIR --input DATASET [--output DIR] [--mesh sim|scan_imitation]
+      The paper's Table 1 and Table 2 on the dataset's test samples (seen
+      types) and unseen types, overall and per type, as Markdown (and JSON
+      in DIR).
   neuraltailor --help | --version
 
 Plugins: folders or .so files under `plugins:` in the config, and the
@@ -47,8 +66,8 @@ struct UsageError : std::runtime_error {
 struct Args {
   std::vector<std::string> positional;
   std::vector<std::string> overrides;
-  std::string input, output, shard;
-  int threads = 1;
+  std::string input, output, shard, mesh = "sim";
+  int threads = 1, per_type = -1;
   bool overwrite = false, verbose = false, quiet = false;
 };
 
@@ -64,12 +83,19 @@ Args parse(int argc, char** argv, int first) {
     else if (s == "--output") a.output = value(i, "--output");
     else if (s == "--set") a.overrides.push_back(value(i, "--set"));
     else if (s == "--shard") a.shard = value(i, "--shard");
+    else if (s == "--mesh") a.mesh = value(i, "--mesh");
     else if (s == "--threads") {
       const std::string t = value(i, "--threads");
       char* end = nullptr;
       const long n = std::strtol(t.c_str(), &end, 10);
       if (*end || n < 1 || n > 256) throw UsageError("--threads expects a whole number from 1 to 256, got \"" + t + "\"");
       a.threads = int(n);
+    } else if (s == "--per-type") {
+      const std::string t = value(i, "--per-type");
+      char* end = nullptr;
+      const long n = std::strtol(t.c_str(), &end, 10);
+      if (*end || n < 0 || n > 1000000) throw UsageError("--per-type expects a whole number >= 0, got \"" + t + "\"");
+      a.per_type = int(n);
     } else if (s == "--overwrite") a.overwrite = true;
     else if (s == "--verbose" || s == "-v") a.verbose = true;
     else if (s == "--quiet" || s == "-q") a.quiet = true;
@@ -155,6 +181,24 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (command == "run") return run(a);
+#ifdef NT_WITH_NN
+    if (command == "train") {
+      if (a.positional.size() != 1 || a.output.empty()) throw UsageError("train takes one CONFIG and --output MODEL_DIR");
+      return nt::train_command(a.positional[0], a.output, a.overrides);
+    }
+    if (command == "eval") {
+      if (a.positional.size() != 1 || a.input.empty()) throw UsageError("eval takes one MODEL_DIR and --input DATASET");
+      if (a.mesh != "sim" && a.mesh != "scan_imitation") throw UsageError("--mesh is sim or scan_imitation");
+      return nt::eval_command(a.positional[0], a.input, a.output, a.mesh, a.threads);
+    }
+#endif
+#ifdef NT_WITH_SYNTH
+    if (command == "synth") {
+      if (a.positional.size() != 1 || a.output.empty()) throw UsageError("synth takes one CONFIG and --output DIR");
+      nt::SynthArgs s{a.positional[0], a.output, a.shard, a.overrides, a.threads, a.per_type, a.overwrite, a.quiet};
+      return nt::synth_command(s);
+    }
+#endif
     throw UsageError("unknown command \"" + command + "\"");
   } catch (const UsageError& e) {
     std::fprintf(stderr, "neuraltailor: %s\n(neuraltailor --help for usage)\n", e.what());

@@ -4,13 +4,19 @@
 include(CMakePackageConfigHelpers)
 
 set_target_properties(neuraltailor_core PROPERTIES EXPORT_NAME core)
-set_target_properties(neuraltailor_stages PROPERTIES EXPORT_NAME stages)
 set_target_properties(neuraltailor_garment PROPERTIES EXPORT_NAME garment)
 
-install(TARGETS neuraltailor_core neuraltailor_stages EXPORT neuraltailorTargets
+install(TARGETS neuraltailor_core EXPORT neuraltailorTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The command's own libraries: installed for it, not exported (plugins need only the core).
+install(TARGETS neuraltailor_stages LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+foreach(lib neuraltailor_synth neuraltailor_nn)
+  if(TARGET ${lib})
+    install(TARGETS ${lib} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  endif()
+endforeach()
 install(TARGETS neuraltailor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS neuraltailor_stage_crop_box LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/neuraltailor/plugins)
 

@@ -15,5 +15,10 @@ target_include_directories(neuraltailor_stages PUBLIC $<BUILD_INTERFACE:${PROJEC
 target_include_directories(neuraltailor_stages SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(neuraltailor_stages PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(neuraltailor_stages PUBLIC neuraltailor_core PRIVATE ${PCL_LIBRARIES})
+if(TARGET neuraltailor_synth)
+  target_sources(neuraltailor_stages PRIVATE
+    noise/scan_imitation.cpp synth/drape.cpp synth/sample_design.cpp synth/write_sample.cpp)
+  target_link_libraries(neuraltailor_stages PRIVATE neuraltailor_synth)
+endif()
 set_target_properties(neuraltailor_stages PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${NT_ABI_VERSION})
 target_compile_options(neuraltailor_stages PRIVATE -Wall -Wextra)

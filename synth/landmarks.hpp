@@ -20,6 +20,8 @@ struct Landmarks {
   double bust_height = 128, bust_width = 34, bust_depth = 24;     // full width / depth at the bust
   double waist_height = 108, waist_width = 28, waist_depth = 20;
   double hip_height = 92, hip_width = 36, hip_depth = 26;
+  // Z of the middle of the torso section (front and back) at those heights.
+  double bust_center_z = 0, waist_center_z = 0, hip_center_z = 0;
   double crotch_height = 80;
   double knee_height = 50;
   double ankle_height = 8;

@@ -1,0 +1,17 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace nt {
+
+struct SynthArgs {
+  std::string config, output, shard;
+  std::vector<std::string> overrides;
+  int threads = 1, per_type = -1;
+  bool overwrite = false, quiet = false;
+};
+
+// `neuraltailor synth`: a dataset of synthetic garments in the original layout.
+int synth_command(const SynthArgs& args);
+
+}  // namespace nt

@@ -1,0 +1,17 @@
+# Benchmarks (Google Benchmark). bench_nn: the paper-size NeuralTailor on the CPU.
+find_package(benchmark QUIET)
+if(NOT benchmark_FOUND)
+  message(STATUS "Google Benchmark not found: no benchmarks")
+  return()
+endif()
+
+if(TARGET neuraltailor_nn)
+  add_executable(bench_nn bench_nn.cpp)
+  target_link_libraries(bench_nn PRIVATE neuraltailor_nn benchmark::benchmark)
+endif()
+
+# bench_drape: the cloth simulator on the default body, one core.
+if(TARGET nt_synth_drape)
+  add_executable(bench_drape bench_drape.cpp)
+  target_link_libraries(bench_drape PRIVATE nt_synth_drape benchmark::benchmark)
+endif()

@@ -1,0 +1,14 @@
+# Drape sewing patterns (specification.json files: a user's own, or predicted
+# ones) on the body with the same simulator and quality gates as the synthetic
+# dataset, and write the draped garment as OBJ with per-vertex panel labels.
+#
+#   neuraltailor run configs/drape_patterns.yaml --input PATTERNS/ --output DRAPED/
+inputs: {include: ["specification.json", "*_specification.json"]}
+pipeline:
+  - stage: io.load_pattern
+  - stage: synth.drape
+    with: {edge_cm: 1.75, cache: ../cache/body}
+  - stage: io.write_mesh
+    with: {file: draped.obj}
+  - stage: io.write_pattern
+    with: {formats: [svg]}

@@ -1,0 +1,39 @@
+#include "pipeline/registry.hpp"
+#include "stages/synth/body_option.hpp"
+#include "synth/garment_type.hpp"
+
+#include <map>
+
+namespace nt {
+
+class SampleDesign : public Stage {
+  std::filesystem::path types_dir_;
+  BodyOption body_;
+  std::map<std::string, synth::GarmentType> types_;
+
+  void declare(Params& p) override {
+    p.add("types", &types_dir_, std::filesystem::path(), "Folder of garment type files (<type>.yaml)").must_exist();
+    body_.declare(p);
+  }
+  void prepare() override {
+    if (types_dir_.empty()) throw StageError("option 'types' is required: the folder of garment type files");
+    for (auto& t : synth::load_garment_types(types_dir_)) types_[t.name] = std::move(t);
+    body_.model();
+  }
+  Data provides() const override { return Data::Truth; }
+
+  void run(Packet& packet) override {
+    const auto type = packet.metadata.find("type"), seed = packet.metadata.find("seed");
+    if (type == packet.metadata.end() || seed == packet.metadata.end())
+      throw StageError(packet.id + ": no garment type and seed to sample (run through `neuraltailor synth`)");
+    const auto it = types_.find(type->second);
+    if (it == types_.end()) throw StageError(packet.id + ": no garment type \"" + type->second + "\" in " + types_dir_.string());
+    Pattern pattern = synth::sample_pattern(it->second, std::stoull(seed->second), body_.model().landmarks);
+    pattern.name = std::filesystem::path(packet.id).filename().string();
+    packet.truth = std::move(pattern);
+  }
+};
+
+NT_REGISTER_STAGE(SampleDesign, "synth.sample_design", "Sample a sewing pattern of a garment type (seeded)");
+
+}  // namespace nt

@@ -1,0 +1,80 @@
+#pragma once
+// Draping cloth on a collider: extended position-based dynamics (XPBD) with
+// small substeps (Gauss-Seidel, multipliers restarted every substep), on one
+// core, deterministic (same input and settings -> bit-identical output).
+//
+//   nt::synth::DistanceField sdf = nt::synth::DistanceField::build(body.vertices, body.faces);
+//   nt::synth::DrapeResult r = nt::synth::drape(cloth, sdf);
+//   if (!r.passed) std::cerr << r.failure << "\n";
+//
+// Per substep: gravity (faded in) and damping, then stretch (mesh edges,
+// nearly inextensible; a forward and a backward pass) with the stitches
+// (pair distance shrinking from its start value to 0 over the ramp, so that
+// seams close gradually), bending (distance across each interior edge, soft),
+// then collision with the field's surface pushed out by the cloth thickness,
+// with Coulomb friction. No self-collision: panels may pass through each other.
+// Timing (one core, CPU time; bench/bench_drape.cpp): a tube skirt 0.2 s at
+// 2,000 vertices, 0.7 s at 4,000; a two-panel top 0.18 s / 0.4 s.
+// Stops when no vertex moved faster than rest_speed over a frame (after the
+// stitch ramp) or at max_frames.
+
+#include "synth/cloth.hpp"
+#include "synth/collision.hpp"
+
+#include <string>
+
+namespace nt::synth {
+
+struct DrapeSettings {
+  double frame_s = 1.0 / 60;  // rest is checked once per frame
+  int substeps = 30;  // small steps converge the stiff stretch better than more passes per step
+  // Stretch passes per substep, alternately forward and backward: an even
+  // count is symmetric; one forward pass alone leaves a drift that flutters.
+  int stretch_iterations = 2;
+  int max_frames = 400;
+  int min_frames = 10;         // after the stitch ramp
+  double stitch_ramp_s = 0.4;  // seams close over this time
+  double gravity_ramp_s = 0.2; // gravity fades in, so that a garment does not hit the body at speed
+  double gravity_cm_s2 = 981;
+  double density_g_per_cm2 = 0.015;  // about a T-shirt jersey (150 g/m2)
+  double stretch_compliance = 1e-8;  // XPBD compliance, cm / (g cm / s^2): ~inextensible
+  double bend_compliance = 2e-4;     // soft
+  double damping_per_s = 6.0;        // velocity decays by exp(-damping t)
+  double thickness_cm = 0.4;
+  double friction = 0.6;  // jersey on skin
+  double rest_speed_cm_s = 2.0;
+  double max_speed_cm_s = 150;  // velocities are clamped to this (free fall from 11 cm)
+  // Before the dynamics: passes of stretch, bending and collision on positions
+  // only, so that strain or overlap in the initial placement does not turn
+  // into velocity.
+  int relax_iterations = 20;
+
+  // Quality gates (FACTS.md / dataset generation)
+  double max_stitch_gap_cm = 0.5;
+  double penetration_depth_cm = 0.3;
+  double max_penetrating_fraction = 0.01;
+  double max_sink_cm = 25;  // the garment's top may not drop more than this
+};
+
+struct DrapeResult {
+  Vertices positions;
+  double max_stitch_gap_cm = 0;
+  double penetrating_fraction = 0;  // vertices deeper than penetration_depth_cm inside
+  double top_sink_cm = 0;           // how far the highest vertex went down
+  double max_speed_cm_s = 0;        // at the end: largest displacement over the last frame / frame_s
+  int fastest_vertex = -1;          // the vertex that moved most over the last frame
+  double mean_strain = 0;           // mean |edge length / rest length - 1| at the end
+  double max_stretch = 0;           // largest edge length / rest length - 1 at the end
+  bool finite = true;
+  bool at_rest = false;
+  bool on_body = true;
+  bool passed = false;
+  std::string failure;  // empty when passed: which gates failed and by how much
+  int frames = 0;
+  int substeps = 0;
+  double seconds = 0;  // wall time of the simulation
+};
+
+DrapeResult drape(const ClothMesh& cloth, const DistanceField& collider, const DrapeSettings& settings = {});
+
+}  // namespace nt::synth

@@ -1,0 +1,139 @@
+#include "test_drape_support.hpp"
+
+#include "synth/cloth_shapes.hpp"
+#include "synth/drape.hpp"
+
+#include <gtest/gtest.h>
+
+namespace nt::synth {
+namespace {
+
+// A 50 x 50 cm table, its top at Y = 4, standing on the floor at Y = -40.
+const DistanceField& table() {
+  static const DistanceField field = [] {
+    Vertices v;
+    Triangles t;
+    test::box_mesh({-25, -40, -25}, {25, 4, 25}, v, t);
+    return DistanceField::build(v, t, {0.5, 8, 3});
+  }();
+  return field;
+}
+
+ClothMesh horizontal_sheet(double width, double depth, double x, double y) {
+  return sheet(width, depth, 1.5, [&](const Eigen::Vector3d& r) { return Eigen::Vector3d(r.x() + x, y, r.y()); });
+}
+
+// Two sheets 4 cm apart, the facing edges sewn vertex to vertex.
+ClothMesh sewn_sheets() {
+  ClothMesh a = horizontal_sheet(15, 20, -9.5, 7), b = horizontal_sheet(15, 20, 9.5, 7);
+  const Eigen::Index na = a.positions.rows();
+  ClothMesh both = a;
+  both.positions.conservativeResize(na + b.positions.rows(), 3);
+  both.rest_positions.conservativeResize(na + b.positions.rows(), 3);
+  both.positions.bottomRows(b.positions.rows()) = b.positions;
+  // Apart in the rest layout too: panels are separate pieces.
+  both.rest_positions.bottomRows(b.positions.rows()) = b.rest_positions.rowwise() + Eigen::RowVector3d(40, 0, 0);
+  both.faces.conservativeResize(a.faces.rows() + b.faces.rows(), 3);
+  both.faces.bottomRows(b.faces.rows()) = b.faces.array() + static_cast<int>(na);
+  for (Eigen::Index i = 0; i < na; ++i) {
+    if (std::abs(a.rest_positions(i, 0) - 7.5) > 1e-9) continue;
+    for (Eigen::Index j = 0; j < b.positions.rows(); ++j)
+      if (std::abs(b.rest_positions(j, 0) + 7.5) < 1e-9 && std::abs(b.rest_positions(j, 1) - a.rest_positions(i, 1)) < 1e-9)
+        both.stitches.push_back({static_cast<int>(i), static_cast<int>(na + j)});
+  }
+  return both;
+}
+
+TEST(DrapeCloth, SheetComesToRestOnTheTableUnstretched) {
+  const ClothMesh cloth = horizontal_sheet(30, 30, 0, 8);
+  const DrapeResult r = drape(cloth, table());
+  EXPECT_TRUE(r.passed) << r.failure;
+  EXPECT_TRUE(r.at_rest);
+  const double thickness = DrapeSettings{}.thickness_cm;
+  EXPECT_GT(r.positions.col(1).minCoeff(), 4 + thickness - 0.1);  // above the surface by the thickness
+  EXPECT_LT(r.positions.col(1).maxCoeff(), 4 + thickness + 0.3);  // and lying flat on it
+  EXPECT_LT(r.max_stretch, 0.03);
+  EXPECT_LT(r.mean_strain, 0.005);
+  EXPECT_EQ(r.penetrating_fraction, 0);
+}
+
+TEST(DrapeCloth, SheetOverhangingTheEdgeHangsDown) {
+  // A 45 cm sheet, 15 cm of it beyond the table's edge at x = 25: friction
+  // holds the part on the table and the rest hangs down along the side.
+  const ClothMesh cloth = horizontal_sheet(45, 20, 17.5, 6);
+  const DrapeResult r = drape(cloth, table());
+  EXPECT_TRUE(r.passed) << r.failure;
+  EXPECT_LT(r.positions.col(1).minCoeff(), 4 - 10);  // hangs ...
+  EXPECT_LT(r.positions.col(0).maxCoeff(), 25 + 3);  // ... down, not out
+  EXPECT_GT(r.positions.col(0).minCoeff(), -5 - 0.5);  // and did not slide off
+  EXPECT_LT(r.max_stretch, 0.05);
+}
+
+TEST(DrapeCloth, StitchedSheetsCloseTheirSeam) {
+  const ClothMesh cloth = sewn_sheets();
+  ASSERT_EQ(cloth.stitches.size(), 14u);  // 20 cm edge, 1.5 cm spacing: 14 rows
+  const double before = (cloth.positions.row(cloth.stitches[0][0]) - cloth.positions.row(cloth.stitches[0][1])).norm();
+  EXPECT_NEAR(before, 4, 1e-9);
+  const DrapeResult r = drape(cloth, table());
+  EXPECT_TRUE(r.passed) << r.failure;
+  EXPECT_LE(r.max_stitch_gap_cm, 0.5);
+}
+
+TEST(DrapeCloth, SameInputGivesIdenticalOutput) {
+  const ClothMesh cloth = sewn_sheets();
+  const DrapeResult a = drape(cloth, table()), b = drape(cloth, table());
+  EXPECT_EQ(a.frames, b.frames);
+  EXPECT_TRUE((a.positions.array() == b.positions.array()).all());
+}
+
+TEST(DrapeCloth, FailedGatesSayWhy) {
+  // Without a ramp long enough and with few frames the seam stays open.
+  DrapeSettings s;
+  s.max_frames = 3;
+  s.stitch_ramp_s = 10;
+  const DrapeResult r = drape(sewn_sheets(), table(), s);
+  EXPECT_FALSE(r.passed);
+  EXPECT_NE(r.failure.find("stitch gap"), std::string::npos) << r.failure;
+}
+
+TEST(DrapeCloth, RejectsBrokenCloth) {
+  ClothMesh cloth = horizontal_sheet(10, 10, 0, 8);
+  cloth.stitches.push_back({0, 0});
+  EXPECT_THROW(drape(cloth, table()), std::invalid_argument);
+  ClothMesh loose = horizontal_sheet(10, 10, 0, 8);
+  loose.positions.conservativeResize(loose.positions.rows() + 1, 3);
+  loose.rest_positions.conservativeResize(loose.positions.rows(), 3);
+  loose.positions.bottomRows(1).setZero();
+  loose.rest_positions.bottomRows(1).setZero();
+  EXPECT_THROW(drape(loose, table()), std::invalid_argument);  // a vertex in no triangle
+}
+
+TEST(DrapeCloth, TubeSkirtStaysOnTheHips) {
+  const Landmarks& lm = test::default_landmarks();
+  const ClothMesh skirt = tube_skirt(lm, 45, 2.0);
+  const DrapeResult r = drape(skirt, test::body_field());
+  EXPECT_TRUE(r.passed) << r.failure;
+  const double top = r.positions.col(1).maxCoeff();
+  EXPECT_GT(top, lm.hip_height);  // held above the hips' widest part
+  EXPECT_LT(top, lm.waist_height + 1);
+  EXPECT_LE(r.max_stitch_gap_cm, 0.5);
+  EXPECT_LT(r.max_stretch, 0.25);
+  EXPECT_LT(r.mean_strain, 0.02);
+  EXPECT_TRUE(r.at_rest);
+}
+
+TEST(DrapeCloth, TwoPanelTopHangsFromTheShoulders) {
+  const Landmarks& lm = test::default_landmarks();
+  const ClothMesh top = two_panel_top(lm, 2.0);
+  const DrapeResult r = drape(top, test::body_field());
+  EXPECT_TRUE(r.passed) << r.failure;
+  EXPECT_GT(r.positions.col(1).maxCoeff(), lm.shoulder_left.y());
+  EXPECT_LT(r.top_sink_cm, 5);
+  EXPECT_LT(r.mean_strain, 0.02);
+  EXPECT_TRUE(r.at_rest);
+  // The side seams closed under the arms: both panels' side edges meet at the torso's side.
+  for (const auto& [a, b] : top.stitches) EXPECT_LT((r.positions.row(a) - r.positions.row(b)).norm(), 0.5);
+}
+
+}  // namespace
+}  // namespace nt::synth
