@@ -8,6 +8,7 @@
 #include "pipeline/version.hpp"
 #include "stages/builtin.hpp"
 #ifdef NT_WITH_SYNTH
+#include "apps/render_command.hpp"
 #include "apps/synth_command.hpp"
 #endif
 #ifdef NT_WITH_NN
@@ -52,6 +53,9 @@ usage:
       The paper's Table 1 and Table 2 on the dataset's test samples (seen
       types) and unseen types, overall and per type, as Markdown (and JSON
       in DIR).
+  neuraltailor render SAMPLE... --output DIR [--size PIXELS]
+      Front and back pictures (PNG) of dataset samples or OBJ garments over
+      the body, coloured by panel, and a contact sheet of them all.
   neuraltailor --help | --version
 
 Plugins: folders or .so files under `plugins:` in the config, and the
@@ -67,7 +71,7 @@ struct Args {
   std::vector<std::string> positional;
   std::vector<std::string> overrides;
   std::string input, output, shard, mesh = "sim";
-  int threads = 1, per_type = -1;
+  int threads = 1, per_type = -1, size = 320;
   bool overwrite = false, verbose = false, quiet = false;
 };
 
@@ -96,6 +100,9 @@ Args parse(int argc, char** argv, int first) {
       const long n = std::strtol(t.c_str(), &end, 10);
       if (*end || n < 0 || n > 1000000) throw UsageError("--per-type expects a whole number >= 0, got \"" + t + "\"");
       a.per_type = int(n);
+    } else if (s == "--size") {
+      a.size = std::atoi(value(i, "--size").c_str());
+      if (a.size < 32 || a.size > 4096) throw UsageError("--size expects 32 to 4096 pixels");
     } else if (s == "--overwrite") a.overwrite = true;
     else if (s == "--verbose" || s == "-v") a.verbose = true;
     else if (s == "--quiet" || s == "-q") a.quiet = true;
@@ -193,6 +200,10 @@ int main(int argc, char** argv) {
     }
 #endif
 #ifdef NT_WITH_SYNTH
+    if (command == "render") {
+      if (a.positional.empty() || a.output.empty()) throw UsageError("render takes SAMPLE... and --output DIR");
+      return nt::render_command(a.positional, a.output, a.size);
+    }
     if (command == "synth") {
       if (a.positional.size() != 1 || a.output.empty()) throw UsageError("synth takes one CONFIG and --output DIR");
       nt::SynthArgs s{a.positional[0], a.output, a.shard, a.overrides, a.threads, a.per_type, a.overwrite, a.quiet};
