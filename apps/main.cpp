@@ -15,7 +15,10 @@
 #include "apps/learn_commands.hpp"
 #endif
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -161,6 +164,13 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // OpenMP reads its wait policy when it loads, before main: with the default
+  // (spinning) policy and a busy second core, torch ran 10x slower here. Start
+  // again with the passive policy unless the user chose one.
+  if (!std::getenv("OMP_WAIT_POLICY")) {
+    ::setenv("OMP_WAIT_POLICY", "passive", 1);
+    ::execv("/proc/self/exe", argv);  // returns only on failure: carry on as we are
+  }
   nt::link_builtin_stages();
   if (argc < 2) {
     std::fputs(kUsage, stderr);

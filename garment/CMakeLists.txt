@@ -5,6 +5,7 @@ add_library(neuraltailor_garment SHARED
   edge_loops.cpp
   geometry.cpp
   json_io.cpp
+  metrics.cpp
   panel_classes.cpp
   pattern.cpp
   placement.cpp
@@ -40,6 +41,7 @@ set(NT_GARMENT_PUBLIC_HEADERS
   edge_loops.hpp
   errors.hpp
   geometry.hpp
+  metrics.hpp
   panel_classes.hpp
   pattern.hpp
   placement.hpp

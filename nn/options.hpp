@@ -55,7 +55,8 @@ struct LstmBaselineOptions {
   int64_t panel_classes = 23;
   int64_t pattern_lstm_layers = 2;  // unrolls the garment code into P panel codes
   PanelDecoderOptions decoder{};    // decoder.code is also the garment code size
-  bool stitch_tags = false;         // edge output 8 instead of 4
+  // Edge output 8 instead of 4; the model sets decoder.edge_features from this.
+  bool stitch_tags = false;
 };
 
 struct StitchMlpOptions {

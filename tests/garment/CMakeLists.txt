@@ -3,6 +3,7 @@ add_executable(test_garment
   test_dataset.cpp
   test_edge_loops.cpp
   test_geometry.cpp
+  test_metrics.cpp
   test_panel_classes.cpp
   test_placement.cpp
   test_specification.cpp

@@ -1,0 +1,37 @@
+# The networks (LibTorch): EdgeConv encoder, SparseMax attention, panel LSTM
+# decoder, LSTM baseline, stitch MLP, pattern <-> tensor conversion, losses and
+# model files. Torch appears in nn/ headers only; nothing outside nn/ and
+# stages/nn/ includes them.
+add_library(neuraltailor_nn SHARED
+  edge_conv.cpp
+  losses.cpp
+  model_file.cpp
+  models.cpp
+  modules.cpp
+  pattern_tensor.cpp
+  sparsemax.cpp
+  standardization.cpp
+  threads.cpp
+)
+add_library(neuraltailor::nn ALIAS neuraltailor_nn)
+
+target_compile_features(neuraltailor_nn PUBLIC cxx_std_17)
+target_compile_options(neuraltailor_nn PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
+target_include_directories(neuraltailor_nn PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/neuraltailor>
+)
+target_link_libraries(neuraltailor_nn
+  PUBLIC ${TORCH_LIBRARIES} neuraltailor::garment
+  PRIVATE nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS}
+)
+set_target_properties(neuraltailor_nn PROPERTIES
+  OUTPUT_NAME neuraltailor_nn
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${NT_ABI_VERSION}
+)
+
+# Training, prediction, stitch inference and evaluation.
+target_sources(neuraltailor_nn PRIVATE
+  evaluate.cpp loss_log.cpp predict.cpp shape_model.cpp stitch_model.cpp train_shape.cpp train_stitch.cpp
+  training_data.cpp)

@@ -1,0 +1,62 @@
+#pragma once
+// A model on disk is a folder: `weights.pt` (LibTorch archive of the module's
+// parameters) and `model.json` (architecture name and sizes, the panel class
+// list, the standardization statistics, and free-form training notes).
+//
+//   nt::nn::save_model("models/mine", model, {classes, stats});
+//   nt::nn::LoadedNeuralTailor loaded = nt::nn::load_neuraltailor("models/mine");
+//   loaded.model->eval();
+
+#include "garment/panel_classes.hpp"
+#include "nn/models.hpp"
+#include "nn/options.hpp"
+#include "nn/standardization.hpp"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace nt::nn {
+
+struct ShapeModelInfo {
+  PanelClasses classes = PanelClasses::defaults();
+  Standardization stats{};
+  std::string training_json = "{}";  // a JSON object: recipe, data, time
+};
+
+// Min-max statistics of the 16 pair features of the stitch model.
+struct StitchModelInfo {
+  std::vector<double> feature_min = std::vector<double>(16, 0.0);
+  std::vector<double> feature_range = std::vector<double>(16, 1.0);
+  std::string training_json = "{}";
+};
+
+// Writes (atomically, file by file) the folder, creating it. Throws nt::FileError.
+// The model's panel count must equal info.classes.size().
+void save_model(const std::filesystem::path& folder, NeuralTailor& model, const ShapeModelInfo& info);
+void save_model(const std::filesystem::path& folder, LstmBaseline& model, const ShapeModelInfo& info);
+void save_model(const std::filesystem::path& folder, StitchMlp& model, const StitchModelInfo& info);
+
+// "neuraltailor", "lstm_baseline" or "stitch_mlp"; throws nt::FileError /
+// std::runtime_error (naming the file and key) for a missing or malformed model.json.
+std::string model_architecture(const std::filesystem::path& folder);
+
+struct LoadedNeuralTailor {
+  NeuralTailor model{nullptr};
+  ShapeModelInfo info;
+};
+struct LoadedLstmBaseline {
+  LstmBaseline model{nullptr};
+  ShapeModelInfo info;
+};
+struct LoadedStitchMlp {
+  StitchMlp model{nullptr};
+  StitchModelInfo info;
+};
+
+// Each throws when the folder holds another architecture, naming both.
+LoadedNeuralTailor load_neuraltailor(const std::filesystem::path& folder);
+LoadedLstmBaseline load_lstm_baseline(const std::filesystem::path& folder);
+LoadedStitchMlp load_stitch_mlp(const std::filesystem::path& folder);
+
+}  // namespace nt::nn

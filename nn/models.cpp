@@ -1,0 +1,72 @@
+#include "nn/models.hpp"
+
+namespace nt::nn {
+namespace {
+
+EdgeConvOptions edge_conv_options(const PointEncoderOptions& o, int64_t in) {
+  EdgeConvOptions e;
+  e.in = in;
+  e.hidden = o.hidden;
+  e.out = o.features;
+  e.k = o.k;
+  e.efficient = o.efficient;
+  return e;
+}
+
+ShapePrediction decode(PanelDecoder& decoder, const torch::Tensor& codes) {
+  const int64_t b = codes.size(0), p = codes.size(1);
+  auto [edges, placement] = decoder->forward(codes.reshape({b * p, -1}));
+  ShapePrediction out;
+  out.edges = edges.reshape({b, p, edges.size(1), edges.size(2)});
+  out.placement = placement.reshape({b, p, -1});
+  out.codes = codes;
+  return out;
+}
+
+}  // namespace
+
+PointEncoderImpl::PointEncoderImpl(const PointEncoderOptions& options) : options_(options) {
+  first_ = register_module("edge_conv1", EdgeConv(edge_conv_options(options, 3)));
+  second_ = register_module("edge_conv2", EdgeConv(edge_conv_options(options, options.features)));
+}
+
+torch::Tensor PointEncoderImpl::forward(const torch::Tensor& points) {
+  const torch::Tensor features = second_(first_(points));
+  return options_.xyz_skip ? torch::cat({features, points}, -1) : features;
+}
+
+NeuralTailorImpl::NeuralTailorImpl(const NeuralTailorOptions& options) : options_(options) {
+  encoder_ = register_module("encoder", PointEncoder(options.encoder));
+  attention_ = register_module("attention", AttentionPooling(options.encoder.out_features(), options.panel_classes,
+                                                             options.attention_hidden, options.decoder.code));
+  decoder_ = register_module("decoder", PanelDecoder(options.decoder));
+}
+
+ShapePrediction NeuralTailorImpl::forward(const torch::Tensor& points) {
+  auto [codes, weights] = attention_(encoder_(points));
+  ShapePrediction out = decode(decoder_, codes);
+  out.attention = weights;
+  return out;
+}
+
+LstmBaselineImpl::LstmBaselineImpl(const LstmBaselineOptions& options) : options_(options) {
+  options_.decoder.edge_features = options.stitch_tags ? 8 : 4;
+  encoder_ = register_module("encoder", PointEncoder(options.encoder));
+  to_garment_code_ = register_module("to_garment_code",
+                                     torch::nn::Linear(options.encoder.out_features(), options.decoder.code));
+  pattern_lstm_ = register_module(
+      "pattern_lstm", torch::nn::LSTM(torch::nn::LSTMOptions(options.decoder.code, options.decoder.code)
+                                          .num_layers(options.pattern_lstm_layers)
+                                          .batch_first(true)));
+  decoder_ = register_module("decoder", PanelDecoder(options_.decoder));
+}
+
+ShapePrediction LstmBaselineImpl::forward(const torch::Tensor& points) {
+  const torch::Tensor garment = to_garment_code_(encoder_(points).mean(1));  // [B, code]
+  const int64_t b = garment.size(0), p = options_.panel_classes;
+  const torch::Tensor input = garment.unsqueeze(1).expand({b, p, garment.size(1)}).contiguous();
+  const torch::Tensor codes = std::get<0>(pattern_lstm_->forward(input));   // zero initial state
+  return decode(decoder_, codes);
+}
+
+}  // namespace nt::nn

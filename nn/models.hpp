@@ -1,0 +1,72 @@
+#pragma once
+// The shape models: point cloud (standardized, [B, N, 3]) -> per panel class
+// slot an edge sequence and a 3D placement, in standardized units.
+//
+//   nt::nn::NeuralTailor model(nt::nn::NeuralTailorOptions{});
+//   model->eval();
+//   c10::InferenceMode guard;
+//   nt::nn::ShapePrediction out = model->forward(points);   // edges [B, 23, 14, 4]
+
+#include "nn/edge_conv.hpp"
+#include "nn/modules.hpp"
+#include "nn/options.hpp"
+
+#include <torch/torch.h>
+
+namespace nt::nn {
+
+struct ShapePrediction {
+  torch::Tensor edges;      // [B, P, max_edges, edge_features]
+  torch::Tensor placement;  // [B, P, 7]: quaternion (x, y, z, w), universal translation
+  torch::Tensor attention;  // [B, N, P] attention weights (NeuralTailor only; undefined for the baseline)
+  torch::Tensor codes;      // [B, P, code] panel codes
+};
+
+// Two dynamic EdgeConv layers (3 -> features -> features), optionally with xyz appended.
+class PointEncoderImpl : public torch::nn::Module {
+ public:
+  explicit PointEncoderImpl(const PointEncoderOptions& options);
+  torch::Tensor forward(const torch::Tensor& points);  // [B, N, 3] -> [B, N, out_features()]
+  const PointEncoderOptions& options() const { return options_; }
+  EdgeConv& layer(int i) { return i == 0 ? first_ : second_; }
+
+ private:
+  PointEncoderOptions options_;
+  EdgeConv first_{nullptr};
+  EdgeConv second_{nullptr};
+};
+TORCH_MODULE(PointEncoder);
+
+// Encoder + attention pooling (one code per panel class) + panel decoder.
+class NeuralTailorImpl : public torch::nn::Module {
+ public:
+  explicit NeuralTailorImpl(const NeuralTailorOptions& options = {});
+  ShapePrediction forward(const torch::Tensor& points);
+  const NeuralTailorOptions& options() const { return options_; }
+
+ private:
+  NeuralTailorOptions options_;
+  PointEncoder encoder_{nullptr};
+  AttentionPooling attention_{nullptr};
+  PanelDecoder decoder_{nullptr};
+};
+TORCH_MODULE(NeuralTailor);
+
+// The paper's baseline: encoder without the xyz skip, mean pool, Linear to a
+// garment code, a pattern LSTM unrolling P panel codes, the same panel decoder.
+class LstmBaselineImpl : public torch::nn::Module {
+ public:
+  explicit LstmBaselineImpl(const LstmBaselineOptions& options = {});
+  ShapePrediction forward(const torch::Tensor& points);
+  const LstmBaselineOptions& options() const { return options_; }
+
+ private:
+  LstmBaselineOptions options_;
+  PointEncoder encoder_{nullptr};
+  torch::nn::Linear to_garment_code_{nullptr};
+  torch::nn::LSTM pattern_lstm_{nullptr};
+  PanelDecoder decoder_{nullptr};
+};
+TORCH_MODULE(LstmBaseline);
+
+}  // namespace nt::nn

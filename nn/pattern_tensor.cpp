@@ -1,0 +1,178 @@
+#include "nn/pattern_tensor.hpp"
+
+#include "garment/errors.hpp"
+#include "garment/placement.hpp"
+#include "nn/standardization.hpp"
+
+#include <cmath>
+#include <map>
+
+namespace nt::nn {
+namespace {
+
+int slot_of(const Panel& panel, const PanelClasses& classes, const std::string& where) {
+  const std::string& key = panel.panel_class.empty() ? panel.name : panel.panel_class;
+  const std::optional<int> slot = classes.index_of(key);
+  if (!slot)
+    throw PatternError(where + ": panel '" + panel.name + "' has no panel class ('" + key +
+                       "' is neither a class nor an alias of the model's classes)");
+  return *slot;
+}
+
+// Vertices along the loop from the origin; the last edge returns to vertex 0.
+Panel panel_from_rows(const std::string& name, const std::vector<Eigen::Vector4d>& rows, bool close_with_edge,
+                      double straight_tolerance) {
+  Panel panel;
+  panel.name = name;
+  panel.panel_class = name;
+  const int n = static_cast<int>(rows.size());
+  Eigen::Vector2d at = Eigen::Vector2d::Zero();
+  panel.vertices.push_back(at);
+  const int with_vertex = close_with_edge ? n : n - 1;
+  for (int i = 0; i < with_vertex; ++i) {
+    at += rows[static_cast<std::size_t>(i)].head<2>();
+    panel.vertices.push_back(at);
+  }
+  const int vertex_count = static_cast<int>(panel.vertices.size());
+  for (int i = 0; i < n; ++i) {
+    Edge e;
+    e.start = i;
+    e.end = (i + 1) % vertex_count;
+    const Eigen::Vector2d c = rows[static_cast<std::size_t>(i)].tail<2>();
+    e.curved = std::abs(c.x()) > straight_tolerance || std::abs(c.y()) > straight_tolerance;
+    if (e.curved) e.curvature = c;
+    panel.edges.push_back(e);
+  }
+  if (close_with_edge) panel.edges.push_back({n, 0, false, Eigen::Vector2d::Zero()});
+  return panel;
+}
+
+void place(Panel& panel, const Eigen::Matrix<double, 7, 1>& placement) {
+  Eigen::Vector4d xyzw = placement.head<4>();
+  if (!(xyzw.norm() > 1e-12)) xyzw = Eigen::Vector4d(0, 0, 0, 1);  // no direction: identity
+  panel.rotation_deg = euler_deg_from_quaternion(quaternion_from_xyzw(xyzw));
+  panel.translation = origin_translation_from_universal(panel, placement.tail<3>());
+}
+
+Eigen::Matrix<double, 7, 1> placement_row(const torch::Tensor& placement, int64_t slot) {
+  const auto a = placement.accessor<double, 2>();
+  Eigen::Matrix<double, 7, 1> row;
+  for (int j = 0; j < 7; ++j) row[j] = a[slot][j];
+  return row;
+}
+
+}  // namespace
+
+PatternTensors pattern_to_tensors(const Pattern& pattern, const PanelClasses& classes, int64_t max_edges) {
+  const int64_t p = classes.size();
+  const std::string where = "pattern '" + pattern.name + "'";
+  const auto f64 = torch::TensorOptions().dtype(torch::kFloat64);
+  PatternTensors t;
+  t.edges = torch::zeros({p, max_edges, 4}, f64);
+  t.placement = torch::zeros({p, 7}, f64);
+  t.edge_counts = torch::zeros({p}, torch::kInt64);
+  auto edges = t.edges.accessor<double, 3>();
+  auto placement = t.placement.accessor<double, 2>();
+  auto counts = t.edge_counts.accessor<int64_t, 1>();
+  std::map<std::string, int> slot_of_panel;
+  for (const Panel& panel : pattern.panels) {
+    const int slot = slot_of(panel, classes, where);
+    if (counts[slot] > 0)
+      throw PatternError(where + ": panels '" + panel.name + "' and another both have class '" + classes.name(slot) +
+                         "' (a pattern holds at most one panel per class)");
+    const int64_t n = static_cast<int64_t>(panel.edges.size());
+    if (n == 0 || n > max_edges)
+      throw PatternError(where + ": panel '" + panel.name + "' has " + std::to_string(n) + " edges; the model takes 1 to " +
+                         std::to_string(max_edges));
+    for (int64_t i = 0; i < n; ++i) {
+      const Edge& e = panel.edges[static_cast<std::size_t>(i)];
+      const Edge& next = panel.edges[static_cast<std::size_t>((i + 1) % n)];
+      if (e.end != next.start)
+        throw PatternError(where + ": panel '" + panel.name + "' edges[" + std::to_string(i) + "] ends at vertex " +
+                           std::to_string(e.end) + " but the next edge starts at " + std::to_string(next.start) +
+                           " (the loop is not closed)");
+      const Eigen::Vector2d d = panel.vertices.at(static_cast<std::size_t>(e.end)) -
+                                panel.vertices.at(static_cast<std::size_t>(e.start));
+      edges[slot][i][0] = d.x();
+      edges[slot][i][1] = d.y();
+      edges[slot][i][2] = e.curved ? e.curvature.x() : 0.0;
+      edges[slot][i][3] = e.curved ? e.curvature.y() : 0.0;
+    }
+    counts[slot] = n;
+    const Eigen::Vector4d q = quaternion_xyzw(quaternion_from_euler_deg(panel.rotation_deg));
+    const Eigen::Vector3d u = universal_translation(panel);
+    for (int j = 0; j < 4; ++j) placement[slot][j] = q[j];
+    for (int j = 0; j < 3; ++j) placement[slot][4 + j] = u[j];
+    slot_of_panel[panel.name] = slot;
+  }
+  t.stitches = torch::zeros({static_cast<int64_t>(pattern.stitches.size()), 4}, torch::kInt64);
+  auto stitches = t.stitches.accessor<int64_t, 2>();
+  for (std::size_t s = 0; s < pattern.stitches.size(); ++s) {
+    const Stitch& st = pattern.stitches[s];
+    int column = 0;
+    for (const EdgeRef* ref : {&st.a, &st.b}) {
+      const auto it = slot_of_panel.find(ref->panel);
+      if (it == slot_of_panel.end())
+        throw PatternError(where + ": stitches[" + std::to_string(s) + "] names panel '" + ref->panel +
+                           "', which the pattern does not have");
+      stitches[static_cast<int64_t>(s)][column++] = it->second;
+      stitches[static_cast<int64_t>(s)][column++] = ref->edge;
+    }
+  }
+  return t;
+}
+
+Pattern pattern_from_tensors(const PatternTensors& tensors, const PanelClasses& classes) {
+  const torch::Tensor edges_t = tensors.edges.to(torch::kFloat64).contiguous();
+  const torch::Tensor placement_t = tensors.placement.to(torch::kFloat64).contiguous();
+  const auto edges = edges_t.accessor<double, 3>();
+  const auto counts = tensors.edge_counts.accessor<int64_t, 1>();
+  Pattern pattern;
+  for (int64_t slot = 0; slot < counts.size(0); ++slot) {
+    const int64_t n = counts[slot];
+    if (n == 0) continue;
+    std::vector<Eigen::Vector4d> rows;
+    for (int64_t i = 0; i < n; ++i)
+      rows.emplace_back(edges[slot][i][0], edges[slot][i][1], edges[slot][i][2], edges[slot][i][3]);
+    Panel panel = panel_from_rows(classes.name(static_cast<int>(slot)), rows, false, 0.0);
+    place(panel, placement_row(placement_t, slot));
+    pattern.panels.push_back(std::move(panel));
+  }
+  if (tensors.stitches.defined()) {
+    const auto s = tensors.stitches.accessor<int64_t, 2>();
+    for (int64_t i = 0; i < s.size(0); ++i)
+      pattern.stitches.push_back({{classes.name(static_cast<int>(s[i][0])), static_cast<int>(s[i][1])},
+                                  {classes.name(static_cast<int>(s[i][2])), static_cast<int>(s[i][3])}});
+  }
+  return pattern;
+}
+
+PredictedPattern pattern_from_prediction(const torch::Tensor& edges, const torch::Tensor& placement,
+                                         const Standardization& stats, const PanelClasses& classes,
+                                         const PredictionReading& reading) {
+  const torch::Tensor standardized = edges.detach().narrow(-1, 0, 4).to(torch::kFloat64).cpu();
+  const torch::Tensor padding_distance = (standardized - stats.edge_padding()).abs().amax(-1);  // [P, E]
+  const torch::Tensor raw = stats.unstandardize_edges(standardized).contiguous();
+  const torch::Tensor place_raw = stats.unstandardize_placement(placement.detach().to(torch::kFloat64).cpu()).contiguous();
+  const auto rows_a = raw.accessor<double, 3>();
+  const auto pad_a = padding_distance.accessor<double, 2>();
+  PredictedPattern out;
+  for (int64_t slot = 0; slot < rows_a.size(0); ++slot) {
+    std::vector<Eigen::Vector4d> rows;
+    for (int64_t i = 0; i < rows_a.size(1); ++i)
+      if (pad_a[slot][i] > reading.padding_tolerance)
+        rows.emplace_back(rows_a[slot][i][0], rows_a[slot][i][1], rows_a[slot][i][2], rows_a[slot][i][3]);
+    if (static_cast<int>(rows.size()) < reading.min_edges) continue;
+    Eigen::Vector2d end = Eigen::Vector2d::Zero();
+    for (const Eigen::Vector4d& r : rows) end += r.head<2>();
+    const bool open = end.norm() > reading.closure_tolerance_cm;
+    const std::string& name = classes.name(static_cast<int>(slot));
+    Panel panel = panel_from_rows(name, rows, open, reading.straight_tolerance);
+    place(panel, placement_row(place_raw, slot));
+    if (open) out.open_loops.push_back(name);
+    out.pattern.panels.push_back(std::move(panel));
+  }
+  return out;
+}
+
+}  // namespace nt::nn

@@ -1,0 +1,21 @@
+#pragma once
+// Patterns predicted by a shape model from point clouds, in batches.
+
+#include "nn/pattern_tensor.hpp"
+#include "nn/shape_model.hpp"
+
+#include <vector>
+
+namespace nt::nn {
+
+struct Prediction {
+  PredictedPattern pattern;
+  torch::Tensor attention;  // [N, P] (NeuralTailor), undefined for the baseline
+};
+
+// clouds: [N, 3] in cm each (not standardized).
+std::vector<Prediction> predict_patterns(ShapeModel& model, const ShapeModelInfo& info,
+                                         const std::vector<torch::Tensor>& clouds, int batch = 16,
+                                         const PredictionReading& reading = {});
+
+}  // namespace nt::nn

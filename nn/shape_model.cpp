@@ -1,0 +1,42 @@
+#include "nn/shape_model.hpp"
+
+#include <stdexcept>
+
+namespace nt::nn {
+
+ShapeModel ShapeModel::load(const std::filesystem::path& folder, ShapeModelInfo* info) {
+  const std::string arch = model_architecture(folder);
+  if (arch == "neuraltailor") {
+    LoadedNeuralTailor l = load_neuraltailor(folder);
+    if (info) *info = l.info;
+    return ShapeModel(l.model);
+  }
+  if (arch == "lstm_baseline") {
+    LoadedLstmBaseline l = load_lstm_baseline(folder);
+    if (info) *info = l.info;
+    return ShapeModel(l.model);
+  }
+  throw std::runtime_error(folder.string() + ": architecture '" + arch +
+                           "' is not a shape model (expected neuraltailor or lstm_baseline)");
+}
+
+void ShapeModel::save(const std::filesystem::path& folder, const ShapeModelInfo& info) {
+  if (neuraltailor_) save_model(folder, neuraltailor_, info);
+  else save_model(folder, baseline_, info);
+}
+
+ShapePrediction ShapeModel::forward(const torch::Tensor& points) {
+  return neuraltailor_ ? neuraltailor_->forward(points) : baseline_->forward(points);
+}
+
+torch::nn::Module& ShapeModel::module() {
+  if (neuraltailor_) return *neuraltailor_;
+  if (baseline_) return *baseline_;
+  throw std::logic_error("ShapeModel: no model");
+}
+
+int64_t ShapeModel::edge_features() {
+  return neuraltailor_ ? neuraltailor_->options().decoder.edge_features : baseline_->options().decoder.edge_features;
+}
+
+}  // namespace nt::nn

@@ -1,0 +1,34 @@
+#pragma once
+// Either shape model (NeuralTailor or the LSTM baseline) behind one handle, for
+// the code that trains, evaluates and runs them alike.
+
+#include "nn/model_file.hpp"
+#include "nn/models.hpp"
+
+#include <filesystem>
+#include <string>
+
+namespace nt::nn {
+
+class ShapeModel {
+ public:
+  ShapeModel() = default;
+  explicit ShapeModel(NeuralTailor m) : neuraltailor_(std::move(m)) {}
+  explicit ShapeModel(LstmBaseline m) : baseline_(std::move(m)) {}
+
+  // The model in `folder` (model_architecture() says which kind), with its info.
+  static ShapeModel load(const std::filesystem::path& folder, ShapeModelInfo* info = nullptr);
+  void save(const std::filesystem::path& folder, const ShapeModelInfo& info);
+
+  ShapePrediction forward(const torch::Tensor& points);
+  torch::nn::Module& module();
+  std::string architecture() const { return neuraltailor_ ? "neuraltailor" : "lstm_baseline"; }
+  int64_t edge_features();
+  explicit operator bool() const { return neuraltailor_ || baseline_; }
+
+ private:
+  NeuralTailor neuraltailor_{nullptr};
+  LstmBaseline baseline_{nullptr};
+};
+
+}  // namespace nt::nn

@@ -1,0 +1,74 @@
+#include "nn/stitch_model.hpp"
+
+#include "garment/placement.hpp"
+
+#include <algorithm>
+#include <set>
+
+namespace nt::nn {
+
+EdgeFeature edge_feature(const Panel& panel, int edge) {
+  const Edge& e = panel.edges.at(size_t(edge));
+  const Eigen::Vector3d s = to_world(panel, panel.vertices.at(size_t(e.start)));
+  const Eigen::Vector3d t = to_world(panel, panel.vertices.at(size_t(e.end)));
+  EdgeFeature f;
+  f << s, t, e.curved ? e.curvature.x() : 0.5, e.curved ? e.curvature.y() : 0.0;
+  return f;
+}
+
+EdgeFeature flipped(const EdgeFeature& f) {
+  EdgeFeature g;
+  g << f.segment<3>(3), f.segment<3>(0), 1 - f[6], -f[7];
+  return g;
+}
+
+std::vector<EdgePair> cross_panel_pairs(const Pattern& pattern) {
+  std::vector<EdgePair> out;
+  for (size_t p = 0; p < pattern.panels.size(); ++p)
+    for (size_t q = p + 1; q < pattern.panels.size(); ++q)
+      for (size_t i = 0; i < pattern.panels[p].edges.size(); ++i)
+        for (size_t j = 0; j < pattern.panels[q].edges.size(); ++j)
+          out.push_back({{pattern.panels[p].name, int(i)}, {pattern.panels[q].name, int(j)}});
+  return out;
+}
+
+torch::Tensor pair_features(const Pattern& pattern, const std::vector<EdgePair>& pairs, const StitchModelInfo& info) {
+  torch::Tensor out = torch::empty({long(pairs.size()), 16}, torch::kFloat64);
+  auto acc = out.accessor<double, 2>();
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    const EdgeFeature a = edge_feature(*pattern.find(pairs[k].a.panel), pairs[k].a.edge);
+    const EdgeFeature b = edge_feature(*pattern.find(pairs[k].b.panel), pairs[k].b.edge);
+    for (int d = 0; d < 8; ++d) {
+      acc[long(k)][d] = (a[d] - info.feature_min[size_t(d)]) / info.feature_range[size_t(d)];
+      acc[long(k)][d + 8] = (b[d] - info.feature_min[size_t(d + 8)]) / info.feature_range[size_t(d + 8)];
+    }
+  }
+  return out.to(torch::kFloat32);
+}
+
+std::vector<Stitch> predict_stitches(StitchMlp& model, const StitchModelInfo& info, const Pattern& pattern,
+                                     double threshold, std::vector<ScoredPair>* scores) {
+  const std::vector<EdgePair> pairs = cross_panel_pairs(pattern);
+  if (pairs.empty()) return {};
+  torch::NoGradGuard no_grad;
+  model->eval();
+  const torch::Tensor p = model->probability(pair_features(pattern, pairs, info)).reshape({-1}).to(torch::kFloat64);
+  auto acc = p.accessor<double, 1>();
+  std::vector<ScoredPair> scored;
+  for (size_t k = 0; k < pairs.size(); ++k) scored.push_back({pairs[k], acc[long(k)]});
+  if (scores) *scores = scored;
+  std::stable_sort(scored.begin(), scored.end(), [](const ScoredPair& x, const ScoredPair& y) { return x.probability > y.probability; });
+  std::set<std::pair<std::string, int>> used;
+  std::vector<Stitch> out;
+  for (const auto& s : scored) {
+    if (s.probability <= threshold) break;
+    const auto a = std::make_pair(s.pair.a.panel, s.pair.a.edge), b = std::make_pair(s.pair.b.panel, s.pair.b.edge);
+    if (used.count(a) || used.count(b)) continue;  // an edge joins one stitch: the most probable
+    used.insert(a);
+    used.insert(b);
+    out.push_back({s.pair.a, s.pair.b});
+  }
+  return out;
+}
+
+}  // namespace nt::nn

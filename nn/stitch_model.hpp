@@ -1,0 +1,39 @@
+#pragma once
+// Stitches from the stitch MLP: every pair of edges of different panels is
+// scored; pairs above the threshold are taken most probable first, each edge
+// joining at most one stitch.
+
+#include "garment/pattern.hpp"
+#include "nn/model_file.hpp"
+#include "nn/modules.hpp"
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace nt::nn {
+
+using EdgeFeature = Eigen::Matrix<double, 8, 1>;  // 3D start, 3D end (world cm), relative curvature (cx, cy)
+
+EdgeFeature edge_feature(const Panel& panel, int edge);
+// The same edge walked the other way: endpoints swapped, (cx, cy) -> (1 - cx, -cy).
+EdgeFeature flipped(const EdgeFeature& f);
+
+struct EdgePair {
+  EdgeRef a, b;
+};
+// All pairs of edges of different panels, in a fixed order.
+std::vector<EdgePair> cross_panel_pairs(const Pattern& pattern);
+
+// Pair features [pairs, 16], min-max normalised with the model's statistics.
+torch::Tensor pair_features(const Pattern& pattern, const std::vector<EdgePair>& pairs, const StitchModelInfo& info);
+
+struct ScoredPair {
+  EdgePair pair;
+  double probability = 0;
+};
+
+// The stitches of `pattern` by the model; `scores` (optional) receives every pair's probability.
+std::vector<Stitch> predict_stitches(StitchMlp& model, const StitchModelInfo& info, const Pattern& pattern,
+                                     double threshold = 0.5, std::vector<ScoredPair>* scores = nullptr);
+
+}  // namespace nt::nn

@@ -1,0 +1,103 @@
+#include "nn/training_data.hpp"
+
+#include "garment/errors.hpp"
+#include "garment/mesh_sampling.hpp"
+#include "garment/specification.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <map>
+
+namespace fs = std::filesystem;
+
+namespace nt::nn {
+namespace {
+
+std::uint64_t id_seed(const std::string& id) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : id) h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
+}  // namespace
+
+DatasetSplit read_dataset_split(const fs::path& root) {
+  const fs::path file = root / "split.json";
+  if (!fs::exists(file))
+    throw FileError(root.string() + ": no split.json (a dataset made by `neuraltailor synth` has one)");
+  return read_split(file);
+}
+
+std::vector<TrainingSample> load_samples(const DataOptions& options, const std::vector<std::string>& ids) {
+  const fs::path cache = options.cache_dir.empty() ? options.root / ".point_cache" : options.cache_dir;
+  std::vector<TrainingSample> out;
+  out.reserve(ids.size());
+  size_t done = 0;
+  for (const auto& id : ids) {
+    ++done;
+    const fs::path folder = options.root / id;
+    DatasetSample sample{garment_type_of_folder(fs::path(id).parent_path().string()), id, folder};
+    const fs::path mesh = options.input == "scan_imitation" ? sample.scan_mesh() : sample.sim_mesh();
+    if (!fs::exists(sample.specification()) || !fs::exists(mesh)) {
+      std::fprintf(stderr, "warning: %s: missing %s, sample skipped\n", id.c_str(),
+                   fs::exists(mesh) ? "specification.json" : mesh.filename().c_str());
+      continue;
+    }
+    TrainingSample s;
+    s.id = id;
+    s.type = sample.type;
+    s.truth = read_specification(sample.specification());
+    try {
+      s.tensors = pattern_to_tensors(s.truth, options.classes, options.max_edges);
+    } catch (const std::exception& e) {
+      throw PatternError(sample.specification().string() + ": " + e.what());
+    }
+    const Eigen::MatrixX3f pts = cached_surface_points(mesh, options.points, id_seed(id), cache);
+    Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor> row_major = pts;
+    s.points = torch::from_blob(row_major.data(), {row_major.rows(), 3}, torch::kFloat32).clone();
+    out.push_back(std::move(s));
+    if (options.progress && (done % 500 == 0 || done == ids.size()))
+      std::fprintf(stderr, "  read %zu/%zu samples\n", done, ids.size());
+  }
+  return out;
+}
+
+std::vector<std::vector<int>> balanced_batches(const std::vector<TrainingSample>& samples, int batch,
+                                               std::mt19937_64& rng) {
+  std::map<std::string, std::vector<int>> by_type;
+  for (size_t i = 0; i < samples.size(); ++i) by_type[samples[i].type].push_back(int(i));
+  std::vector<std::vector<int>> queues;
+  for (auto& [type, idx] : by_type) {
+    std::shuffle(idx.begin(), idx.end(), rng);
+    queues.push_back(idx);
+  }
+  // Interleave the types, each at a pace proportional to its size, so that every
+  // stretch of the order (and so every batch) holds them in proportion.
+  std::vector<std::pair<double, int>> keyed;  // (position in its type / type size, sample)
+  std::uniform_real_distribution<double> jitter(0.0, 1.0);
+  for (const auto& q : queues)
+    for (size_t k = 0; k < q.size(); ++k) keyed.emplace_back((double(k) + jitter(rng)) / double(q.size()), q[k]);
+  std::sort(keyed.begin(), keyed.end());
+  std::vector<std::vector<int>> batches;
+  for (size_t i = 0; i < keyed.size(); i += size_t(batch)) {
+    std::vector<int> b;
+    for (size_t j = i; j < std::min(keyed.size(), i + size_t(batch)); ++j) b.push_back(keyed[j].second);
+    batches.push_back(b);
+  }
+  return batches;
+}
+
+torch::Tensor batch_points(const std::vector<TrainingSample>& samples, const std::vector<int>& indices,
+                           const Standardization& stats) {
+  std::vector<torch::Tensor> clouds;
+  for (int i : indices) clouds.push_back(samples[size_t(i)].points);
+  return stats.standardize_points(torch::stack(clouds));
+}
+
+std::vector<PatternTensors> batch_tensors(const std::vector<TrainingSample>& samples, const std::vector<int>& indices) {
+  std::vector<PatternTensors> out;
+  for (int i : indices) out.push_back(samples[size_t(i)].tensors);
+  return out;
+}
+
+}  // namespace nt::nn

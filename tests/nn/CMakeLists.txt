@@ -1,0 +1,10 @@
+add_executable(test_nn
+  test_modules.cpp
+  test_pattern_tensor.cpp
+  test_losses.cpp
+  test_model_file.cpp
+  test_training.cpp
+)
+target_link_libraries(test_nn PRIVATE neuraltailor_nn GTest::gtest_main)
+gtest_discover_tests(test_nn WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 120)
+target_sources(test_nn PRIVATE test_trainer.cpp)

@@ -1,0 +1,80 @@
+#include "nn/model_file.hpp"
+#include "nn_test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace nt::nn {
+namespace {
+
+TEST(ModelFile, NeuralTailorReloadsToIdenticalOutputs) {
+  torch::manual_seed(11);
+  test::ScratchDir dir;
+  NeuralTailor model(test::small_neuraltailor());
+  ShapeModelInfo info;
+  info.stats.point_mean = {1.5, -2, 0.25};
+  info.stats.edge_std = {12.5, 9, 0.3, 0.1};
+  info.training_json = R"({"epochs": 3})";
+  save_model(dir.path() / "m", model, info);
+  EXPECT_EQ(model_architecture(dir.path() / "m"), "neuraltailor");
+
+  LoadedNeuralTailor loaded = load_neuraltailor(dir.path() / "m");
+  EXPECT_TRUE(loaded.info.stats == info.stats);
+  EXPECT_EQ(loaded.info.classes, PanelClasses::defaults());
+  EXPECT_EQ(loaded.info.training_json, R"({"epochs":3})");
+  EXPECT_EQ(loaded.model->options().decoder.code, 24);
+  model->eval();
+  loaded.model->eval();
+  const torch::Tensor x = torch::randn({2, 50, 3});
+  const ShapePrediction a = model->forward(x), b = loaded.model->forward(x);
+  EXPECT_TRUE(torch::equal(a.edges, b.edges));
+  EXPECT_TRUE(torch::equal(a.placement, b.placement));
+  EXPECT_TRUE(torch::equal(a.attention, b.attention));
+  EXPECT_THROW(load_lstm_baseline(dir.path() / "m"), std::runtime_error);
+}
+
+TEST(ModelFile, BaselineAndStitchModelsReload) {
+  torch::manual_seed(12);
+  test::ScratchDir dir;
+  LstmBaselineOptions o;
+  o.encoder = test::small_encoder(false);
+  o.decoder.code = 16;
+  o.decoder.hidden = 16;
+  o.stitch_tags = true;
+  LstmBaseline baseline(o);
+  save_model(dir.path() / "b", baseline, {});
+  LoadedLstmBaseline b = load_lstm_baseline(dir.path() / "b");
+  EXPECT_TRUE(b.model->options().stitch_tags);
+  const torch::Tensor x = torch::randn({1, 30, 3});
+  EXPECT_TRUE(torch::equal(baseline->forward(x).edges, b.model->forward(x).edges));
+
+  StitchMlp stitch;
+  StitchModelInfo info;
+  info.feature_min[3] = -40;
+  save_model(dir.path() / "s", stitch, info);
+  LoadedStitchMlp s = load_stitch_mlp(dir.path() / "s");
+  EXPECT_EQ(s.info.feature_min, info.feature_min);
+  const torch::Tensor pairs = torch::randn({5, 16});
+  EXPECT_TRUE(torch::equal(stitch->forward(pairs), s.model->forward(pairs)));
+}
+
+TEST(ModelFile, MismatchedSizesAreReported) {
+  test::ScratchDir dir;
+  NeuralTailor model(test::small_neuraltailor());
+  save_model(dir.path() / "m", model, {});
+  // Edit the description: the weights no longer fit.
+  const std::filesystem::path file = dir.path() / "m" / "model.json";
+  std::ifstream in(file);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  const std::string from = "\"features\": 12", to = "\"features\": 13";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), to);
+  std::ofstream(file) << text;
+  EXPECT_THROW(load_neuraltailor(dir.path() / "m"), std::runtime_error);
+  EXPECT_THROW(load_neuraltailor(dir.path() / "missing"), std::exception);
+}
+
+}  // namespace
+}  // namespace nt::nn

@@ -1,0 +1,176 @@
+// The training machinery: schedule, balanced batches, stitch labels and
+// inference rules, and a tiny shape training that checkpoints and resumes.
+#include "nn_test_support.hpp"
+
+#include "garment/mesh_io.hpp"
+#include "garment/specification.hpp"
+#include "nn/one_cycle.hpp"
+#include "nn/stitch_model.hpp"
+#include "nn/train_shape.hpp"
+#include "nn/train_stitch.hpp"
+#include "nn/training_data.hpp"
+
+#include <fstream>
+#include <map>
+
+namespace fs = std::filesystem;
+
+namespace nt::nn {
+namespace {
+
+TEST(OneCycle, RisesToTheMaximumThenFallsToTheEnd) {
+  const OneCycle s{0.002, 0.3, 25, 1e4, 1000};
+  EXPECT_DOUBLE_EQ(s.at(0), 0.002 / 25);
+  EXPECT_NEAR(s.at(300), 0.002, 1e-12);
+  EXPECT_NEAR(s.at(1000), 0.002 / 1e4, 1e-12);
+  EXPECT_NEAR(s.at(150), (0.002 / 25 + 0.002) / 2, 1e-9);  // half way up the cosine
+  for (long i = 1; i <= 300; ++i) EXPECT_GT(s.at(i), s.at(i - 1));
+  for (long i = 301; i <= 1000; ++i) EXPECT_LT(s.at(i), s.at(i - 1));
+}
+
+TEST(BalancedBatches, EveryBatchHoldsTheTypesInProportion) {
+  std::vector<TrainingSample> samples;
+  for (auto [type, n] : {std::pair<std::string, int>{"tee", 60}, {"skirt", 30}, {"pants", 30}})
+    for (int i = 0; i < n; ++i) samples.push_back(TrainingSample{type + std::to_string(i), type, {}, {}, {}});
+  std::mt19937_64 rng(3);
+  const auto batches = balanced_batches(samples, 12, rng);
+  ASSERT_EQ(batches.size(), 10u);
+  std::vector<int> seen(samples.size(), 0);
+  for (const auto& b : batches) {
+    std::map<std::string, int> count;
+    for (int i : b) {
+      ++count[samples[size_t(i)].type];
+      ++seen[size_t(i)];
+    }
+    EXPECT_NEAR(count["tee"], 6, 2);
+    EXPECT_NEAR(count["skirt"], 3, 2);
+    EXPECT_NEAR(count["pants"], 3, 2);
+  }
+  for (int s : seen) EXPECT_EQ(s, 1);  // each sample once per epoch
+}
+
+Pattern with_classes(Pattern p) {
+  for (auto& panel : p.panels) panel.panel_class = panel.name;
+  return p;
+}
+
+TEST(StitchLabels, CarriedOverByClassAndEdgeIndex) {
+  const Pattern truth = with_classes(test::three_panel_pattern());
+  Pattern predicted = truth;
+  predicted.stitches.clear();
+  predicted.panels[2].edges.resize(2);  // the predicted sleeve lacks edge 2
+  const StitchExample ex = label_prediction(truth, predicted, "tee");
+  ASSERT_EQ(ex.stitched.size(), 1u);
+  EXPECT_EQ(ex.stitched.begin()->first, (std::pair<std::string, int>{"top_back", 3}));
+  EXPECT_EQ(ex.stitched.begin()->second, (std::pair<std::string, int>{"top_front", 1}));
+}
+
+TEST(StitchInference, EachEdgeJoinsAtMostOneStitch) {
+  const Pattern p = with_classes(test::three_panel_pattern());
+  StitchMlp model{StitchMlpOptions{}};
+  {
+    torch::NoGradGuard g;
+    for (auto& param : model->named_parameters())
+      if (param.key().find("bias") != std::string::npos) param.value().fill_(3.0);  // everything looks stitched
+  }
+  std::vector<ScoredPair> scores;
+  const auto stitches = predict_stitches(model, StitchModelInfo{}, p, 0.5, &scores);
+  EXPECT_EQ(scores.size(), size_t(5 * 4 + 5 * 3 + 4 * 3));  // every cross-panel pair
+  std::map<std::pair<std::string, int>, int> uses;
+  for (const auto& s : stitches) {
+    ++uses[{s.a.panel, s.a.edge}];
+    ++uses[{s.b.panel, s.b.edge}];
+    EXPECT_NE(s.a.panel, s.b.panel);
+  }
+  for (const auto& [edge, n] : uses) EXPECT_EQ(n, 1) << edge.first << " " << edge.second;
+  EXPECT_GE(stitches.size(), 5u);  // 12 edges: greedy pairing leaves few out
+  // The first stitch is the most probable pair.
+  const auto best = std::max_element(scores.begin(), scores.end(),
+                                     [](const ScoredPair& a, const ScoredPair& b) { return a.probability < b.probability; });
+  EXPECT_EQ(stitches.front().a.panel, best->pair.a.panel);
+  EXPECT_EQ(stitches.front().a.edge, best->pair.a.edge);
+  // Flipping an edge: endpoints swap, (cx, cy) -> (1 - cx, -cy).
+  const EdgeFeature f = edge_feature(p.panels[0], 0), g = flipped(f);
+  EXPECT_TRUE(g.segment<3>(0).isApprox(f.segment<3>(3)));
+  EXPECT_DOUBLE_EQ(g[6], 1 - f[6]);
+  EXPECT_DOUBLE_EQ(g[7], -f[7]);
+}
+
+// A dataset of 2 types x 4 samples on disk: the three-panel pattern, scaled, and a flat mesh of its panels.
+fs::path tiny_dataset() {
+  const fs::path root = fs::temp_directory_path() / ("nt_tiny_dataset_" + std::to_string(::getpid()));
+  fs::remove_all(root);
+  DatasetSplit split;
+  for (const std::string type : {"tee", "jacket"})
+    for (int i = 0; i < 4; ++i) {
+      Pattern p = with_classes(test::three_panel_pattern());
+      if (type == "jacket") p.panels.pop_back(), p.stitches.pop_back();
+      for (auto& panel : p.panels)
+        for (auto& v : panel.vertices) v *= 1.0 + 0.05 * i;
+      const std::string name = type + "_" + std::to_string(i);
+      const fs::path folder = root / (type + "_4") / name;
+      fs::create_directories(folder);
+      write_specification(p, folder / "specification.json");
+      TriangleMesh mesh;  // a fan of each panel's vertices, placed in 3D
+      std::vector<Eigen::Vector3f> v;
+      std::vector<Eigen::Vector3i> f;
+      for (const auto& panel : p.panels) {
+        const int base = int(v.size());
+        for (const auto& q : panel.vertices) v.push_back((panel.translation + Eigen::Vector3d(q.x(), q.y(), 0)).cast<float>());
+        for (size_t k = 1; k + 1 < panel.vertices.size(); ++k) f.emplace_back(base, base + int(k), base + int(k) + 1);
+      }
+      mesh.vertices.resize(long(v.size()), 3);
+      for (size_t k = 0; k < v.size(); ++k) mesh.vertices.row(long(k)) = v[k].transpose();
+      mesh.faces.resize(long(f.size()), 3);
+      for (size_t k = 0; k < f.size(); ++k) mesh.faces.row(long(k)) = f[k].transpose();
+      write_obj(mesh, folder / (name + "_sim.obj"));
+      (i < 3 ? split.train : split.validation).push_back(type + "_4/" + name);
+    }
+  write_split(split, root / "split.json");
+  return root;
+}
+
+TEST(ShapeTraining, TrainsCheckpointsAndResumes) {
+  test::use_two_threads();
+  const fs::path root = tiny_dataset();
+  DataOptions data;
+  data.root = root;
+  data.points = 128;
+  data.progress = false;
+  const DatasetSplit split = read_dataset_split(root);
+  const auto train = load_samples(data, split.train);
+  const auto validation = load_samples(data, split.validation);
+  ASSERT_EQ(train.size(), 6u);
+  ASSERT_EQ(validation.size(), 2u);
+  EXPECT_EQ(train[0].points.sizes(), (std::vector<int64_t>{128, 3}));
+
+  ShapeTrainingOptions o;
+  o.neuraltailor = test::small_neuraltailor();
+  o.epochs = 6;
+  o.batch = 4;
+  o.max_lr = 0.01;
+  o.progress = false;
+  const fs::path out = root / "model";
+  o.max_hours = 1e-9;  // stops after the first epoch, as a time budget would
+  ShapeTrainingResult first = train_shape_model(o, train, validation, PanelClasses::defaults(), out);
+  EXPECT_TRUE(first.out_of_time);
+  EXPECT_EQ(first.epochs_run, 1);
+  o.max_hours = 0;
+  ShapeTrainingResult rest = train_shape_model(o, train, validation, PanelClasses::defaults(), out);
+  EXPECT_EQ(rest.epochs_run, 6);  // the resumed run did epochs 2 to 6
+  std::ifstream log(out / "log.csv");
+  int lines = 0;
+  for (std::string l; std::getline(log, l);) ++lines;
+  EXPECT_EQ(lines, 1 + 6);
+  ShapeModelInfo info;
+  ShapeModel best = ShapeModel::load(out / "model", &info);
+  // The saved model is the best one: its validation loss is the best recorded.
+  const ShapeLosses again = evaluate_losses(best, validation, info.stats, o.batch, rest.best_epoch);
+  EXPECT_NEAR(again.total.item<double>(), rest.best_validation, 1e-4 * rest.best_validation);
+  EXPECT_LE(rest.best_validation, first.best_validation);
+  EXPECT_TRUE(fs::exists(out / "loss.svg"));
+  fs::remove_all(root);
+}
+
+}  // namespace
+}  // namespace nt::nn
