@@ -42,9 +42,15 @@ NeuralTailorImpl::NeuralTailorImpl(const NeuralTailorOptions& options) : options
   decoder_ = register_module("decoder", PanelDecoder(options.decoder));
 }
 
+std::pair<torch::Tensor, torch::Tensor> NeuralTailorImpl::encode(const torch::Tensor& points) {
+  return attention_(encoder_(points));
+}
+
+ShapePrediction NeuralTailorImpl::decode_codes(const torch::Tensor& codes) { return decode(decoder_, codes); }
+
 ShapePrediction NeuralTailorImpl::forward(const torch::Tensor& points) {
-  auto [codes, weights] = attention_(encoder_(points));
-  ShapePrediction out = decode(decoder_, codes);
+  auto [codes, weights] = encode(points);
+  ShapePrediction out = decode_codes(codes);
   out.attention = weights;
   return out;
 }
@@ -61,12 +67,15 @@ LstmBaselineImpl::LstmBaselineImpl(const LstmBaselineOptions& options) : options
   decoder_ = register_module("decoder", PanelDecoder(options_.decoder));
 }
 
-ShapePrediction LstmBaselineImpl::forward(const torch::Tensor& points) {
+torch::Tensor LstmBaselineImpl::encode(const torch::Tensor& points) {
   const torch::Tensor garment = to_garment_code_(encoder_(points).mean(1));  // [B, code]
   const int64_t b = garment.size(0), p = options_.panel_classes;
   const torch::Tensor input = garment.unsqueeze(1).expand({b, p, garment.size(1)}).contiguous();
-  const torch::Tensor codes = std::get<0>(pattern_lstm_->forward(input));   // zero initial state
-  return decode(decoder_, codes);
+  return std::get<0>(pattern_lstm_->forward(input));  // zero initial state
 }
+
+ShapePrediction LstmBaselineImpl::decode_codes(const torch::Tensor& codes) { return decode(decoder_, codes); }
+
+ShapePrediction LstmBaselineImpl::forward(const torch::Tensor& points) { return decode_codes(encode(points)); }
 
 }  // namespace nt::nn

@@ -42,6 +42,10 @@ class NeuralTailorImpl : public torch::nn::Module {
  public:
   explicit NeuralTailorImpl(const NeuralTailorOptions& options = {});
   ShapePrediction forward(const torch::Tensor& points);
+  // The two halves of forward: points [B, N, 3] -> {panel codes [B, P, code],
+  // attention [B, N, P]}, and codes -> edges and placement.
+  std::pair<torch::Tensor, torch::Tensor> encode(const torch::Tensor& points);
+  ShapePrediction decode_codes(const torch::Tensor& codes);
   const NeuralTailorOptions& options() const { return options_; }
 
  private:
@@ -58,6 +62,8 @@ class LstmBaselineImpl : public torch::nn::Module {
  public:
   explicit LstmBaselineImpl(const LstmBaselineOptions& options = {});
   ShapePrediction forward(const torch::Tensor& points);
+  torch::Tensor encode(const torch::Tensor& points);  // panel codes [B, P, code]
+  ShapePrediction decode_codes(const torch::Tensor& codes);
   const LstmBaselineOptions& options() const { return options_; }
 
  private:

@@ -29,6 +29,15 @@ ShapePrediction ShapeModel::forward(const torch::Tensor& points) {
   return neuraltailor_ ? neuraltailor_->forward(points) : baseline_->forward(points);
 }
 
+std::pair<torch::Tensor, torch::Tensor> ShapeModel::encode(const torch::Tensor& points) {
+  if (neuraltailor_) return neuraltailor_->encode(points);
+  return {baseline_->encode(points), torch::Tensor()};
+}
+
+ShapePrediction ShapeModel::decode(const torch::Tensor& codes) {
+  return neuraltailor_ ? neuraltailor_->decode_codes(codes) : baseline_->decode_codes(codes);
+}
+
 torch::nn::Module& ShapeModel::module() {
   if (neuraltailor_) return *neuraltailor_;
   if (baseline_) return *baseline_;

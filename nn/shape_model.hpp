@@ -21,6 +21,9 @@ class ShapeModel {
   void save(const std::filesystem::path& folder, const ShapeModelInfo& info);
 
   ShapePrediction forward(const torch::Tensor& points);
+  // forward in two steps: panel codes (and attention, NeuralTailor only), then edges and placement.
+  std::pair<torch::Tensor, torch::Tensor> encode(const torch::Tensor& points);
+  ShapePrediction decode(const torch::Tensor& codes);
   torch::nn::Module& module();
   std::string architecture() const { return neuraltailor_ ? "neuraltailor" : "lstm_baseline"; }
   int64_t edge_features();

@@ -1,0 +1,32 @@
+#include "garment/validate.hpp"
+#include "nn/stitch_model.hpp"
+#include "pipeline/registry.hpp"
+#include "stages/nn/model_option.hpp"
+
+namespace nt {
+
+class ClassifyStitches : public Stage {
+  ModelOption model_;
+  double threshold_ = 0.5;
+
+  void declare(Params& p) override {
+    model_.declare(p);
+    p.add("threshold", &threshold_, 0.5, "Edge pairs more probable than this are stitched").range(0, 1);
+  }
+  void prepare() override {
+    if (!model_.get(name()).stitch) throw StageError(model_.folder.string() + ": no stitch model (stitch/) in the folder");
+  }
+  Needs needs() const override { return Data::Panels; }
+  Data provides() const override { return Data::Stitches; }
+
+  void run(Packet& packet) override {
+    const LoadedModels& m = model_.get(name());
+    nn::StitchMlp stitch = m.stitch;
+    packet.pattern->stitches = nn::predict_stitches(stitch, m.stitch_info, *packet.pattern, threshold_);
+    validate(*packet.pattern, packet.source.string() + " (predicted)");
+  }
+};
+
+NT_REGISTER_STAGE(ClassifyStitches, "nn.classify_stitches", "Stitches between the predicted panels' edges (stitch MLP)");
+
+}  // namespace nt

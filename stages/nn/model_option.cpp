@@ -1,0 +1,39 @@
+#include "stages/nn/model_option.hpp"
+
+#include "nn/threads.hpp"
+#include "pipeline/stage.hpp"
+
+#include <map>
+#include <mutex>
+
+namespace nt {
+
+const LoadedModels& loaded_models(const std::filesystem::path& folder) {
+  static std::mutex mutex;
+  static std::map<std::string, std::unique_ptr<LoadedModels>> cache;
+  std::lock_guard lock(mutex);
+  auto& slot = cache[std::filesystem::absolute(folder).lexically_normal().string()];
+  if (slot) return *slot;
+  const auto shape_dir = folder / "shape";
+  if (!std::filesystem::is_directory(shape_dir))
+    throw std::runtime_error(folder.string() + ": not a model folder (no shape/ inside; `neuraltailor train` makes one)");
+  auto m = std::make_unique<LoadedModels>();
+  m->shape = nn::ShapeModel::load(shape_dir, &m->shape_info);
+  m->shape.module().eval();
+  if (std::filesystem::is_directory(folder / "stitch")) {
+    nn::LoadedStitchMlp s = nn::load_stitch_mlp(folder / "stitch");
+    m->stitch = s.model;
+    m->stitch_info = s.info;
+    m->stitch->eval();
+  }
+  slot = std::move(m);
+  return *slot;
+}
+
+const LoadedModels& ModelOption::get(const std::string& stage) const {
+  if (folder.empty()) throw StageError("option 'model' is required: a trained model folder");
+  (void)stage;  // the pipeline names the stage in its messages
+  return loaded_models(folder);
+}
+
+}  // namespace nt
