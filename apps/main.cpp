@@ -84,6 +84,15 @@ Args parse(int argc, char** argv, int first) {
     if (i + 1 >= argc) throw UsageError(std::string(flag) + " needs a value");
     return argv[++i];
   };
+  auto number = [&](int& i, const char* flag, long lo, long hi) {
+    const std::string t = value(i, flag);
+    char* end = nullptr;
+    const long n = std::strtol(t.c_str(), &end, 10);
+    if (t.empty() || *end || n < lo || n > hi)
+      throw UsageError(std::string(flag) + " expects a whole number from " + std::to_string(lo) + " to " +
+                       std::to_string(hi) + ", got \"" + t + "\"");
+    return int(n);
+  };
   for (int i = first; i < argc; ++i) {
     const std::string s = argv[i];
     if (s == "--input") a.input = value(i, "--input");
@@ -91,22 +100,10 @@ Args parse(int argc, char** argv, int first) {
     else if (s == "--set") a.overrides.push_back(value(i, "--set"));
     else if (s == "--shard") a.shard = value(i, "--shard");
     else if (s == "--mesh") a.mesh = value(i, "--mesh");
-    else if (s == "--threads") {
-      const std::string t = value(i, "--threads");
-      char* end = nullptr;
-      const long n = std::strtol(t.c_str(), &end, 10);
-      if (*end || n < 1 || n > 256) throw UsageError("--threads expects a whole number from 1 to 256, got \"" + t + "\"");
-      a.threads = int(n);
-    } else if (s == "--per-type") {
-      const std::string t = value(i, "--per-type");
-      char* end = nullptr;
-      const long n = std::strtol(t.c_str(), &end, 10);
-      if (*end || n < 0 || n > 1000000) throw UsageError("--per-type expects a whole number >= 0, got \"" + t + "\"");
-      a.per_type = int(n);
-    } else if (s == "--size") {
-      a.size = std::atoi(value(i, "--size").c_str());
-      if (a.size < 32 || a.size > 4096) throw UsageError("--size expects 32 to 4096 pixels");
-    } else if (s == "--overwrite") a.overwrite = true;
+    else if (s == "--threads") a.threads = number(i, "--threads", 1, 256);
+    else if (s == "--per-type") a.per_type = number(i, "--per-type", 0, 1000000);
+    else if (s == "--size") a.size = number(i, "--size", 32, 4096);
+    else if (s == "--overwrite") a.overwrite = true;
     else if (s == "--verbose" || s == "-v") a.verbose = true;
     else if (s == "--quiet" || s == "-q") a.quiet = true;
     else if (s.rfind("--", 0) == 0) throw UsageError("unknown option " + s);
