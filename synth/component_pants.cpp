@@ -68,13 +68,16 @@ Part build(const ComponentInput& in) {
   NamedPanel front = make_panel("pant_front_left", leg_outline(s, front_cm, front_ext, inseam_dx));
   NamedPanel back = make_panel("pant_back_left", leg_outline(s, back_cm, back_ext, inseam_dx));
   const double z = lm.hip_depth / 2 + kLayoutGapCm;
-  place(
-      front,
-      Frame{{0, 0, lm.hip_center_z + z}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()});
-  place(
-      back,
-      Frame{
-          {0, 0, lm.hip_center_z - z}, Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitZ()});
+  // The legs stand apart: the panels turn about the leg's top (its centre at
+  // the crotch) towards the ankle, so that the lower leg of the pants lies
+  // over the body's leg and its side seam and inseam close beside the leg,
+  // not across it.
+  const Eigen::Vector2d pivot(lm.hip_width / 4, s.crotch_y);
+  const double tilt = std::atan2(lm.ankle_left.x() - pivot.x(), pivot.y() - lm.ankle_height);
+  const Eigen::Vector3d u(std::cos(tilt), std::sin(tilt), 0), v(-std::sin(tilt), std::cos(tilt), 0);
+  const Eigen::Vector3d turned_origin = Eigen::Vector3d(pivot.x(), pivot.y(), 0) - pivot.x() * u - pivot.y() * v;
+  place(front, Frame{turned_origin + Eigen::Vector3d(0, 0, lm.hip_center_z + z), u, v, Eigen::Vector3d::UnitZ()});
+  place(back, Frame{turned_origin + Eigen::Vector3d(0, 0, lm.hip_center_z - z), u, v, -Eigen::Vector3d::UnitZ()});
   NamedPanel front_right = mirrored_left_right(front, "pant_front_right");
   NamedPanel back_right = mirrored_left_right(back, "pant_back_right");
   // The crotch extensions of the two legs overlap in front view: the right leg

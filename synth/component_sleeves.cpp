@@ -58,9 +58,18 @@ Part build(const ComponentInput& in) {
   const double clear_x = lm.bust_width / 2 + 1.0 - lm.shoulder_left.x();
   const double slide = std::max(0.0, (clear_x - inner_x) / std::max(along.x(), 0.3));
   const Eigen::Vector3d top = lm.shoulder_left + Eigen::Vector3d(0, 1, 0) + slide * along;
+  // The panels run straight along the mean arm direction, but the arm bends
+  // forward at the elbow: each half stands off the farthest of the arm's
+  // joints on its side (arm radius + gap), so that none starts inside the arm.
   const double off = 4.0 + kLayoutGapCm;  // arm radius + gap
-  place(lf, Frame{top + off * out, along, across, out});
-  place(lb, Frame{top - off * out, along, across, -out});
+  double front_off = off, back_off = off;
+  for (const Eigen::Vector3d& joint : {lm.elbow_left, lm.wrist_left}) {
+    const double d = (joint - top).dot(out);
+    front_off = std::max(front_off, d + off);
+    back_off = std::max(back_off, off - d);
+  }
+  place(lf, Frame{top + front_off * out, along, across, out});
+  place(lb, Frame{top - back_off * out, along, across, -out});
   NamedPanel rf = mirrored_left_right(lf, "sleeve_rf");
   NamedPanel rb = mirrored_left_right(lb, "sleeve_rb");
 

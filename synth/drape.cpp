@@ -89,6 +89,7 @@ void check_settings(const DrapeSettings& s) {
   };
   require(s.frame_s > 0 && s.substeps >= 1 && s.max_frames >= 1, "frame_s > 0, substeps >= 1, max_frames >= 1");
   require(s.stretch_iterations >= 1, "stretch_iterations >= 1");
+  require(s.sew_max_s >= 0 && s.sewn_gap_cm > 0, "sew_max_s >= 0, sewn_gap_cm > 0");
   require(s.density_g_per_cm2 > 0, "density_g_per_cm2 > 0");
   require(s.stretch_compliance >= 0 && s.bend_compliance >= 0, "compliances >= 0");
   require(s.thickness_cm >= 0 && s.friction >= 0 && s.damping_per_s >= 0, "thickness, friction, damping >= 0");
@@ -124,7 +125,7 @@ DrapeResult drape(const ClothMesh& cloth, const DistanceField& collider, const D
   // so a vertex whose last distance exceeds the thickness by more than it has
   // moved since cannot touch and is skipped.
   std::vector<double> clearance(n, -1);
-  auto collide = [&](const std::vector<Vec>& from) {
+  auto collide = [&](const std::vector<Vec>& from, double friction) {
     for (std::size_t i = 0; i < n; ++i) {
       clearance[i] -= (x[i] - from[i]).cwiseAbs().sum();
       if (clearance[i] > 0) continue;
@@ -137,7 +138,7 @@ DrapeResult drape(const ClothMesh& cloth, const DistanceField& collider, const D
       const Vec moved = x[i] - from[i];
       const Vec tangential = moved - moved.dot(normal) * normal;
       const double slide = tangential.norm();
-      const double limit = settings.friction * push;
+      const double limit = friction * push;
       x[i] -= slide <= limit ? tangential : Vec(tangential * (limit / slide));
       clearance[i] = 0;
     }
@@ -147,21 +148,35 @@ DrapeResult drape(const ClothMesh& cloth, const DistanceField& collider, const D
     previous = x;
     project_all(x, rigid_stretch, k % 2 == 1);
     project_all(x, bend, false);
-    collide(previous);
+    collide(previous, settings.friction);
   }
 
   DrapeResult result;
   const double max_speed2 = settings.max_speed_cm_s * settings.max_speed_cm_s;
   const double decay = std::exp(-settings.damping_per_s * h);
-  const int ramp_frames = static_cast<int>(std::ceil(settings.stitch_ramp_s / settings.frame_s));
-  double time = 0;
+  auto largest_gap = [&] {
+    double gap2 = 0;
+    for (const auto& [a, b] : cloth.stitches) gap2 = std::max(gap2, (x[a] - x[b]).squaredNorm());
+    return std::sqrt(gap2);
+  };
+  // Sewing first, without gravity and friction: the panels wrap around the
+  // body as the seams pull them together, instead of hanging from the first
+  // seam that closes and dragging the others open, or sticking to the body
+  // halfway. Gravity fades in once every seam is closed (or sew_max_s is up).
+  const int sew_max_frames = static_cast<int>(std::ceil(settings.sew_max_s / settings.frame_s));
+  int sewn_frame = cloth.stitches.empty() ? 0 : -1;  // the first frame with gravity
+  double time = 0, gravity_time = 0;
   long step = 0;
   std::vector<Vec> frame_start(n);
   for (int frame = 0; frame < settings.max_frames; ++frame) {
     frame_start = x;
+    if (sewn_frame < 0 && frame > 0 && (frame >= sew_max_frames || largest_gap() < settings.sewn_gap_cm)) sewn_frame = frame;
+    const bool sewing = sewn_frame < 0;
+    const double friction = sewing ? 0.0 : settings.friction;
     for (int sub = 0; sub < settings.substeps; ++sub, ++step) {
       time += h;
-      const double g = settings.gravity_cm_s2 * std::min(1.0, time / std::max(settings.gravity_ramp_s, 1e-9));
+      if (!sewing) gravity_time += h;
+      const double g = settings.gravity_cm_s2 * std::min(1.0, gravity_time / std::max(settings.gravity_ramp_s, 1e-9));
       const Vec gravity_step(0, -g * h, 0);
       for (std::size_t i = 0; i < n; ++i) {
         v[i] = (v[i] + gravity_step) * decay;
@@ -176,7 +191,10 @@ DrapeResult drape(const ClothMesh& cloth, const DistanceField& collider, const D
         for (const Link& s : stitches) project(x, s, closing * s.rest, true);
       }
       project_all(x, bend, false);
-      collide(previous);
+      collide(previous, friction);
+      // The seams have the last word: where the body pinches them (armpits,
+      // crotch) collision alone would hold a pair apart by twice the thickness.
+      for (const Link& s : stitches) project(x, s, closing * s.rest, true);
       const double inverse_h = 1 / h;
       for (std::size_t i = 0; i < n; ++i) {
         v[i] = (x[i] - previous[i]) * inverse_h;
@@ -187,20 +205,29 @@ DrapeResult drape(const ClothMesh& cloth, const DistanceField& collider, const D
     // Speed over the whole frame: a vertex jittering between a stitch and the
     // body in place is at rest.
     double frame_speed2 = 0;
+    const double rest_move2 = std::pow(settings.rest_speed_cm_s * settings.frame_s, 2);
+    std::size_t moving = 0;
     for (std::size_t i = 0; i < n; ++i) {
       const double moved2 = (x[i] - frame_start[i]).squaredNorm();
       if (moved2 > frame_speed2) frame_speed2 = moved2, result.fastest_vertex = static_cast<int>(i);
+      moving += moved2 >= rest_move2;
     }
     frame_speed2 /= settings.frame_s * settings.frame_s;
     result.frames = frame + 1;
     result.max_speed_cm_s = std::sqrt(frame_speed2);
     if (!std::isfinite(frame_speed2)) break;
-    if (frame >= ramp_frames + settings.min_frames && result.max_speed_cm_s < settings.rest_speed_cm_s) {
+    // At rest only with gravity fully on and the seams closed: a garment
+    // held still by a seam stuck open is not done.
+    const int gravity_frames = static_cast<int>(std::ceil(settings.gravity_ramp_s / settings.frame_s));
+    if (sewn_frame >= 0 && frame >= sewn_frame + gravity_frames + settings.min_frames &&
+        double(moving) <= settings.rest_moving_fraction * double(n) &&
+        result.max_speed_cm_s < settings.rest_max_speed_cm_s && largest_gap() <= settings.max_stitch_gap_cm) {
       result.at_rest = true;
       break;
     }
   }
   result.substeps = result.frames * settings.substeps;
+  result.sewing_frames = sewn_frame < 0 ? result.frames : sewn_frame;
 
   // Gates.
   result.positions.resize(static_cast<Eigen::Index>(n), 3);

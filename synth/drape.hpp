@@ -7,16 +7,22 @@
 //   nt::synth::DrapeResult r = nt::synth::drape(cloth, sdf);
 //   if (!r.passed) std::cerr << r.failure << "\n";
 //
-// Per substep: gravity (faded in) and damping, then stretch (mesh edges,
-// nearly inextensible; a forward and a backward pass) with the stitches
-// (pair distance shrinking from its start value to 0 over the ramp, so that
-// seams close gradually), bending (distance across each interior edge, soft),
-// then collision with the field's surface pushed out by the cloth thickness,
-// with Coulomb friction. No self-collision: panels may pass through each other.
+// First the seams are sewn, without gravity and friction: each stitch pulls
+// its pair no farther apart than a shrinking fraction of the start distance
+// (the stitch ramp), the panels slide around the body until every gap is
+// below sewn_gap_cm; then gravity fades in and friction is on.
+// Per substep: gravity and damping, then stretch (mesh edges, nearly
+// inextensible; a forward and a backward pass) with the stitches (compliance
+// 0), bending (distance across each interior edge, soft), collision with the
+// field's surface pushed out by the cloth thickness, with Coulomb friction,
+// and the stitches once more, so that the body cannot hold a seam open where
+// it pinches it (armpits, crotch). No self-collision: panels may pass through
+// each other.
 // Timing (one core, CPU time; bench/bench_drape.cpp): a tube skirt 0.2 s at
 // 2,000 vertices, 0.7 s at 4,000; a two-panel top 0.18 s / 0.4 s.
-// Stops when no vertex moved faster than rest_speed over a frame (after the
-// stitch ramp) or at max_frames.
+// Stops when, after sewing and the gravity ramp, (nearly) no vertex moved
+// faster than rest_speed over a frame and every seam is within the stitch
+// gate; or at max_frames.
 
 #include "synth/cloth.hpp"
 #include "synth/collision.hpp"
@@ -32,9 +38,13 @@ struct DrapeSettings {
   // count is symmetric; one forward pass alone leaves a drift that flutters.
   int stretch_iterations = 2;
   int max_frames = 400;
-  int min_frames = 10;         // after the stitch ramp
+  int min_frames = 10;         // after sewing and the gravity ramp
   double stitch_ramp_s = 0.4;  // seams close over this time
-  double gravity_ramp_s = 0.2; // gravity fades in, so that a garment does not hit the body at speed
+  // Sewing: no gravity, no friction, until every stitch gap is below
+  // sewn_gap_cm or sew_max_s has passed.
+  double sew_max_s = 1.5;
+  double sewn_gap_cm = 0.25;
+  double gravity_ramp_s = 0.2; // gravity fades in after sewing, so that a garment does not hit the body at speed
   double gravity_cm_s2 = 981;
   double density_g_per_cm2 = 0.015;  // about a T-shirt jersey (150 g/m2)
   double stretch_compliance = 1e-8;  // XPBD compliance, cm / (g cm / s^2): ~inextensible
@@ -42,7 +52,13 @@ struct DrapeSettings {
   double damping_per_s = 6.0;        // velocity decays by exp(-damping t)
   double thickness_cm = 0.4;
   double friction = 0.6;  // jersey on skin
+  // At rest: no more than rest_moving_fraction of the vertices faster than
+  // rest_speed over a frame, and none faster than rest_max_speed. A few
+  // vertices creeping where a tight garment rubs the body (a fold at the
+  // neckline, the hem over the thighs) do not change the drape.
   double rest_speed_cm_s = 2.0;
+  double rest_moving_fraction = 0.002;
+  double rest_max_speed_cm_s = 10.0;
   double max_speed_cm_s = 150;  // velocities are clamped to this (free fall from 11 cm)
   // Before the dynamics: passes of stretch, bending and collision on positions
   // only, so that strain or overlap in the initial placement does not turn
@@ -71,6 +87,7 @@ struct DrapeResult {
   bool passed = false;
   std::string failure;  // empty when passed: which gates failed and by how much
   int frames = 0;
+  int sewing_frames = 0;  // frames before gravity came on: how long the seams took to close
   int substeps = 0;
   double seconds = 0;  // wall time of the simulation
 };

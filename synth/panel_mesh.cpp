@@ -171,4 +171,19 @@ GarmentMesh mesh_pattern(const Pattern& pattern, const PanelMeshOptions& options
   return mesh;
 }
 
+ClothMesh cloth_mesh(const GarmentMesh& mesh) {
+  ClothMesh cloth;
+  const Eigen::Index n = Eigen::Index(mesh.vertices.size());
+  cloth.positions.resize(n, 3);
+  cloth.rest_positions.resize(n, 3);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    cloth.positions.row(i) = mesh.vertices[size_t(i)].transpose();
+    cloth.rest_positions.row(i) << mesh.rest[size_t(i)].x(), mesh.rest[size_t(i)].y(), 0.0;
+  }
+  cloth.faces.resize(Eigen::Index(mesh.triangles.size()), 3);
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) cloth.faces.row(Eigen::Index(t)) = mesh.triangles[t].transpose();
+  for (const auto& [a, b] : mesh.stitch_pairs) cloth.stitches.push_back({a, b});
+  return cloth;
+}
+
 }  // namespace nt::synth

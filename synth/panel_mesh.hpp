@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "garment/pattern.hpp"
+#include "synth/cloth.hpp"
 
 namespace nt::synth {
 
@@ -61,5 +62,8 @@ std::vector<Eigen::Vector2d> sample_edge_by_arc_length(const Panel& panel, int e
 // PatternError naming the panel when a panel cannot be triangulated (e.g. its
 // sampled boundary crosses itself).
 GarmentMesh mesh_pattern(const Pattern& pattern, const PanelMeshOptions& options = {});
+
+// The mesh as cloth to drape: rest shape = the flat panels (z = 0).
+ClothMesh cloth_mesh(const GarmentMesh& mesh);
 
 }  // namespace nt::synth

@@ -58,3 +58,16 @@ add_dependencies(test_command neuraltailor neuraltailor_stage_crop_box)
 add_test(NAME plugin_out_of_tree
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/plugin_project/check.sh ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/out_of_tree ${NT_TEST_DATA_DIR})
 set_tests_properties(plugin_out_of_tree PROPERTIES TIMEOUT 600)
+
+if(TARGET neuraltailor_synth)
+  # A tiny synthetic dataset, one garment per type (the fixture later tests train on).
+  add_test(NAME synth_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/command/synth_smoke.sh
+    $<TARGET_FILE:neuraltailor> ${CMAKE_CURRENT_BINARY_DIR}/synth_smoke ${PROJECT_SOURCE_DIR})
+  set_tests_properties(synth_smoke PROPERTIES TIMEOUT 900 FIXTURES_SETUP tiny_dataset)
+  if(TARGET neuraltailor_nn)
+    add_test(NAME train_smoke COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/command/train_smoke.sh
+      $<TARGET_FILE:neuraltailor> ${CMAKE_CURRENT_BINARY_DIR}/train_smoke ${PROJECT_SOURCE_DIR}
+      ${CMAKE_CURRENT_BINARY_DIR}/synth_smoke/a)
+    set_tests_properties(train_smoke PROPERTIES TIMEOUT 900 FIXTURES_REQUIRED tiny_dataset)
+  endif()
+endif()

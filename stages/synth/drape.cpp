@@ -32,18 +32,8 @@ class Drape : public Stage {
     synth::PanelMeshOptions mesh_options;
     mesh_options.edge_cm = edge_cm_;
     const synth::GarmentMesh garment = synth::mesh_pattern(*packet.truth, mesh_options);
-    synth::ClothMesh cloth;
-    const Eigen::Index n = Eigen::Index(garment.vertices.size());
-    cloth.positions.resize(n, 3);
-    cloth.rest_positions.resize(n, 3);
-    for (Eigen::Index i = 0; i < n; ++i) {
-      cloth.positions.row(i) = garment.vertices[size_t(i)].transpose();
-      cloth.rest_positions.row(i) << garment.rest[size_t(i)].x(), garment.rest[size_t(i)].y(), 0.0;
-    }
-    cloth.faces.resize(Eigen::Index(garment.triangles.size()), 3);
-    for (size_t t = 0; t < garment.triangles.size(); ++t) cloth.faces.row(Eigen::Index(t)) = garment.triangles[t].transpose();
-    for (const auto& [a, b] : garment.stitch_pairs) cloth.stitches.push_back({a, b});
-
+    const synth::ClothMesh cloth = synth::cloth_mesh(garment);
+    const Eigen::Index n = cloth.positions.rows();
     const synth::DrapeResult result = synth::drape(cloth, body_.model().field, settings_);
     char stats[200];
     std::snprintf(stats, sizeof stats, "%d vertices, %d frames, %.2f s, stitch gap %.3f cm, inside %.2f %%", int(n),

@@ -70,8 +70,8 @@ TEST(StitchInference, EachEdgeJoinsAtMostOneStitch) {
   StitchMlp model{StitchMlpOptions{}};
   {
     torch::NoGradGuard g;
-    for (auto& param : model->named_parameters())
-      if (param.key().find("bias") != std::string::npos) param.value().fill_(3.0);  // everything looks stitched
+    // Every pair equally likely to be stitched (p = sigmoid(3)): only the rules decide.
+    for (auto& param : model->named_parameters()) param.value().fill_(param.key().find("bias") != std::string::npos ? 3.0 : 0.0);
   }
   std::vector<ScoredPair> scores;
   const auto stitches = predict_stitches(model, StitchModelInfo{}, p, 0.5, &scores);
@@ -83,7 +83,8 @@ TEST(StitchInference, EachEdgeJoinsAtMostOneStitch) {
     EXPECT_NE(s.a.panel, s.b.panel);
   }
   for (const auto& [edge, n] : uses) EXPECT_EQ(n, 1) << edge.first << " " << edge.second;
-  EXPECT_GE(stitches.size(), 5u);  // 12 edges: greedy pairing leaves few out
+  // In pair order: the back's 4 edges with the front's first 4, the front's last with the sleeve.
+  EXPECT_EQ(stitches.size(), 5u);
   // The first stitch is the most probable pair.
   const auto best = std::max_element(scores.begin(), scores.end(),
                                      [](const ScoredPair& a, const ScoredPair& b) { return a.probability < b.probability; });

@@ -9,3 +9,13 @@ foreach(part drape design)
     gtest_discover_tests(test_synth_${part} DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
+
+# Real garment designs draped on the body: both parts together.
+file(GLOB garment_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_garments_*.cpp)
+if(garment_sources AND TARGET nt_synth_drape AND TARGET nt_synth_design)
+  add_executable(test_synth_garments ${garment_sources})
+  target_link_libraries(test_synth_garments PRIVATE nt_synth_drape nt_synth_design GTest::gtest_main)
+  target_compile_definitions(test_synth_garments PRIVATE
+    NT_TEST_DATA_DIR="${NT_TEST_DATA_DIR}" NT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(test_synth_garments DISCOVERY_TIMEOUT 60)
+endif()
