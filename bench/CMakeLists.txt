@@ -11,7 +11,8 @@ if(TARGET neuraltailor_nn)
 endif()
 
 # bench_drape: the cloth simulator on the default body, one core.
-if(TARGET nt_synth_drape)
+if(TARGET neuraltailor_synth)
   add_executable(bench_drape bench_drape.cpp)
-  target_link_libraries(bench_drape PRIVATE nt_synth_drape benchmark::benchmark)
+  target_link_libraries(bench_drape PRIVATE neuraltailor_synth benchmark::benchmark)
+  target_compile_definitions(bench_drape PRIVATE NT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -101,8 +101,10 @@ TEST(ConfigErrors, DuplicateKey) {
 }
 
 TEST(ConfigErrors, ChainNeedsUnmet) {
-  EXPECT_EQ(error_of("pipeline:\n  - stage: test.read_text\n  - stage: test.needs_panels\n"),
-            ":3:12: stage 'test.needs_panels': needs panels, which no earlier stage provides");
+  // The suggestion that follows names nn.decode_panels when the networks are built.
+  const std::string panels = error_of("pipeline:\n  - stage: test.read_text\n  - stage: test.needs_panels\n");
+  const std::string expected = ":3:12: stage 'test.needs_panels': needs panels, which no earlier stage provides";
+  EXPECT_EQ(panels.substr(0, expected.size()), expected);
   const std::string e = error_of("pipeline:\n  - stage: noise.gaussian\n");
   EXPECT_EQ(e, ":2:12: stage 'noise.gaussian': needs cloud, which no earlier stage provides "
                "(put one of these before it: pcl.resample)");
