@@ -14,13 +14,13 @@ class ClassifyStitches : public Stage {
     p.add("threshold", &threshold_, 0.5, "Edge pairs more probable than this are stitched").range(0, 1);
   }
   void prepare() override {
-    if (!model_.get(name()).stitch) throw StageError(model_.folder.string() + ": no stitch model (stitch/) in the folder");
+    if (!model_.get().stitch) throw StageError(model_.folder.string() + ": no stitch model (stitch/) in the folder");
   }
   Needs needs() const override { return Data::Panels; }
   Data provides() const override { return Data::Stitches; }
 
   void run(Packet& packet) override {
-    const LoadedModels& m = model_.get(name());
+    const LoadedModels& m = model_.get();
     nn::StitchMlp stitch = m.stitch;
     packet.pattern->stitches = nn::predict_stitches(stitch, m.stitch_info, *packet.pattern, threshold_);
     validate(*packet.pattern, packet.source.string() + " (predicted)");

@@ -13,12 +13,12 @@ class DecodePanels : public Stage {
     model_.declare(p);
     p.add("closure_cm", &closure_cm_, 3.0, "A panel loop ending farther than this from its start gets a closing edge, cm").min(0);
   }
-  void prepare() override { model_.get(name()); }
+  void prepare() override { model_.get(); }
   Needs needs() const override { return Data::Codes; }
   Data provides() const override { return Data::Panels; }
 
   void run(Packet& packet) override {
-    const LoadedModels& m = model_.get(name());
+    const LoadedModels& m = model_.get();
     Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> codes = packet.codes;
     const torch::Tensor c = torch::from_blob(codes.data(), {1, codes.rows(), codes.cols()}, torch::kFloat32);
     torch::NoGradGuard no_grad;

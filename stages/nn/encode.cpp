@@ -10,12 +10,12 @@ namespace nt {
 class Encode : public Stage {
   ModelOption model_;
   void declare(Params& p) override { model_.declare(p); }
-  void prepare() override { model_.get(name()); }
+  void prepare() override { model_.get(); }
   Needs needs() const override { return Data::Cloud; }
   Data provides() const override { return Data::Codes | Data::Attention; }
 
   void run(Packet& packet) override {
-    const LoadedModels& m = model_.get(name());
+    const LoadedModels& m = model_.get();
     Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor> pts = cloud_points(*packet.cloud);
     const torch::Tensor points = torch::from_blob(pts.data(), {1, pts.rows(), 3}, torch::kFloat32);
     torch::NoGradGuard no_grad;

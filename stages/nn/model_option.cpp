@@ -30,9 +30,8 @@ const LoadedModels& loaded_models(const std::filesystem::path& folder) {
   return *slot;
 }
 
-const LoadedModels& ModelOption::get(const std::string& stage) const {
+const LoadedModels& ModelOption::get() const {
   if (folder.empty()) throw StageError("option 'model' is required: a trained model folder");
-  (void)stage;  // the pipeline names the stage in its messages
   return loaded_models(folder);
 }
 

@@ -26,7 +26,7 @@ struct ModelOption {
   void declare(Params& p) {
     p.add("model", &folder, std::filesystem::path(), "Trained model folder (with shape/ and stitch/)").must_exist();
   }
-  const LoadedModels& get(const std::string& stage) const;
+  const LoadedModels& get() const;  // the pipeline names the stage in messages
 };
 
 }  // namespace nt
