@@ -11,7 +11,9 @@ components:
       bust_ease_cm: [6, 16]
       shoulder_inset_cm: [0, 2]
       neck_width_cm: [13, 18]
-      neck_depth_front_cm: [4, 10]
+      # a front neckline at least 9 cm deep: with a shallower one the hood sits
+      # behind the head and falls back (16 of 40 samples failed at [4, 10])
+      neck_depth_front_cm: [9, 15]
       neck_depth_back_cm: [1.5, 3.5]
       neck_curve: [0.4, 0.8]
       armhole_drop_cm: [1, 4]
