@@ -12,6 +12,16 @@ MlpImpl::MlpImpl(std::vector<int64_t> sizes) : sizes_(std::move(sizes)) {
   if (sizes_.size() < 2) throw std::invalid_argument("Mlp: needs at least an input and an output size");
   for (std::size_t i = 0; i + 1 < sizes_.size(); ++i)
     layers_.push_back(register_module("linear" + std::to_string(i), torch::nn::Linear(sizes_[i], sizes_[i + 1])));
+  // He initialisation keeps the activations' variance through the ReLUs. With
+  // LibTorch's default (uniform, bound 1/sqrt(fan_in)) each layer shrinks the
+  // signal's variance about six times; without normalisation layers the input
+  // reached the panel decoder a thousand times weaker than the biases, and
+  // training learned little more than the mean pattern of each panel class.
+  torch::NoGradGuard no_grad;
+  for (auto& layer : layers_) {
+    torch::nn::init::kaiming_normal_(layer->weight, 0.0, torch::kFanIn, torch::kReLU);
+    layer->bias.zero_();
+  }
 }
 
 torch::Tensor MlpImpl::forward(const torch::Tensor& x) { return forward_after_first(layers_.front()(x)); }
