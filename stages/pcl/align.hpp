@@ -1,0 +1,41 @@
+#pragma once
+// Bringing a scan into the training frame (cm, Y up, facing +Z, centred where
+// the training garments sit) and back. The math is here, apart from the stage,
+// so that tests and other stages can use it.
+
+#include "pipeline/packet.hpp"
+
+#include <Eigen/Geometry>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace nt {
+
+struct AlignOptions {
+  std::string units = "auto";  // auto, keep, cm, mm, m, in
+  std::string up = "+y";       // +x -x +y -y +z -z, or auto
+  std::string front = "+z";    // the same, or auto
+  std::string center = "xz";   // xz, xyz, none
+  Eigen::Vector3d target{0, 95, 3};  // where the centroid goes (the axes `center` names)
+};
+
+struct Alignment {
+  Eigen::Affine3d to_training = Eigen::Affine3d::Identity();  // scan frame -> training frame
+  double scale = 1;                    // the unit conversion inside to_training
+  std::vector<std::string> notes;      // guesses made, for the packet's warnings
+};
+
+// Thrown for options that cannot make a frame (e.g. up and front parallel).
+// `points` are in the scan's own frame and units.
+Alignment estimate_alignment(const Eigen::MatrixX3d& points, const AlignOptions& options);
+
+// "+y" -> (0, 1, 0); throws std::invalid_argument for anything else.
+Eigen::Vector3d axis_direction(const std::string& name);
+
+// The transform recorded by pcl.align in a packet's metadata ("align.to_training",
+// 16 numbers, row-major), if the packet went through it.
+std::optional<Eigen::Affine3d> recorded_alignment(const Packet& packet);
+void record_alignment(Packet& packet, const Eigen::Affine3d& to_training);
+
+}  // namespace nt
