@@ -11,6 +11,7 @@ add_library(neuraltailor_garment SHARED
   placement.cpp
   specification.cpp
   svg.cpp
+  symmetry.cpp
   validate.cpp
   mesh_io.cpp
   mesh_sampling.cpp

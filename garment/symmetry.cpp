@@ -1,0 +1,173 @@
+#include "garment/symmetry.hpp"
+
+#include "garment/edge_loops.hpp"
+#include "garment/geometry.hpp"
+#include "garment/placement.hpp"
+
+#include <map>
+
+namespace nt {
+namespace {
+
+const Eigen::Matrix3d kMirror = Eigen::Vector3d(-1, 1, 1).asDiagonal();
+
+const std::string& class_of(const Panel& p) { return p.panel_class.empty() ? p.name : p.panel_class; }
+
+// A straight edge behaves as a curve with its control point at the midpoint.
+Eigen::Vector2d effective_curvature(const Edge& e) { return e.curved ? e.curvature : Eigen::Vector2d(0.5, 0); }
+
+// Loop vertices relative to the first one, in loop order.
+std::vector<Eigen::Vector2d> relative_loop(const Panel& p) {
+  std::vector<Eigen::Vector2d> out;
+  const Eigen::Vector2d first = p.vertices[size_t(p.edges[0].start)];
+  for (const Edge& e : p.edges) out.push_back(p.vertices[size_t(e.start)] - first);
+  return out;
+}
+
+Eigen::Vector3d centre(const Panel& p) {
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  for (const Edge& e : p.edges) sum += to_world(p, p.vertices[size_t(e.start)]);
+  return sum / double(p.edges.size());
+}
+
+double mean_distance(const std::vector<Eigen::Vector2d>& a, const std::vector<Eigen::Vector2d>& b) {
+  double d = 0;
+  for (size_t k = 0; k < a.size(); ++k) d += (a[k] - b[k]).norm();
+  return d / double(a.size());
+}
+
+bool usable(const Panel& p) {
+  if (p.edges.size() < 3) return false;
+  for (const Edge& e : p.edges)
+    if (e.start < 0 || e.end < 0 || size_t(e.start) >= p.vertices.size() || size_t(e.end) >= p.vertices.size())
+      return false;
+  return true;
+}
+
+// Sets `target`'s loop (in loop order) to `shape` relative to its first vertex;
+// `flip` mirrors the shape back (x -> -x) for a panel that was compared mirrored.
+void set_loop(Panel& target, const std::vector<int>& loop_vertices, const std::vector<Eigen::Vector2d>& shape, bool flip) {
+  const Eigen::Vector2d first = target.vertices[size_t(loop_vertices[0])];
+  for (size_t k = 0; k < shape.size(); ++k) {
+    const Eigen::Vector2d d = flip ? Eigen::Vector2d(-shape[k].x(), shape[k].y()) : shape[k];
+    target.vertices[size_t(loop_vertices[k])] = first + d;
+  }
+}
+
+std::vector<int> loop_vertices(const Panel& p) {
+  std::vector<int> v;
+  for (const Edge& e : p.edges) v.push_back(e.start);
+  return v;
+}
+
+// Mirror-average two panels whose shapes correspond loop position by loop
+// position: `b_mirrored` is mirrored(b), with edge_map taking b's edges to it.
+void average_pair(Panel& a, Panel& b, const Panel& b_mirrored, const std::vector<int>& edge_map) {
+  const auto ra = relative_loop(a), rb = relative_loop(b_mirrored);
+  std::vector<Eigen::Vector2d> mean(ra.size());
+  for (size_t k = 0; k < ra.size(); ++k) mean[k] = 0.5 * (ra[k] + rb[k]);
+  std::vector<Eigen::Vector2d> curvature(ra.size());
+  std::vector<bool> curved(ra.size());
+  for (size_t k = 0; k < ra.size(); ++k) {
+    curvature[k] = 0.5 * (effective_curvature(a.edges[k]) + effective_curvature(b_mirrored.edges[k]));
+    curved[k] = a.edges[k].curved || b_mirrored.edges[k].curved;
+  }
+  set_loop(a, loop_vertices(a), mean, false);
+  set_loop(b, loop_vertices(b_mirrored), mean, true);
+  for (size_t k = 0; k < ra.size(); ++k) {
+    a.edges[k].curved = curved[k];
+    a.edges[k].curvature = curved[k] ? curvature[k] : Eigen::Vector2d::Zero();
+  }
+  // Mirroring and reversing an edge turns (cx, cy) into (1 - cx, cy), both ways.
+  for (size_t j = 0; j < b.edges.size(); ++j) {
+    const size_t k = size_t(edge_map[j]);
+    b.edges[j].curved = curved[k];
+    b.edges[j].curvature = curved[k] ? Eigen::Vector2d(1 - curvature[k].x(), curvature[k].y()) : Eigen::Vector2d::Zero();
+  }
+}
+
+void scale_edge(Panel& p, int edge, double factor) {
+  Eigen::Vector2d& s = p.vertices[size_t(p.edges[size_t(edge)].start)];
+  Eigen::Vector2d& e = p.vertices[size_t(p.edges[size_t(edge)].end)];
+  const Eigen::Vector2d mid = 0.5 * (s + e), half = 0.5 * (e - s) * factor;
+  s = mid - half;
+  e = mid + half;
+}
+
+}  // namespace
+
+std::string mirror_class(const std::string& c) {
+  if (c == "top_front") return "top_front_left";
+  if (c == "top_front_left") return "top_front";
+  const std::pair<const char*, const char*> swaps[] = {{"_left", "_right"}, {"_right", "_left"}, {"_lf", "_rf"},
+                                                       {"_rf", "_lf"},     {"_lb", "_rb"},       {"_rb", "_lb"}};
+  for (const auto& [from, to] : swaps) {
+    const std::string f(from);
+    if (c.size() > f.size() && c.compare(c.size() - f.size(), f.size(), f) == 0) return c.substr(0, c.size() - f.size()) + to;
+  }
+  return "";
+}
+
+Panel mirrored(const Panel& panel, std::vector<int>* edge_map) {
+  Panel m = panel;
+  for (auto& v : m.vertices) v.x() = -v.x();
+  for (auto& e : m.edges)
+    if (e.curved) e.curvature.y() = -e.curvature.y();
+  // p3 = R [x, y, 0] + T mirrored is (M R M) [-x, y, 0] + M T.
+  m.rotation_deg = euler_deg_from_rotation(kMirror * panel_rotation(panel) * kMirror);
+  m.translation = kMirror * panel.translation;
+  std::vector<int> map = normalize_edge_loop(m);
+  if (edge_map) *edge_map = std::move(map);
+  return m;
+}
+
+SymmetryReport symmetrize(Pattern& pattern, const SymmetryOptions& o) {
+  SymmetryReport report;
+  std::map<std::string, size_t> by_class;
+  for (size_t i = 0; i < pattern.panels.size(); ++i)
+    if (usable(pattern.panels[i])) by_class[class_of(pattern.panels[i])] = i;
+
+  for (auto& [cls, i] : by_class) {
+    Panel& a = pattern.panels[i];
+    const std::string partner = mirror_class(cls);
+    const auto it = partner.empty() ? by_class.end() : by_class.find(partner);
+    if (it != by_class.end()) {
+      if (!o.pairs || cls > partner) continue;  // each pair once
+      Panel& b = pattern.panels[it->second];
+      if (a.edges.size() != b.edges.size()) continue;
+      if ((centre(a) - kMirror * centre(b)).norm() > o.pair_distance_cm) continue;
+      std::vector<int> map;
+      const Panel b_mirrored = mirrored(b, &map);
+      average_pair(a, b, b_mirrored, map);
+      report.pairs.emplace_back(a.name, b.name);
+    } else if (o.self) {
+      std::vector<int> map;
+      const Panel m = mirrored(a, &map);
+      if (mean_distance(relative_loop(a), relative_loop(m)) > o.self_distance_cm) continue;
+      Panel copy = a;
+      average_pair(a, copy, m, map);  // `a` becomes the mean of itself and its mirror image
+      report.self.push_back(a.name);
+    }
+  }
+
+  if (o.stitch_lengths) {
+    for (int pass = 0; pass < 5; ++pass) {
+      for (const Stitch& s : pattern.stitches) {
+        Panel* pa = pattern.find(s.a.panel);
+        Panel* pb = pattern.find(s.b.panel);
+        if (!pa || !pb || !usable(*pa) || !usable(*pb) || s.a.edge < 0 || s.b.edge < 0 ||
+            size_t(s.a.edge) >= pa->edges.size() || size_t(s.b.edge) >= pb->edges.size())
+          continue;
+        const double la = edge_length(*pa, s.a.edge), lb = edge_length(*pb, s.b.edge);
+        if (la <= 0 || lb <= 0) continue;
+        const double target = 0.5 * (la + lb);
+        scale_edge(*pa, s.a.edge, target / la);
+        scale_edge(*pb, s.b.edge, target / lb);
+        if (pass == 0) ++report.stitches_equalized;
+      }
+    }
+  }
+  return report;
+}
+
+}  // namespace nt

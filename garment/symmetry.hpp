@@ -1,0 +1,45 @@
+#pragma once
+// Left-right symmetry of a sewing pattern: the post-processing of predicted
+// patterns. Garments are (nearly) symmetric about the body's mid-plane x = 0,
+// and a network predicts each side on its own; averaging the two sides removes
+// half of the independent error.
+//
+//   nt::SymmetryReport r = nt::symmetrize(pattern, nt::SymmetryOptions{});
+
+#include "garment/pattern.hpp"
+
+#include <string>
+#include <vector>
+
+namespace nt {
+
+struct SymmetryOptions {
+  bool pairs = true;           // mirror-average left-right pairs of panels
+  bool self = true;            // make panels that are their own mirror image symmetric
+  bool stitch_lengths = true;  // make the two edges of every stitch equally long
+  double pair_distance_cm = 15;  // a pair's 3D centres must mirror each other within this
+  double self_distance_cm = 3;   // a panel is "nearly symmetric" within this mean vertex distance
+};
+
+struct SymmetryReport {
+  std::vector<std::pair<std::string, std::string>> pairs;  // panels averaged as mirror images
+  std::vector<std::string> self;                           // panels made symmetric
+  int stitches_equalized = 0;
+};
+
+// The class of a panel's mirror image: sleeve_lf <-> sleeve_rf, *_left <-> *_right,
+// top_front_left <-> top_front; empty for a class that is its own mirror image.
+std::string mirror_class(const std::string& panel_class);
+
+// The panel mirrored in the body's mid-plane (x -> -x in 3D and in panel space),
+// its loop normalized again (counter-clockwise, starting at the low-left vertex).
+// `edge_map` (optional) receives, for each edge of `panel`, its index in the result.
+Panel mirrored(const Panel& panel, std::vector<int>* edge_map = nullptr);
+
+// Panel classes are read from Panel::panel_class (the name when it is empty).
+// Panels and stitches keep their names, order and indices; only vertex
+// positions and curvatures change. Rotations and the first vertex of each loop
+// (so each panel's place in 3D) are kept.
+SymmetryReport symmetrize(Pattern& pattern, const SymmetryOptions& options);
+
+}  // namespace nt
