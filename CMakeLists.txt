@@ -42,7 +42,7 @@ if(NEURALTAILOR_WITH_SYNTH AND EXISTS ${PROJECT_SOURCE_DIR}/synth/CMakeLists.txt
 endif()
 
 if(NEURALTAILOR_WITH_PCL)
-  find_package(PCL 1.12 REQUIRED COMPONENTS common io filters kdtree search sample_consensus)
+  find_package(PCL 1.12 REQUIRED COMPONENTS common io filters kdtree search sample_consensus surface)
   add_subdirectory(pipeline)
   add_subdirectory(stages)
   add_subdirectory(apps)

@@ -1,21 +1,122 @@
+// io.write_pattern: the pattern as specification.json and SVG, and, to look at
+// it against the input: the panels placed in 3D (OBJ), the input points
+// coloured by the attention that built each panel (PLY), and a short summary.
+#include "garment/atomic_file.hpp"
+#include "garment/geometry.hpp"
+#include "garment/placement.hpp"
 #include "garment/specification.hpp"
 #include "garment/svg.hpp"
 #include "garment/validate.hpp"
 #include "pipeline/registry.hpp"
 #include "stages/io/output_file.hpp"
+#include "stages/pcl/align.hpp"
+
+#include <nlohmann/json.hpp>
+#include <pcl/conversions.h>
+#include <pcl/io/ply_io.h>
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+#include <pcl/surface/ear_clipping.h>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <sstream>
 
 namespace nt {
+namespace fs = std::filesystem;
+namespace {
+
+// Class colours: hues spaced by the golden angle, the same for a class in every file.
+Eigen::Vector3f class_colour(int index) {
+  const float h = std::fmod(float(index) * 137.508f, 360.f) / 60.f, s = 0.75f, v = 0.9f;
+  const float c = v * s, x = c * (1 - std::fabs(std::fmod(h, 2.f) - 1)), m = v - c;
+  const int sector = int(h) % 6;
+  const Eigen::Vector3f rgb[] = {{c, x, 0}, {x, c, 0}, {0, c, x}, {0, x, c}, {x, 0, c}, {c, 0, x}};
+  return rgb[sector] + Eigen::Vector3f::Constant(m);
+}
+
+// The loop as a polygon: a straight edge is one segment, a curve eight.
+std::vector<Eigen::Vector2d> outline(const Panel& panel) {
+  std::vector<Eigen::Vector2d> points;
+  for (int e = 0; e < int(panel.edges.size()); ++e) {
+    const auto samples = sample_edge(panel, e, panel.edges[size_t(e)].curved ? 9 : 2);
+    points.insert(points.end(), samples.begin(), samples.end() - 1);
+  }
+  return points;
+}
+
+std::vector<std::array<int, 3>> triangulate(const std::vector<Eigen::Vector2d>& polygon) {
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  for (const auto& p : polygon) cloud.push_back(pcl::PointXYZ(float(p.x()), float(p.y()), 0.f));
+  auto mesh = std::make_shared<pcl::PolygonMesh>();
+  pcl::toPCLPointCloud2(cloud, mesh->cloud);
+  pcl::Vertices loop;
+  for (std::uint32_t i = 0; i < polygon.size(); ++i) loop.vertices.push_back(i);
+  mesh->polygons.push_back(loop);
+  pcl::EarClipping clipper;
+  clipper.setInputMesh(mesh);
+  pcl::PolygonMesh out;
+  clipper.process(out);
+  std::vector<std::array<int, 3>> triangles;
+  for (const auto& t : out.polygons)
+    if (t.vertices.size() == 3) triangles.push_back({int(t.vertices[0]), int(t.vertices[1]), int(t.vertices[2])});
+  return triangles;
+}
+
+// Panels as faces (and their outlines as lines), grouped by panel.
+std::string panels_obj(const Pattern& pattern, const Eigen::Affine3d& to_output) {
+  std::ostringstream s;
+  s.precision(6);
+  s << "# " << pattern.panels.size() << " panels of " << pattern.name << ", placed in 3D (cm)\n";
+  int base = 1;
+  for (const Panel& panel : pattern.panels) {
+    if (panel.edges.size() < 2) continue;
+    const auto polygon = outline(panel);
+    s << "g " << panel.name << "\n";
+    for (const auto& p : polygon) {
+      const Eigen::Vector3d v = to_output * to_world(panel, p);
+      s << "v " << v.x() << " " << v.y() << " " << v.z() << "\n";
+    }
+    for (const auto& t : triangulate(polygon)) s << "f " << base + t[0] << " " << base + t[1] << " " << base + t[2] << "\n";
+    s << "l";
+    for (int i = 0; i <= int(polygon.size()); ++i) s << " " << base + i % int(polygon.size());
+    s << "\n";
+    base += int(polygon.size());
+  }
+  return s.str();
+}
+
+std::string summary_json(const Pattern& pattern, const Packet& packet) {
+  nlohmann::json panels = nlohmann::json::array();
+  for (const Panel& p : pattern.panels) {
+    int curved = 0;
+    for (const Edge& e : p.edges) curved += e.curved;
+    panels.push_back({{"name", p.name}, {"class", p.panel_class}, {"edges", p.edges.size()}, {"curved_edges", curved}});
+  }
+  nlohmann::json j = {{"input", packet.source.string()}, {"panel_count", pattern.panels.size()}, {"panels", panels},
+                      {"stitches", pattern.stitches.size()}};
+  for (const auto& [key, value] : packet.metadata) j["metadata"][key] = value;
+  if (!packet.warnings.empty()) j["warnings"] = packet.warnings;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace
 
 class WritePattern : public Stage {
   std::vector<std::string> formats_;
-  std::string source_;
+  std::string source_, frame_;
   bool required_ = true;
 
   void declare(Params& p) override {
-    p.add("formats", &formats_, {"json", "svg"}, "What to write: json (specification.json), svg (pattern.svg)")
-        .choices({"json", "svg"});
+    p.add("formats", &formats_, {"json", "svg"},
+          "What to write: json (specification.json), svg (pattern.svg), obj (panels.obj: the panels placed in "
+          "3D), attention (attention.ply: the input points coloured by panel attention), summary (summary.json)")
+        .choices({"json", "svg", "obj", "attention", "summary"});
     p.add_choice("source", &source_, "auto", {"auto", "prediction", "truth"},
                  "Which pattern: the prediction, the ground truth, or auto (the prediction when there is one)");
+    p.add_choice("frame", &frame_, "input", {"input", "training"},
+                 "Frame of panels.obj and attention.ply: the input file's (undoing pcl.align), or the training frame");
     p.add("required", &required_, true,
           "An input without such a pattern is an error; false: write nothing for it and add a warning");
   }
@@ -34,13 +135,47 @@ class WritePattern : public Stage {
       return;
     }
     validate(*pattern, packet.source.string());
+    const Eigen::Affine3d to_output =
+        frame_ == "input" ? recorded_alignment(packet).value_or(Eigen::Affine3d::Identity()).inverse() : Eigen::Affine3d::Identity();
     for (const auto& f : formats_) {
       if (f == "json") write_specification(*pattern, output_file(packet, "specification.json"));
       if (f == "svg") write_svg(*pattern, output_file(packet, "pattern.svg"));
+      if (f == "obj") write_file_atomic(output_file(packet, "panels.obj"), panels_obj(*pattern, to_output));
+      if (f == "summary") write_file_atomic(output_file(packet, "summary.json"), summary_json(*pattern, packet));
+      if (f == "attention") write_attention(packet, to_output);
     }
+  }
+
+  void write_attention(Packet& packet, const Eigen::Affine3d& to_output) {
+    if (!packet.cloud || packet.attention.rows() == 0 || packet.attention.rows() != Eigen::Index(packet.cloud->size())) {
+      packet.warnings.push_back("no attention.ply: " + std::string(packet.attention.rows() == 0
+                                                                      ? "the model gives no per-point attention"
+                                                                      : "the cloud changed after nn.encode"));
+      return;
+    }
+    pcl::PointCloud<pcl::PointXYZRGB> coloured;
+    for (Eigen::Index i = 0; i < packet.attention.rows(); ++i) {
+      Eigen::Vector3f rgb = Eigen::Vector3f::Zero();
+      for (Eigen::Index c = 0; c < packet.attention.cols(); ++c) rgb += packet.attention(i, c) * class_colour(int(c));
+      const auto& p = (*packet.cloud)[size_t(i)];
+      const Eigen::Vector3d v = to_output * Eigen::Vector3d(p.x, p.y, p.z);
+      pcl::PointXYZRGB q(std::uint8_t(255 * std::min(1.f, rgb.x())), std::uint8_t(255 * std::min(1.f, rgb.y())),
+                         std::uint8_t(255 * std::min(1.f, rgb.z())));
+      q.x = float(v.x()), q.y = float(v.y()), q.z = float(v.z());
+      coloured.push_back(q);
+    }
+    const fs::path target = output_file(packet, "attention.ply");
+    const fs::path temp = target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()));
+    if (pcl::PLYWriter().write(temp.string(), coloured, true, false) < 0) {
+      std::error_code ec;
+      fs::remove(temp, ec);
+      throw StageError("cannot write " + target.string());
+    }
+    fs::rename(temp, target);
   }
 };
 
-NT_REGISTER_STAGE(WritePattern, "io.write_pattern", "Write the pattern as specification.json and an SVG drawing");
+NT_REGISTER_STAGE(WritePattern, "io.write_pattern",
+                  "Write the pattern (specification.json, SVG), its panels in 3D (OBJ), attention colours (PLY), a summary");
 
 }  // namespace nt
