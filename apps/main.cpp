@@ -53,9 +53,16 @@ usage:
       stitch model on its predictions. Checkpoints every epoch: running the
       same command again resumes.
   neuraltailor eval MODEL_DIR --input DATASET [--output DIR] [--mesh sim|scan_imitation]
+                    [--symmetry] [--noise SIGMA_CM] [--padding-tolerance T] [--validation]
       The paper's Table 1 and Table 2 on the dataset's test samples (seen
       types) and unseen types, overall and per type, as Markdown (and JSON
-      in DIR).
+      in DIR). --symmetry applies post.symmetry to the predictions; --noise
+      adds Gaussian noise to the points first; --padding-tolerance sets how
+      predicted rows are read as padding (nn.decode_panels' option);
+      --validation measures the validation split instead (to tune on).
+  neuraltailor sweep CONFIG --input DATASET --output DIR
+      Table 1 and 2 at each noise level of the config's `sweep:` block
+      (configs/robustness_sweep.yaml): sweep.csv, sweep.md and sweep.svg.
   neuraltailor render SAMPLE... --output DIR [--size PIXELS]
       Front and back pictures (PNG) of dataset samples or OBJ garments over
       the body, coloured by panel, and a contact sheet of them all.
@@ -75,7 +82,8 @@ struct Args {
   std::vector<std::string> overrides;
   std::string input, output, shard, mesh = "sim";
   int threads = 1, per_type = -1, size = 320;
-  bool overwrite = false, verbose = false, quiet = false;
+  double noise = 0, padding_tolerance = 0.1;
+  bool overwrite = false, verbose = false, quiet = false, symmetry = false, validation = false;
 };
 
 Args parse(int argc, char** argv, int first) {
@@ -103,6 +111,22 @@ Args parse(int argc, char** argv, int first) {
     else if (s == "--threads") a.threads = number(i, "--threads", 1, 256);
     else if (s == "--per-type") a.per_type = number(i, "--per-type", 0, 1000000);
     else if (s == "--size") a.size = number(i, "--size", 32, 4096);
+    else if (s == "--noise") {
+      const std::string t = value(i, "--noise");
+      char* end = nullptr;
+      a.noise = std::strtod(t.c_str(), &end);
+      if (t.empty() || *end || !(a.noise >= 0 && a.noise <= 100))
+        throw UsageError("--noise expects a sigma in cm from 0 to 100, got \"" + t + "\"");
+    }
+    else if (s == "--padding-tolerance") {
+      const std::string t = value(i, "--padding-tolerance");
+      char* end = nullptr;
+      a.padding_tolerance = std::strtod(t.c_str(), &end);
+      if (t.empty() || *end || !(a.padding_tolerance >= 0))
+        throw UsageError("--padding-tolerance expects a number >= 0, got \"" + t + "\"");
+    }
+    else if (s == "--symmetry") a.symmetry = true;
+    else if (s == "--validation") a.validation = true;
     else if (s == "--overwrite") a.overwrite = true;
     else if (s == "--verbose" || s == "-v") a.verbose = true;
     else if (s == "--quiet" || s == "-q") a.quiet = true;
@@ -203,7 +227,13 @@ int main(int argc, char** argv) {
     if (command == "eval") {
       if (a.positional.size() != 1 || a.input.empty()) throw UsageError("eval takes one MODEL_DIR and --input DATASET");
       if (a.mesh != "sim" && a.mesh != "scan_imitation") throw UsageError("--mesh is sim or scan_imitation");
-      return nt::eval_command(a.positional[0], a.input, a.output, a.mesh, a.threads);
+      return nt::eval_command({a.positional[0], a.input, a.output, a.mesh, a.threads, a.symmetry, a.noise,
+                               a.padding_tolerance, a.validation});
+    }
+    if (command == "sweep") {
+      if (a.positional.size() != 1 || a.input.empty() || a.output.empty())
+        throw UsageError("sweep takes one CONFIG, --input DATASET and --output DIR");
+      return nt::sweep_command(a.positional[0], a.input, a.output, a.threads);
     }
 #endif
 #ifdef NT_WITH_SYNTH

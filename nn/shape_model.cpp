@@ -48,4 +48,8 @@ int64_t ShapeModel::edge_features() {
   return neuraltailor_ ? neuraltailor_->options().decoder.edge_features : baseline_->options().decoder.edge_features;
 }
 
+int64_t ShapeModel::code_size() {
+  return neuraltailor_ ? neuraltailor_->options().decoder.code : baseline_->options().decoder.code;
+}
+
 }  // namespace nt::nn

@@ -27,6 +27,7 @@ class ShapeModel {
   torch::nn::Module& module();
   std::string architecture() const { return neuraltailor_ ? "neuraltailor" : "lstm_baseline"; }
   int64_t edge_features();
+  int64_t code_size();  // the panel code the decoder takes
   explicit operator bool() const { return neuraltailor_ || baseline_; }
 
  private:

@@ -1,3 +1,4 @@
+#include "nn/evaluate.hpp"
 #include "pipeline/registry.hpp"
 #include "stages/io/scan_io.hpp"
 #include "stages/nn/model_option.hpp"
@@ -16,6 +17,11 @@ class Encode : public Stage {
 
   void run(Packet& packet) override {
     const LoadedModels& m = model_.get();
+    const int trained = nn::training_points(m.shape_info);
+    const double ratio = double(packet.cloud->size()) / double(trained);
+    if (ratio > 1.5 || ratio < 1 / 1.5)
+      packet.warnings.push_back("the cloud has " + std::to_string(packet.cloud->size()) + " points but the model was trained on " +
+                                std::to_string(trained) + " (set pcl.resample points to match)");
     Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor> pts = cloud_points(*packet.cloud);
     const torch::Tensor points = torch::from_blob(pts.data(), {1, pts.rows(), 3}, torch::kFloat32);
     torch::NoGradGuard no_grad;
