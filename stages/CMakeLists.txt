@@ -7,9 +7,11 @@ add_library(neuraltailor_stages SHARED
   io/write_mesh.cpp
   io/write_pattern.cpp
   noise/gaussian.cpp
+  pcl/align.cpp
   pcl/filter.cpp
   pcl/resample.cpp
-  pcl/sampling.cpp)
+  pcl/sampling.cpp
+  post/symmetry.cpp)
 add_library(neuraltailor::stages ALIAS neuraltailor_stages)
 target_include_directories(neuraltailor_stages PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_include_directories(neuraltailor_stages SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})

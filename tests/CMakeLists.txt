@@ -47,6 +47,7 @@ add_dependencies(test_pipeline nt_test_no_abi nt_test_wrong_abi neuraltailor_sta
 
 nt_add_test(test_stages PCL SOURCES
   stages/test_scan_io.cpp
+  stages/test_align.cpp
   stages/test_sampling.cpp
   stages/test_stages.cpp)
 add_dependencies(test_stages neuraltailor_stage_crop_box)
@@ -70,4 +71,10 @@ if(TARGET neuraltailor_synth)
       ${CMAKE_CURRENT_BINARY_DIR}/synth_smoke/a)
     set_tests_properties(train_smoke PROPERTIES TIMEOUT 900 FIXTURES_REQUIRED tiny_dataset)
   endif()
+endif()
+if(TARGET neuraltailor_nn)
+  # The shipped model on the shipped examples through configs/neuraltailor.yaml.
+  add_test(NAME examples_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/command/examples_e2e.sh
+    $<TARGET_FILE:neuraltailor> ${CMAKE_CURRENT_BINARY_DIR}/examples_e2e ${PROJECT_SOURCE_DIR})
+  set_tests_properties(examples_e2e PROPERTIES TIMEOUT 600)
 endif()

@@ -17,6 +17,24 @@ done
 grep -q "Table 1" "$work/eval.md" && grep -q "Table 2" "$work/eval.md" && grep -q '| \*\*unseen\*\*' "$work/eval.md" \
   || { cat "$work/eval.md"; exit 1; }
 python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['sets']['unseen']['overall']['patterns'] > 0" "$work/eval/evaluation.json"
+# The noise sweep on the tiny set: a CSV row per level and set, and the plot.
+cat > "$work/sweep.yaml" <<YAML
+sweep:
+  model: $work/model
+  noise_sigma_cm: [0, 0.5, 1.0]
+YAML
+"$nt" sweep "$work/sweep.yaml" --input "$data" --output "$work/sweep" > "$work/sweep.md" 2> "$work/sweep.log"
+python3 - "$work/sweep" <<'PY'
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1] + "/sweep.csv")))
+sets = sorted({r["set"] for r in rows})
+assert sets and set(sets) <= {"seen", "unseen"}, sets  # the tiny set may hold no test samples
+assert [r["sigma_cm"] for r in rows] == [s for s in ["0", "0.5", "1"] for _ in sets], [r["sigma_cm"] for r in rows]
+for r in rows:
+    assert float(r["panel_l2_cm"]) > 0 and 0 <= float(r["panels_pct"]) <= 100 and int(r["patterns"]) > 0, r
+svg = open(sys.argv[1] + "/sweep.svg").read()
+assert svg.count("<polyline") == 2 * len(sets) and "Panel L2" in svg and "#Panels" in svg
+PY
 # The trained model in the pipeline: a draped sample in, a valid pattern out.
 sample=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['train'][0])" "$data/split.json")
 cat > "$work/run.yaml" <<YAML
@@ -43,4 +61,14 @@ grep -q "not a model folder" "$work/bad_run.log" || { cat "$work/bad_run.log"; e
 # A bad model folder is a clear error.
 if "$nt" eval "$work" --input "$data" 2> "$work/bad.log"; then echo "eval of a non-model folder succeeded"; exit 1; fi
 grep -q "model.json" "$work/bad.log" || { cat "$work/bad.log"; exit 1; }
+# Encoding with one model and decoding with another is refused with a clear error.
+if [ -d "$src/models/neuraltailor" ]; then
+  python3 -c "import sys; t = open(sys.argv[1]).read(); open(sys.argv[2], 'w').write(t.replace('model: ' + sys.argv[3], 'model: ' + sys.argv[4], 1))" \
+    "$work/run.yaml" "$work/mixed_run.yaml" "$work/model" "$src/models/neuraltailor"
+  if "$nt" run "$work/mixed_run.yaml" --input "$data/$sample" --output "$work/mixed" --quiet 2> "$work/mixed.log"; then
+    echo "a pipeline mixing two models ran"; exit 1
+  fi
+  grep -q "nn.encode and nn.decode_panels must use the same model" "$work/mixed/run_report.json" \
+    || { cat "$work/mixed/run_report.json"; exit 1; }
+fi
 echo "train smoke: ok"

@@ -8,6 +8,7 @@ add_executable(test_garment
   test_placement.cpp
   test_specification.cpp
   test_svg.cpp
+  test_symmetry.cpp
   test_validate.cpp
 )
 target_link_libraries(test_garment PRIVATE neuraltailor::garment nlohmann_json::nlohmann_json GTest::gtest_main)
