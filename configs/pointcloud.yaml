@@ -3,7 +3,7 @@
 # write the cloud; where the scan has a ground-truth specification.json beside
 # it, write that pattern as JSON and SVG too.
 #
-#   neuraltailor run configs/pointcloud.yaml --input examples --output out/examples
+#   neuraltailor run configs/pointcloud.yaml --input examples --output out/points
 pipeline:
   - stage: io.load_scan
     with: {units: cm}

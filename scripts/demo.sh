@@ -4,5 +4,5 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/build.sh
 build=${BUILD_DIR:-build}
-"$build/apps/neuraltailor" run configs/pointcloud.yaml --input examples --output out/examples "$@"
-echo "results: out/examples (one folder per input; run_report.json lists them)"
+"$build/apps/neuraltailor" run configs/neuraltailor.yaml --input examples --output out/examples "$@"
+echo "results: out/examples (one folder per input: specification.json, pattern.svg, panels.obj, attention.ply, summary.json; run_report.json lists them)"
