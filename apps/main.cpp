@@ -33,6 +33,8 @@ usage:
       Run the pipeline of CONFIG on every scan under DIR (recursively, sorted),
       one output folder per input.
         --threads N     inputs processed at once (default 1)
+        --batch N       inputs each thread takes through the stages together
+                        (the nn stages run them as one batch; default 1)
         --shard I/N     only the I-th of N slices of the input list (0 <= I < N);
                         taken from SLURM_ARRAY_TASK_ID/COUNT when those are set
         --overwrite     redo inputs whose output folder already exists
@@ -81,7 +83,7 @@ struct Args {
   std::vector<std::string> positional;
   std::vector<std::string> overrides;
   std::string input, output, shard, mesh = "sim";
-  int threads = 1, per_type = -1, size = 320;
+  int threads = 1, per_type = -1, size = 320, batch = 1;
   double noise = 0, padding_tolerance = 0.1;
   bool overwrite = false, verbose = false, quiet = false, symmetry = false, validation = false;
 };
@@ -109,6 +111,7 @@ Args parse(int argc, char** argv, int first) {
     else if (s == "--shard") a.shard = value(i, "--shard");
     else if (s == "--mesh") a.mesh = value(i, "--mesh");
     else if (s == "--threads") a.threads = number(i, "--threads", 1, 256);
+    else if (s == "--batch") a.batch = number(i, "--batch", 1, 4096);
     else if (s == "--per-type") a.per_type = number(i, "--per-type", 0, 1000000);
     else if (s == "--size") a.size = number(i, "--size", 32, 4096);
     else if (s == "--noise") {
@@ -170,6 +173,7 @@ int run(const Args& a) {
   o.input = a.input;
   o.output = a.output;
   o.threads = a.threads;
+  o.batch = a.batch;
   o.overwrite = a.overwrite;
   if (a.quiet) o.progress = nt::RunOptions::Progress::Quiet;
   if (!a.shard.empty()) parse_shard(a.shard, o);

@@ -217,4 +217,32 @@ void Pipeline::run(Packet& packet) const {
   }
 }
 
+std::vector<std::string> Pipeline::run(std::vector<Packet>& batch) const {
+  std::vector<std::string> errors(batch.size());
+  for (const auto& s : stages_) {
+    std::vector<size_t> alive;
+    std::vector<Packet> group;
+    for (size_t i = 0; i < batch.size(); ++i)
+      if (errors[i].empty()) {
+        alive.push_back(i);
+        group.push_back(std::move(batch[i]));
+      }
+    if (group.empty()) break;
+    std::vector<std::string> failed(group.size());
+    try {
+      s.stage->run(group);
+    } catch (const BatchError& e) {
+      failed = e.errors;
+      failed.resize(group.size());
+    } catch (const std::exception& e) {
+      failed.assign(group.size(), e.what());
+    }
+    for (size_t k = 0; k < alive.size(); ++k) {
+      batch[alive[k]] = std::move(group[k]);
+      if (!failed[k].empty()) errors[alive[k]] = s.stage->name() + ": " + failed[k];
+    }
+  }
+  return errors;
+}
+
 }  // namespace nt

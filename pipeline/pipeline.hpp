@@ -50,6 +50,10 @@ class Pipeline {
 
   // Every stage in order on one packet. An exception names the stage that threw.
   void run(Packet& packet) const;
+  // Every stage in order on a batch, each stage seeing the packets that have not
+  // failed so far. Returns one error per packet ("stage: message"), empty for
+  // those that went through.
+  std::vector<std::string> run(std::vector<Packet>& batch) const;
 
   const std::vector<StageSlot>& stages() const { return stages_; }
   const InputSelection& inputs() const { return inputs_; }

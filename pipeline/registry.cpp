@@ -13,7 +13,17 @@
 namespace nt {
 
 void Stage::run(std::vector<Packet>& batch) {
-  for (auto& packet : batch) run(packet);
+  std::vector<std::string> errors(batch.size());
+  bool failed = false;
+  for (size_t i = 0; i < batch.size(); ++i) {
+    try {
+      run(batch[i]);
+    } catch (const std::exception& e) {
+      errors[i] = e.what();
+      failed = true;
+    }
+  }
+  if (failed) throw BatchError(std::move(errors));
 }
 
 StageRegistration::StageRegistration(const char* name, const char* description, StageFactory factory) {

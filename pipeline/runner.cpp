@@ -179,41 +179,79 @@ RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, cons
   }
   Progress progress(mine.size(), mode);
 
+  // Each thread takes `batch` inputs at a time through the stages together;
+  // every input keeps its own staging folder, result and error.
+  const size_t batch = size_t(std::max(1, options.batch));
   std::atomic<size_t> next{0};
   auto work = [&] {
-    for (size_t i = next++; i < mine.size(); i = next++) {
-      InputResult& r = summary.results[first + i];
-      const Job& job = mine[i];
-      r.input = job.source.empty() ? fs::path(job.id) : job.source;
-      r.output = job.output;
+    for (size_t begin = next.fetch_add(batch); begin < mine.size(); begin = next.fetch_add(batch)) {
+      const size_t end = std::min(mine.size(), begin + batch);
       const auto t0 = std::chrono::steady_clock::now();
-      std::error_code ec;
-      if (!options.overwrite && fs::is_directory(r.output, ec)) {
-        r.status = "skipped";
-      } else {
-        const fs::path staging = staging_folder(r.output);
+      std::vector<size_t> todo;
+      std::vector<Packet> packets;
+      for (size_t i = begin; i < end; ++i) {
+        InputResult& r = summary.results[first + i];
+        const Job& job = mine[i];
+        r.input = job.source.empty() ? fs::path(job.id) : job.source;
+        r.output = job.output;
+        std::error_code ec;
+        if (!options.overwrite && fs::is_directory(r.output, ec)) {
+          r.status = "skipped";
+          progress.done(job.id, r.status, 0, r.error);
+          continue;
+        }
         Packet packet;
         packet.id = job.id;
         packet.source = job.source;
         packet.metadata = job.metadata;
-        packet.output_dir = staging;
+        packet.output_dir = staging_folder(r.output);
         try {
-          remove_quietly(staging);  // left over from an interrupted run
-          fs::create_directories(staging);
-          pipeline.run(packet);
-          publish(staging, r.output);
-          r.status = "ok";
-          r.warnings = packet.warnings;
-          r.metadata = packet.metadata;
+          remove_quietly(packet.output_dir);  // left over from an interrupted run
+          fs::create_directories(packet.output_dir);
         } catch (const std::exception& e) {
-          remove_quietly(staging);
           r.status = "failed";
           r.error = e.what();
-          r.metadata = packet.metadata;
+          progress.done(job.id, r.status, 0, r.error);
+          continue;
         }
+        todo.push_back(i);
+        packets.push_back(std::move(packet));
       }
-      r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      progress.done(job.id, r.status, r.seconds, r.error);
+      if (packets.empty()) continue;
+      std::vector<std::string> errors;
+      if (packets.size() == 1) {
+        errors.resize(1);
+        try {
+          pipeline.run(packets[0]);
+        } catch (const std::exception& e) {
+          errors[0] = e.what();
+        }
+      } else {
+        errors = pipeline.run(packets);
+      }
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / double(packets.size());
+      for (size_t k = 0; k < todo.size(); ++k) {
+        InputResult& r = summary.results[first + todo[k]];
+        Packet& packet = packets[k];
+        r.metadata = packet.metadata;
+        if (errors[k].empty()) {
+          try {
+            publish(packet.output_dir, r.output);
+            r.status = "ok";
+            r.warnings = packet.warnings;
+          } catch (const std::exception& e) {
+            errors[k] = e.what();
+          }
+        }
+        if (!errors[k].empty()) {
+          remove_quietly(packet.output_dir);
+          r.status = "failed";
+          r.error = errors[k];
+        }
+        r.seconds = seconds;
+        progress.done(mine[todo[k]].id, r.status, r.seconds, r.error);
+      }
     }
   };
   const int threads = std::max(1, std::min<int>(options.threads, int(std::max<size_t>(mine.size(), 1))));
@@ -230,6 +268,7 @@ RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, cons
   report["output"] = options.output.string();
   report["shard"] = {{"index", options.shard_index}, {"count", options.shard_count}};
   report["threads"] = threads;
+  report["batch"] = int(batch);
   report["inputs"] = nlohmann::json::array();
   for (const auto& r : summary.results) {
     if (r.status == "ok") ++summary.ok;

@@ -16,6 +16,7 @@ struct RunOptions {
   std::filesystem::path input;   // a folder or one file
   std::filesystem::path output;  // the output root
   int threads = 1;
+  int batch = 1;        // inputs each thread takes through the stages together
   int shard_index = 0;  // 0-based
   int shard_count = 1;
   bool overwrite = false;

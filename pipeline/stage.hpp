@@ -33,7 +33,10 @@ class Stage {
   virtual Needs needs() const { return {}; }
   virtual Data provides() const { return Data::None; }
   virtual void run(Packet& packet) = 0;
-  virtual void run(std::vector<Packet>& batch);  // default: one by one
+  // Several packets at once (the runner's --batch). The default runs them one by
+  // one. An override either finishes every packet, or throws BatchError saying
+  // which failed (the others finished), or throws anything else for all of them.
+  virtual void run(std::vector<Packet>& batch);
 
   const std::string& name() const { return name_; }  // the registered name
 
@@ -47,6 +50,15 @@ class Stage {
 class StageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+};
+
+// Thrown by Stage::run(batch) when some packets of the batch failed: `errors`
+// holds one message per packet, empty for those that finished.
+class BatchError : public std::runtime_error {
+ public:
+  explicit BatchError(std::vector<std::string> errors)
+      : std::runtime_error("some packets of the batch failed"), errors(std::move(errors)) {}
+  std::vector<std::string> errors;
 };
 
 using StageFactory = std::function<std::unique_ptr<Stage>()>;

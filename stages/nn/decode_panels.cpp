@@ -3,6 +3,8 @@
 #include "pipeline/registry.hpp"
 #include "stages/nn/model_option.hpp"
 
+#include <algorithm>
+
 namespace nt {
 
 class DecodePanels : public Stage {
@@ -22,27 +24,62 @@ class DecodePanels : public Stage {
   Data provides() const override { return Data::Panels; }
 
   void run(Packet& packet) override {
+    std::vector<Packet*> one{&packet};
+    decode(one);
+  }
+
+  // All codes through the decoder as one batch; a packet whose codes or
+  // pattern are wrong fails alone (BatchError), the others go on.
+  void run(std::vector<Packet>& batch) override {
+    std::vector<Packet*> all;
+    for (auto& p : batch) all.push_back(&p);
+    decode(all);
+  }
+
+  void decode(const std::vector<Packet*>& packets) const {
     const LoadedModels& m = model_.get();
     const int64_t code = const_cast<nn::ShapeModel&>(m.shape).code_size(), classes = int64_t(m.shape_info.classes.size());
-    if (packet.codes.cols() != code || packet.codes.rows() != classes)
-      throw StageError(packet.source.string() + ": the codes are " + std::to_string(packet.codes.rows()) + " x " +
-                       std::to_string(packet.codes.cols()) + " but " + model_.folder.string() + " decodes " +
-                       std::to_string(classes) + " x " + std::to_string(code) +
-                       ": nn.encode and nn.decode_panels must use the same model");
-    Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> codes = packet.codes;
-    const torch::Tensor c = torch::from_blob(codes.data(), {1, codes.rows(), codes.cols()}, torch::kFloat32);
-    torch::NoGradGuard no_grad;
-    const nn::ShapePrediction p = const_cast<nn::ShapeModel&>(m.shape).decode(c);
-    nn::PredictionReading reading;
-    reading.closure_tolerance_cm = closure_cm_;
-    reading.padding_tolerance = padding_tolerance_;
-    nn::PredictedPattern predicted =
-        nn::pattern_from_prediction(p.edges[0], p.placement[0], m.shape_info.stats, m.shape_info.classes, reading);
-    for (const auto& panel : predicted.open_loops)
-      packet.warnings.push_back("panel " + panel + " did not close; an edge was added");
-    predicted.pattern.name = packet.source.stem().string();
-    validate(predicted.pattern, packet.source.string() + " (predicted)");
-    packet.pattern = std::move(predicted.pattern);
+    std::vector<std::string> errors(packets.size());
+    std::vector<torch::Tensor> codes;
+    std::vector<size_t> good;
+    for (size_t i = 0; i < packets.size(); ++i) {
+      const Packet& packet = *packets[i];
+      if (packet.codes.cols() != code || packet.codes.rows() != classes) {
+        errors[i] = packet.source.string() + ": the codes are " + std::to_string(packet.codes.rows()) + " x " +
+                    std::to_string(packet.codes.cols()) + " but " + model_.folder.string() + " decodes " +
+                    std::to_string(classes) + " x " + std::to_string(code) +
+                    ": nn.encode and nn.decode_panels must use the same model";
+        continue;
+      }
+      Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> c = packet.codes;
+      codes.push_back(torch::from_blob(c.data(), {c.rows(), c.cols()}, torch::kFloat32).clone());
+      good.push_back(i);
+    }
+    if (!good.empty()) {
+      torch::NoGradGuard no_grad;
+      const nn::ShapePrediction p = const_cast<nn::ShapeModel&>(m.shape).decode(torch::stack(codes));
+      nn::PredictionReading reading;
+      reading.closure_tolerance_cm = closure_cm_;
+      reading.padding_tolerance = padding_tolerance_;
+      for (size_t k = 0; k < good.size(); ++k) {
+        Packet& packet = *packets[good[k]];
+        try {
+          nn::PredictedPattern predicted = nn::pattern_from_prediction(p.edges[int64_t(k)], p.placement[int64_t(k)],
+                                                                       m.shape_info.stats, m.shape_info.classes, reading);
+          predicted.pattern.name = packet.source.stem().string();
+          validate(predicted.pattern, packet.source.string() + " (predicted)");
+          for (const auto& panel : predicted.open_loops)
+            packet.warnings.push_back("panel " + panel + " did not close; an edge was added");
+          packet.pattern = std::move(predicted.pattern);
+        } catch (const std::exception& e) {
+          errors[good[k]] = e.what();
+        }
+      }
+    }
+    const bool failed = std::any_of(errors.begin(), errors.end(), [](const std::string& e) { return !e.empty(); });
+    if (!failed) return;
+    if (packets.size() == 1) throw StageError(errors[0]);
+    throw BatchError(errors);
   }
 };
 

@@ -3,6 +3,8 @@
 #include "stages/io/scan_io.hpp"
 #include "stages/nn/model_option.hpp"
 
+#include <map>
+
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -16,23 +18,45 @@ class Encode : public Stage {
   Data provides() const override { return Data::Codes | Data::Attention; }
 
   void run(Packet& packet) override {
+    std::vector<Packet*> one{&packet};
+    encode(one);
+  }
+
+  // Clouds of the same size go through the network as one batch. Everything is
+  // computed before any packet changes, so a failure leaves the batch as it was.
+  void run(std::vector<Packet>& batch) override {
+    std::map<size_t, std::vector<Packet*>> by_size;
+    for (auto& p : batch) by_size[p.cloud ? p.cloud->size() : 0].push_back(&p);
+    for (auto& [size, group] : by_size)
+      if (size == 0) return Stage::run(batch);  // one by one: the empty ones fail alone
+    for (auto& [size, group] : by_size) encode(group);
+  }
+
+  void encode(const std::vector<Packet*>& group) const {
     const LoadedModels& m = model_.get();
     const int trained = nn::training_points(m.shape_info);
-    const double ratio = double(packet.cloud->size()) / double(trained);
-    if (ratio > 1.5 || ratio < 1 / 1.5)
-      packet.warnings.push_back("the cloud has " + std::to_string(packet.cloud->size()) + " points but the model was trained on " +
-                                std::to_string(trained) + " (set pcl.resample points to match)");
-    Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor> pts = cloud_points(*packet.cloud);
-    const torch::Tensor points = torch::from_blob(pts.data(), {1, pts.rows(), 3}, torch::kFloat32);
+    std::vector<torch::Tensor> clouds;
+    for (const Packet* p : group) {
+      Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor> pts = cloud_points(*p->cloud);
+      clouds.push_back(torch::from_blob(pts.data(), {pts.rows(), 3}, torch::kFloat32).clone());
+    }
     torch::NoGradGuard no_grad;
-    auto [codes, attention] = const_cast<nn::ShapeModel&>(m.shape).encode(m.shape_info.stats.standardize_points(points).to(torch::kFloat32));
-    const torch::Tensor c = codes[0].contiguous().to(torch::kFloat32);
-    packet.codes = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-        c.data_ptr<float>(), c.size(0), c.size(1));
-    if (attention.defined()) {
-      const torch::Tensor a = attention[0].contiguous().to(torch::kFloat32);
-      packet.attention = Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-          a.data_ptr<float>(), a.size(0), a.size(1));
+    const torch::Tensor points = m.shape_info.stats.standardize_points(torch::stack(clouds)).to(torch::kFloat32);
+    auto [codes, attention] = const_cast<nn::ShapeModel&>(m.shape).encode(points);
+    using Rows = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+    for (size_t i = 0; i < group.size(); ++i) {
+      Packet& packet = *group[i];
+      const double ratio = double(packet.cloud->size()) / double(trained);
+      if (ratio > 1.5 || ratio < 1 / 1.5)
+        packet.warnings.push_back("the cloud has " + std::to_string(packet.cloud->size()) +
+                                  " points but the model was trained on " + std::to_string(trained) +
+                                  " (set pcl.resample points to match)");
+      const torch::Tensor c = codes[int64_t(i)].contiguous().to(torch::kFloat32);
+      packet.codes = Eigen::Map<const Rows>(c.data_ptr<float>(), c.size(0), c.size(1));
+      if (attention.defined()) {
+        const torch::Tensor a = attention[int64_t(i)].contiguous().to(torch::kFloat32);
+        packet.attention = Eigen::Map<const Rows>(a.data_ptr<float>(), a.size(0), a.size(1));
+      }
     }
   }
 };

@@ -24,6 +24,19 @@ share = right / len(rows)
 print(f"panel count right on {right} of {len(rows)} examples ({100 * share:.0f} %)")
 assert share >= 0.8, "fewer than 80 % of the examples have the right panel count"
 PY
+# Batched through the stages (--batch 4), the patterns are the same.
+"$nt" run "$src/configs/neuraltailor.yaml" --input "$src/examples" --output "$work/batched" --batch 4 --quiet
+python3 - "$src/examples" "$work/out" "$work/batched" <<'PY'
+import json, os, sys
+examples, one, batched = sys.argv[1:]
+worst = 0
+for t in sorted(os.listdir(examples)):
+    a, b = (json.load(open(os.path.join(d, t, t + "_scan", "specification.json")))["pattern"]["panels"] for d in (one, batched))
+    assert sorted(a) == sorted(b), t
+    worst = max([worst] + [abs(p - q) for n in a for u, v in zip(a[n]["vertices"], b[n]["vertices"]) for p, q in zip(u, v)])
+print(f"largest vertex difference, batch 1 against batch 4: {worst:.6f} cm")
+assert worst < 1e-3
+PY
 # The same scan in a scanner's frame: Z up, metres, 1.5 m off the origin
 # sideways and 0.4 m in depth (not in height: pcl.align keeps the height, as
 # the network reads it).

@@ -29,6 +29,20 @@ class ReadText : public Stage {
 };
 NT_REGISTER_STAGE(ReadText, "test.read_text", "Copy the input text to the output (fails on 'bad')")
 
+std::atomic<int> largest_batch{0};
+
+// Sees batches whole: records their size, and marks each packet with its batch size.
+class BatchSizes : public Stage {
+  Needs needs() const override { return Data::Mesh; }
+  void run(Packet& packet) override { packet.metadata["batch"] = "1"; }
+  void run(std::vector<Packet>& batch) override {
+    for (int seen = largest_batch; int(batch.size()) > seen && !largest_batch.compare_exchange_weak(seen, int(batch.size()));) {
+    }
+    for (auto& p : batch) p.metadata["batch"] = std::to_string(batch.size());
+  }
+};
+NT_REGISTER_STAGE(BatchSizes, "test.batch_sizes", "Record the size of the batches it is given")
+
 class Model : public Stage {
   std::filesystem::path model_;
   double scale_ = 0.5;

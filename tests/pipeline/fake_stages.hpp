@@ -10,6 +10,8 @@ namespace nt::test {
 
 // How many times test.read_text ran (to see skips).
 extern std::atomic<int> text_runs;
+// The largest batch test.batch_sizes was given.
+extern std::atomic<int> largest_batch;
 
 // A fresh temporary folder per call.
 inline std::filesystem::path temp_dir(const std::string& tag) {

@@ -107,6 +107,31 @@ TEST_F(RunnerTest, GoesOnPastABadInputAndLeavesNothingOfIt) {
   EXPECT_EQ(s.failed, 1);
 }
 
+TEST_F(RunnerTest, BatchesGoThroughTheStagesTogetherAndFailAlone) {
+  test::write_text(dir / "b.yaml",
+                   "inputs: {include: ['*.txt']}\npipeline:\n  - stage: test.read_text\n  - stage: test.batch_sizes\n");
+  const Pipeline batched = Pipeline::load(dir / "b.yaml");
+  for (const char* name : {"1", "2", "3", "4", "5"}) test::write_text(in / (std::string(name) + ".txt"), "good");
+  test::write_text(in / "2.txt", "bad");
+  RunOptions o;
+  o.input = in;
+  o.output = out;
+  o.batch = 3;
+  o.progress = RunOptions::Progress::Quiet;
+  test::largest_batch = 0;
+  const RunSummary s = run_folder(batched, o);
+  EXPECT_EQ(s.ok, 4);
+  EXPECT_EQ(s.failed, 1);
+  // Inputs 1-3 form a batch, of which 2 fails in the first stage: the second
+  // stage sees 1 and 3 together; then 4 and 5.
+  EXPECT_EQ(test::largest_batch, 2);
+  const auto report = nlohmann::json::parse(read(out / "run_report.json"));
+  EXPECT_EQ(report["batch"], 3);
+  EXPECT_EQ(report["inputs"][1]["error"], "test.read_text: " + (in / "2.txt").string() + ": marked bad");
+  EXPECT_FALSE(fs::exists(out / "2"));
+  for (const char* name : {"1", "3", "4", "5"}) EXPECT_TRUE(fs::exists(out / name / "copy.txt")) << name;
+}
+
 TEST_F(RunnerTest, ReportsAnUnreadableEntryAndGoesOn) {
   test::write_text(in / "a.txt", "a");
   fs::create_symlink("loop.txt", in / "loop.txt");  // a link to itself cannot be read, even by root
