@@ -218,17 +218,7 @@ RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, cons
         packets.push_back(std::move(packet));
       }
       if (packets.empty()) continue;
-      std::vector<std::string> errors;
-      if (packets.size() == 1) {
-        errors.resize(1);
-        try {
-          pipeline.run(packets[0]);
-        } catch (const std::exception& e) {
-          errors[0] = e.what();
-        }
-      } else {
-        errors = pipeline.run(packets);
-      }
+      std::vector<std::string> errors = pipeline.run(packets);
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / double(packets.size());
       for (size_t k = 0; k < todo.size(); ++k) {

@@ -1,11 +1,9 @@
 #include "pipeline/registry.hpp"
 #include "stages/io/output_file.hpp"
+#include "stages/io/ply_file.hpp"
 
-#include <pcl/io/ply_io.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
-
-#include <unistd.h>
 
 namespace nt {
 namespace fs = std::filesystem;
@@ -25,15 +23,7 @@ class WriteCloud : public Stage {
   Needs needs() const override { return Data::Cloud; }
 
   void run(Packet& packet) override {
-    const fs::path target = output_file(packet, file_);
-    const fs::path temp = target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()));
-    pcl::PLYWriter writer;
-    if (writer.write(temp.string(), *packet.cloud, binary_, false) < 0) {
-      std::error_code ec;
-      fs::remove(temp, ec);
-      throw StageError("cannot write " + target.string());
-    }
-    fs::rename(temp, target);
+    write_ply_atomic(*packet.cloud, output_file(packet, file_), binary_);
   }
 };
 

@@ -9,16 +9,14 @@
 #include "garment/validate.hpp"
 #include "pipeline/registry.hpp"
 #include "stages/io/output_file.hpp"
+#include "stages/io/ply_file.hpp"
 #include "stages/pcl/align.hpp"
 
 #include <nlohmann/json.hpp>
 #include <pcl/conversions.h>
-#include <pcl/io/ply_io.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/surface/ear_clipping.h>
-
-#include <unistd.h>
 
 #include <cmath>
 #include <sstream>
@@ -164,14 +162,7 @@ class WritePattern : public Stage {
       q.x = float(v.x()), q.y = float(v.y()), q.z = float(v.z());
       coloured.push_back(q);
     }
-    const fs::path target = output_file(packet, "attention.ply");
-    const fs::path temp = target.parent_path() / ("." + target.filename().string() + ".tmp" + std::to_string(getpid()));
-    if (pcl::PLYWriter().write(temp.string(), coloured, true, false) < 0) {
-      std::error_code ec;
-      fs::remove(temp, ec);
-      throw StageError("cannot write " + target.string());
-    }
-    fs::rename(temp, target);
+    write_ply_atomic(coloured, output_file(packet, "attention.ply"), true);
   }
 };
 

@@ -27,8 +27,7 @@ class Encode : public Stage {
   void run(std::vector<Packet>& batch) override {
     std::map<size_t, std::vector<Packet*>> by_size;
     for (auto& p : batch) by_size[p.cloud ? p.cloud->size() : 0].push_back(&p);
-    for (auto& [size, group] : by_size)
-      if (size == 0) return Stage::run(batch);  // one by one: the empty ones fail alone
+    if (by_size.count(0)) return Stage::run(batch);  // one by one: the packets without a cloud fail alone
     for (auto& [size, group] : by_size) encode(group);
   }
 
