@@ -72,9 +72,9 @@ double panel_l2_cm(const Panel& truth, const Panel& prediction) {
 }
 
 double rotation_l2(const Panel& truth, const Panel& prediction) {
-  return (quaternion_xyzw(quaternion_from_euler_deg(truth.rotation_deg)) -
-          quaternion_xyzw(quaternion_from_euler_deg(prediction.rotation_deg)))
-      .norm();
+  const Eigen::Vector4d q = quaternion_xyzw(quaternion_from_euler_deg(truth.rotation_deg));
+  const Eigen::Vector4d p = quaternion_xyzw(quaternion_from_euler_deg(prediction.rotation_deg));
+  return std::min((q - p).norm(), (q + p).norm());
 }
 
 double translation_l2_cm(const Panel& truth, const Panel& prediction) {

@@ -31,9 +31,8 @@ std::vector<Eigen::Vector2d> panel_point_list(const Panel& panel, int edge_count
 // the true panel's edge count.
 double panel_l2_cm(const Panel& truth, const Panel& prediction);
 
-// Euclidean distance of the (x, y, z, w) quaternions, each with w >= 0 as
-// garment/placement.hpp makes them. Taken literally: no minimum over q and -q,
-// so two rotations near w = 0 can be far apart although nearly equal.
+// Euclidean distance of the (x, y, z, w) quaternions, min(|q - p|, |q + p|):
+// q and -q are one rotation, and back panels sit at 180 degrees where w = 0.
 double rotation_l2(const Panel& truth, const Panel& prediction);
 // Distance (cm) of the universal translations.
 double translation_l2_cm(const Panel& truth, const Panel& prediction);

@@ -94,6 +94,19 @@ TEST(Metrics, RotationAndTranslationDistances) {
   EXPECT_NEAR(m.translation_l2_cm(), (5 + sleeve_shift) / 3, 1e-12);
 }
 
+TEST(Metrics, RotationDistanceDoesNotDependOnTheQuaternionSign) {
+  // A back panel turned 180 degrees about Y, and a prediction 0.23 degrees off it
+  // the other way round: w changes sign, the rotations are nearly equal.
+  Pattern t = truth_pattern(), p = t;
+  t.panels[0].rotation_deg = {0, 180, 0};
+  p.panels[0].rotation_deg = {0, -179.77, 0};
+  const double angle = 0.23 * M_PI / 180;
+  const PatternMetrics m = evaluate_pattern(t, p, PanelClasses::defaults());
+  // |q - p| for unit quaternions half an angle apart: 2 sin(angle / 4); the other two panels are exact.
+  EXPECT_NEAR(m.rotation_l2(), 2 * std::sin(angle / 4) / 3, 1e-9);
+  EXPECT_LT(m.rotation_l2(), 0.002);
+}
+
 TEST(Metrics, StitchPrecisionAndRecall) {
   const Pattern t = truth_pattern();
   Pattern p = t;
