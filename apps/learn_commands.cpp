@@ -3,6 +3,11 @@
 #include "apps/learn_commands.hpp"
 
 #include "garment/atomic_file.hpp"
+#include "garment/dataset.hpp"
+#include "garment/metrics.hpp"
+#include "garment/panel_classes.hpp"
+#include "garment/specification.hpp"
+#include "nn/distributed.hpp"
 #include "nn/evaluate.hpp"
 #include "nn/predict.hpp"
 #include "nn/threads.hpp"
@@ -12,7 +17,11 @@
 #include "pipeline/errors.hpp"
 #include "pipeline/params.hpp"
 #include "pipeline/pipeline.hpp"
+#include "pipeline/runner.hpp"
 
+#include <unistd.h>
+
+#include <ATen/CPUGeneratorImpl.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -20,6 +29,8 @@
 #include <cmath>
 #include <sstream>
 #include <cstdio>
+#include <fstream>
+#include <map>
 #include <thread>
 
 namespace fs = std::filesystem;
@@ -30,14 +41,20 @@ namespace {
 struct TrainConfig {
   fs::path data;
   std::string input, architecture, sizes;
-  int points = 2000, epochs = 350, batch = 30, patience = 50, seed = 1, threads = 2;
+  int points = 2000, dense_points = 0, epochs = 350, batch = 30, patience = 50, seed = 1, threads = 2;
   int stitch_epochs = 60, stitch_patience = 15;
-  double max_lr = 0.002, max_hours = 0;
+  double max_lr = 0.002, max_hours = 0, jitter_cm = 0.1, stitch_noise_cm = 0.3;
 
   void declare(Params& p) {
     p.add("data", &data, fs::path(), "Dataset folder with split.json (relative to this file)");
     p.add_choice("input", &input, "sim", {"sim", "scan_imitation"}, "Which mesh of each sample the clouds come from");
-    p.add("points", &points, 2000, "Points per cloud, sampled by area").min(16);
+    p.add("points", &points, 2000, "Points per cloud the network sees, drawn afresh every epoch").min(16);
+    p.add("dense_points", &dense_points, 0, "Points sampled by area and cached per garment to draw from (0: 8 x points)")
+        .min(0);
+    p.add("jitter_cm", &jitter_cm, 0.1, "Gaussian jitter of the training points, cm").range(0, 10);
+    p.add("stitch_noise_cm", &stitch_noise_cm, 0.3,
+          "The stitch model also learns from predictions on clouds with this much Gaussian noise (0: clean only)")
+        .range(0, 10);
     p.add_choice("architecture", &architecture, "neuraltailor", {"neuraltailor", "lstm_baseline", "lstm_baseline_tags"},
                  "The shape model");
     p.add_choice("sizes", &sizes, "paper", {"paper", "small", "tiny"},
@@ -76,12 +93,14 @@ void scale_sizes(Options& o, const std::string& sizes) {
   o.decoder.layers = sizes == "small" ? 2 : 1;
 }
 
-std::string recipe(const TrainConfig& c, const std::string& config_file, size_t train_count, size_t validation_count) {
+std::string recipe(const TrainConfig& c, const std::string& config_file, size_t train_count, size_t validation_count,
+                   int processes) {
   nlohmann::json j = {{"config", fs::absolute(config_file).string()}, {"data", fs::absolute(c.data).string()},
                       {"input", c.input}, {"points", c.points}, {"architecture", c.architecture}, {"sizes", c.sizes},
                       {"epochs", c.epochs}, {"batch", c.batch}, {"max_lr", c.max_lr}, {"patience", c.patience},
                       {"seed", c.seed}, {"threads", c.threads}, {"train_samples", train_count},
-                      {"validation_samples", validation_count},
+                      {"validation_samples", validation_count}, {"processes", processes},
+                      {"jitter_cm", c.jitter_cm}, {"dense_points", c.dense_points},
                       {"machine", std::to_string(std::thread::hardware_concurrency()) + " CPU threads"}};
   return j.dump();
 }
@@ -94,7 +113,8 @@ void replace_folder(const fs::path& from, const fs::path& to) {
 
 }  // namespace
 
-int train_command(const std::string& config, const std::string& output, const std::vector<std::string>& overrides) {
+int train_command(const std::string& config, const std::string& output, const std::vector<std::string>& overrides,
+                  int nproc, const std::vector<std::string>& argv) {
   const ConfigValue root = read_yaml(config);
   TrainConfig c;
   Params params;
@@ -112,11 +132,28 @@ int train_command(const std::string& config, const std::string& output, const st
                       "dataset folder \"" + c.data.string() + "\" does not exist");
   nn::configure_threads(c.threads);
   const auto start = std::chrono::steady_clock::now();
+  std::vector<int> workers;
+  if (nproc > 1 && !std::getenv("RANK")) {
+    std::vector<std::string> args;
+    for (size_t i = 0; i < argv.size(); ++i) {
+      if (argv[i] == "--nproc") {
+        ++i;
+        continue;
+      }
+      args.push_back(argv[i]);
+    }
+    workers = nn::spawn_local_workers(nproc, args);
+    std::fprintf(stderr, "data-parallel training: %d processes on this machine (MASTER_PORT %s)\n", nproc,
+                 std::getenv("MASTER_PORT"));
+  }
+  const std::unique_ptr<nn::DataParallel> parallel = nn::DataParallel::from_environment();
+  const bool writer = !parallel || parallel->rank() == 0;
 
   nn::DataOptions data;
   data.root = c.data;
   data.input = c.input;
   data.points = c.points;
+  data.dense_points = c.dense_points;
   const DatasetSplit split = nn::read_dataset_split(c.data);
   std::fprintf(stderr, "reading %zu training and %zu validation samples of %s\n", split.train.size(),
                split.validation.size(), c.data.c_str());
@@ -133,16 +170,22 @@ int train_command(const std::string& config, const std::string& output, const st
     const int64_t f = so.neuraltailor.encoder.out_features();
     so.neuraltailor.attention_hidden = {f, f};
   }
+  so.points = c.points;
+  so.jitter_cm = c.jitter_cm;
   so.epochs = c.epochs;
   so.batch = c.batch;
   so.max_lr = c.max_lr;
   so.patience = c.patience;
   so.max_hours = c.max_hours;
   so.seed = std::uint64_t(c.seed);
-  so.recipe_json = recipe(c, config, train.size(), validation.size());
+  so.recipe_json = recipe(c, config, train.size(), validation.size(), parallel ? parallel->world() : 1);
+  so.parallel = parallel.get();
+  so.progress = writer;
   const fs::path out(output);
-  std::fprintf(stderr, "training the %s shape model (%s sizes)\n", so.architecture.c_str(), c.sizes.c_str());
+  if (writer) std::fprintf(stderr, "training the %s shape model (%s sizes)\n", so.architecture.c_str(), c.sizes.c_str());
   const nn::ShapeTrainingResult shape = nn::train_shape_model(so, train, validation, data.classes, out / "training" / "shape");
+  if (!writer) return 0;  // the other ranks' work ends with the shape model
+  if (nn::wait_for_workers(workers) > 0) throw std::runtime_error("a data-parallel training process failed");
   replace_folder(out / "training" / "shape" / "model", out / "shape");
   std::fprintf(stderr, "shape model: best validation loss %.4f at epoch %d of %d (%.2f h)%s\n", shape.best_validation,
                shape.best_epoch + 1, shape.epochs_run, shape.hours,
@@ -154,13 +197,27 @@ int train_command(const std::string& config, const std::string& output, const st
   if (!shape.out_of_time) {
     nn::ShapeModelInfo info;
     nn::ShapeModel model = nn::ShapeModel::load(out / "shape", &info);
-    auto examples = [&](const std::vector<nn::TrainingSample>& samples) {
-      std::vector<torch::Tensor> clouds;
-      for (const auto& s : samples) clouds.push_back(s.points);
-      const auto predictions = nn::predict_patterns(model, info, clouds);
+    // The predictions read as inference reads them, from the clouds evaluation
+    // uses and (for training) from other draws of the points with noise.
+    auto examples = [&](const std::vector<nn::TrainingSample>& samples, bool noisy_too) {
       std::vector<nn::StitchExample> out_examples;
-      for (size_t i = 0; i < samples.size(); ++i)
-        out_examples.push_back(nn::label_prediction(samples[i].truth, predictions[i].pattern.pattern, samples[i].type));
+      torch::Generator noise = at::detail::createCPUGenerator(std::uint64_t(c.seed));
+      for (int pass = 0; pass < (noisy_too && c.stitch_noise_cm > 0 ? 2 : 1); ++pass) {
+        std::vector<torch::Tensor> clouds;
+        for (const auto& s : samples) {
+          torch::Tensor cloud = nn::fixed_points(s, c.points);
+          if (pass == 1) {
+            const int64_t rest = s.points.size(0) - c.points;
+            cloud = rest >= c.points ? s.points.narrow(0, c.points, c.points) : cloud;
+            cloud = cloud + c.stitch_noise_cm * torch::randn(cloud.sizes(), noise, cloud.options());
+          }
+          clouds.push_back(cloud);
+        }
+        const auto predictions = nn::predict_patterns(model, info, clouds);
+        for (size_t i = 0; i < samples.size(); ++i)
+          out_examples.push_back(nn::label_prediction(samples[i].truth, predictions[i].pattern.pattern,
+                                                      samples[i].type));
+      }
       return out_examples;
     };
     std::fprintf(stderr, "training the stitch model on the shape model's predictions\n");
@@ -169,10 +226,12 @@ int train_command(const std::string& config, const std::string& output, const st
     st.patience = c.stitch_patience;
     st.seed = std::uint64_t(c.seed);
     st.recipe_json = so.recipe_json;
-    const nn::StitchTrainingResult stitch = nn::train_stitch_model(st, examples(train), examples(validation), out / "training" / "stitch");
+    const nn::StitchTrainingResult stitch =
+        nn::train_stitch_model(st, examples(train, true), examples(validation, false), out / "training" / "stitch");
     replace_folder(out / "training" / "stitch" / "model", out / "stitch");
     summary["stitch"] = {{"epochs_run", stitch.epochs_run}, {"best_epoch", stitch.best_epoch},
                          {"validation_precision", stitch.best.precision}, {"validation_recall", stitch.best.recall},
+                         {"threshold", stitch.threshold},
                          {"hours", stitch.hours}};
   }
   summary["recipe"] = nlohmann::json::parse(so.recipe_json);
@@ -184,76 +243,201 @@ int train_command(const std::string& config, const std::string& output, const st
 
 namespace {
 
-struct EvalModels {
-  nn::ShapeModel shape;
-  nn::ShapeModelInfo info;
-  nn::StitchMlp stitch{nullptr};
-  nn::StitchModelInfo stitch_info;
-  fs::path dir;
+// One evaluation: the pipeline of `config` (the nn stages pointed at the model)
+// run over the test samples of the seen types and the unseen types, and the
+// metrics computed from the specification.json files it writes: what `run`
+// gives a user, measured.
+struct EvalPlan {
+  fs::path config, model, dataset, output;
+  std::string mesh = "sim";
+  double noise_sigma_cm = 0;
+  int seed = 0, threads = 1, batch = 1;
+  bool validation = false, drape = false;
+  std::vector<std::string> overrides;
 };
 
-EvalModels load_eval_models(const fs::path& dir) {
-  EvalModels m;
-  m.dir = dir;
-  m.shape = nn::ShapeModel::load(fs::exists(dir / "shape") ? dir / "shape" : dir, &m.info);
-  if (fs::exists(dir / "stitch")) {
-    nn::LoadedStitchMlp l = nn::load_stitch_mlp(dir / "stitch");
-    m.stitch = l.model;
-    m.stitch_info = l.info;
-  }
-  return m;
+struct EvalSample {
+  std::string set, id, type;
+  fs::path mesh, truth;
+};
+
+std::vector<EvalSample> eval_samples(const EvalPlan& plan) {
+  const DatasetSplit split = nn::read_dataset_split(plan.dataset);
+  std::vector<std::pair<std::string, const std::vector<std::string>*>> sets;
+  if (plan.validation) sets.emplace_back("validation", &split.validation);
+  else sets = {{"seen", &split.test}, {"unseen", &split.unseen}};
+  std::vector<EvalSample> out;
+  for (const auto& [name, ids] : sets)
+    for (const std::string& id : *ids) {
+      const DatasetSample sample{garment_type_of_folder(fs::path(id).parent_path().string()), id, plan.dataset / id};
+      out.push_back({name, id, sample.type, plan.mesh == "scan_imitation" ? sample.scan_mesh() : sample.sim_mesh(),
+                     sample.specification()});
+    }
+  if (out.empty())
+    throw std::runtime_error(plan.dataset.string() + ": split.json lists no " +
+                             (plan.validation ? "validation" : "test or unseen") + " samples");
+  return out;
 }
 
-using SampleSets = std::vector<std::pair<std::string, std::vector<nn::TrainingSample>>>;
-
-// The test samples of the seen types and the unseen types, sampled with as many
-// points as the model was trained with.
-SampleSets load_eval_sets(const fs::path& dataset, const std::string& input_kind, const nn::ShapeModelInfo& info,
-                          bool validation = false) {
-  nn::DataOptions data;
-  data.root = dataset;
-  data.input = input_kind;
-  data.classes = info.classes;
-  data.points = nn::training_points(info);
-  const DatasetSplit split = nn::read_dataset_split(dataset);
-  SampleSets sets;
-  if (validation) {
-    sets.emplace_back("validation", nn::load_samples(data, split.validation));
-    return sets;
+// The config's pipeline with the nn stages pointed at the model and, for a noise
+// level, noise.gaussian inserted after pcl.resample.
+Pipeline eval_pipeline(const EvalPlan& plan) {
+  ConfigValue root = read_yaml(plan.config);
+  ConfigValue* list = nullptr;
+  for (auto& f : root.fields)
+    if (f.key == "pipeline" && f.value.kind == ConfigValue::Kind::List) list = &f.value;
+  if (!list) throw ConfigError(root.where, "", "", "no 'pipeline:' list of stages to evaluate");
+  std::vector<std::string> overrides;
+  bool has_nn = false;
+  auto stage_of = [](const ConfigValue& entry) {
+    const ConfigValue* name = entry.get("stage");
+    return name ? name->scalar : std::string();
+  };
+  for (const ConfigValue& entry : list->items) {
+    const std::string name = stage_of(entry);
+    if (name.rfind("nn.", 0) != 0) continue;
+    const ConfigValue* id = entry.get("id");
+    overrides.push_back((id ? id->scalar : name) + ".model=" + fs::absolute(plan.model).string());
+    has_nn = true;
   }
-  for (const auto& [name, ids] : {std::make_pair(std::string("seen"), split.test), std::make_pair(std::string("unseen"), split.unseen)})
-    if (!ids.empty()) sets.emplace_back(name, nn::load_samples(data, ids));
-  if (sets.empty()) throw std::runtime_error(dataset.string() + ": split.json lists no test or unseen samples");
-  return sets;
+  if (!has_nn) throw ConfigError(list->where, "", "", "the pipeline has no nn stage to evaluate the model with");
+  if (plan.noise_sigma_cm > 0) {
+    auto at = std::find_if(list->items.begin(), list->items.end(),
+                           [&](const ConfigValue& e) { return stage_of(e) == "pcl.resample"; });
+    if (at == list->items.end())
+      throw ConfigError(list->where, "", "", "noise is added after pcl.resample, which this pipeline does not have");
+    char text[160];
+    std::snprintf(text, sizeof text, "{stage: noise.gaussian, with: {sigma: %.17g, seed: %d}}", plan.noise_sigma_cm,
+                  plan.seed);
+    list->items.insert(at + 1, parse_yaml(text, "eval --noise", fs::current_path().string()));
+  }
+  overrides.insert(overrides.end(), plan.overrides.begin(), plan.overrides.end());
+  return Pipeline::from_config(root, overrides);
 }
 
-nn::Evaluation evaluate(EvalModels& m, const SampleSets& sets, const nn::EvaluationOptions& o) {
-  nn::Evaluation e;
-  e.model = fs::absolute(m.dir).string();
-  e.stitches = bool(m.stitch);
-  for (const auto& [name, samples] : sets)
-    e.sets.push_back(nn::evaluate_set(name, m.shape, m.info, m.stitch ? &m.stitch : nullptr,
-                                      m.stitch ? &m.stitch_info : nullptr, samples, o));
-  return e;
+RunOptions eval_run_options(const EvalPlan& plan, const fs::path& output) {
+  RunOptions o;
+  o.output = output;
+  o.threads = plan.threads;
+  o.batch = plan.batch;
+  o.overwrite = true;
+  o.progress = RunOptions::Progress::Lines;
+  return o;
+}
+
+std::string read_text_file(const fs::path& file) {
+  std::ifstream in(file);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Panels whose loop did not close, as io.write_pattern's summary.json lists them.
+std::vector<std::string> open_loops_of(const fs::path& summary) {
+  if (!fs::exists(summary)) return {};
+  const nlohmann::json j = nlohmann::json::parse(read_text_file(summary), nullptr, false);
+  if (!j.is_object() || !j.contains("open_loops")) return {};
+  return j["open_loops"].get<std::vector<std::string>>();
+}
+
+struct EvalResult {
+  nn::Evaluation evaluation;
+  std::map<std::string, std::pair<int, int>> draped;  // per set: (draped with every gate passed, patterns)
+};
+
+EvalResult evaluate_through_pipeline(const EvalPlan& plan) {
+  nn::ShapeModelInfo info;
+  nn::ShapeModel::load(fs::exists(plan.model / "shape") ? plan.model / "shape" : plan.model, &info);
+  const std::vector<EvalSample> samples = eval_samples(plan);
+  const Pipeline pipeline = eval_pipeline(plan);
+  const fs::path predictions = plan.output / "predictions";
+  // Each packet's id (which seeds its random numbers, the resampling among them)
+  // is the mesh's file name, as `run --input MESH` names it: eval of a sample is
+  // `run` on its mesh, to the last digit.
+  std::vector<Job> jobs;
+  for (const auto& s : samples) jobs.push_back({s.mesh.filename().string(), s.mesh, predictions / s.id, {}});
+  std::fprintf(stderr, "eval: %s over %zu samples of %s\n", plan.config.c_str(), samples.size(), plan.dataset.c_str());
+  const RunSummary run = run_jobs(pipeline, jobs, eval_run_options(plan, predictions));
+
+  EvalResult out;
+  std::map<std::string, MetricsAggregate> by_set;
+  std::vector<std::string> set_order;
+  for (const auto& s : samples) {
+    if (!by_set.count(s.set)) set_order.push_back(s.set);
+    const Pattern truth = [&] {
+      Pattern t = read_specification(s.truth);
+      assign_panel_classes(t, info.classes);
+      return t;
+    }();
+    const fs::path spec = predictions / s.id / "specification.json";
+    Pattern predicted;  // a failed input counts as a prediction without panels
+    std::vector<std::string> open;
+    if (fs::exists(spec)) {
+      predicted = read_specification(spec);
+      assign_panel_classes(predicted, info.classes);
+      open = open_loops_of(predictions / s.id / "summary.json");
+    }
+    by_set[s.set].add(s.type, evaluate_pattern(truth, predicted, info.classes, open));
+  }
+  if (run.failed) std::fprintf(stderr, "eval: %d of %zu inputs failed (counted as empty predictions)\n", run.failed, samples.size());
+  out.evaluation.model = fs::absolute(plan.model).string();
+  out.evaluation.stitches = std::any_of(pipeline.stages().begin(), pipeline.stages().end(),
+                                        [](const StageSlot& s) { return s.stage->name() == "nn.classify_stitches"; });
+  for (const auto& name : set_order) {
+    // Unseen types: stitches only where the panel count is right (the paper's rule).
+    const bool only_right_count = name == "unseen";
+    out.evaluation.sets.push_back({name, by_set[name].overall(only_right_count), by_set[name].per_type(only_right_count)});
+  }
+
+  if (plan.drape) {
+    const fs::path drape_config = plan.config.parent_path() / "drape_patterns.yaml";
+    const Pipeline drape = Pipeline::load(drape_config);
+    std::vector<Job> drape_jobs;
+    for (const auto& s : samples)
+      if (fs::exists(predictions / s.id / "specification.json"))
+        drape_jobs.push_back({s.id + "/specification.json", predictions / s.id / "specification.json",
+                              plan.output / "draped" / s.id, {}});
+    std::fprintf(stderr, "eval: draping %zu predicted patterns with %s\n", drape_jobs.size(), drape_config.c_str());
+    const RunSummary draped = run_jobs(drape, drape_jobs, eval_run_options(plan, plan.output / "draped"));
+    std::map<std::string, std::string> status;
+    for (const auto& r : draped.results) status[r.input.string()] = r.status;
+    for (const auto& s : samples) {
+      auto& [ok, total] = out.draped[s.set];
+      ++total;
+      ok += status[(predictions / s.id / "specification.json").string()] == "ok";
+    }
+  }
+  return out;
+}
+
+std::string drape_markdown(const EvalResult& r) {
+  if (r.draped.empty()) return "";
+  std::ostringstream s;
+  s << "\n### Sewn again: predicted patterns that drape with configs/drape_patterns.yaml\n\n"
+    << "| set | draped | patterns | share |\n|---|---|---|---|\n";
+  for (const auto& [set, counts] : r.draped) {
+    char line[160];
+    std::snprintf(line, sizeof line, "| %s | %d | %d | %.1f %% |\n", set.c_str(), counts.first, counts.second,
+                  counts.second ? 100.0 * counts.first / counts.second : 0.0);
+    s << line;
+  }
+  return s.str();
 }
 
 struct SweepConfig {
-  fs::path model;
+  fs::path model, pipeline;
   std::string mesh;
   std::vector<double> sigmas;
-  bool symmetry = true;
   int seed = 0;
-  double padding_tolerance = 0.1;
 
   void declare(Params& p) {
     p.add("model", &model, fs::path(), "Model folder (relative to this file)");
+    p.add("pipeline", &pipeline, fs::path("neuraltailor.yaml"),
+          "The pipeline to measure, as `run` runs it (relative to this file); noise.gaussian goes in after pcl.resample");
     p.add_choice("mesh", &mesh, "sim", {"sim", "scan_imitation"}, "Which mesh of each sample the clouds come from");
     p.add("noise_sigma_cm", &sigmas, {0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0},
           "Gaussian noise levels (sigma, cm) to evaluate at");
-    p.add("symmetry", &symmetry, true, "Apply post.symmetry to the predictions");
     p.add("seed", &seed, 0, "Seed of the noise").min(0);
-    p.add("padding_tolerance", &padding_tolerance, 0.1,
-          "A predicted edge row within this of the padding row (standardized units) is padding").min(0);
   }
 };
 
@@ -298,21 +482,36 @@ std::string sweep_svg(const std::vector<double>& sigmas, const std::vector<nn::E
 
 }  // namespace
 
+void configure_inference_threads() { nn::configure_threads(1); }
+
 int eval_command(const EvalArgs& a) {
-  nn::configure_threads(a.threads);
-  EvalModels m = load_eval_models(a.model_dir);
-  const SampleSets sets = load_eval_sets(a.dataset, a.input_kind, m.info, a.validation);
-  nn::EvaluationOptions o;
-  o.reading.padding_tolerance = a.padding_tolerance;
-  o.symmetry = a.symmetry;
-  o.noise_sigma_cm = a.noise_sigma_cm;
-  const nn::Evaluation e = evaluate(m, sets, o);
-  const std::string markdown = nn::evaluation_markdown(e);
+  configure_inference_threads();
+  EvalPlan plan;
+  plan.config = a.config;
+  plan.model = a.model_dir;
+  plan.dataset = a.dataset;
+  plan.mesh = a.input_kind;
+  plan.noise_sigma_cm = a.noise_sigma_cm;
+  plan.threads = a.threads;
+  plan.batch = a.batch;
+  plan.validation = a.validation;
+  plan.drape = a.drape;
+  plan.overrides = a.overrides;
+  const bool keep = !a.output.empty();
+  plan.output = keep ? fs::path(a.output) : fs::temp_directory_path() / ("neuraltailor_eval_" + std::to_string(::getpid()));
+  const EvalResult r = evaluate_through_pipeline(plan);
+  const std::string markdown = nn::evaluation_markdown(r.evaluation) + drape_markdown(r);
   std::fputs(markdown.c_str(), stdout);
-  if (!a.output.empty()) {
-    fs::create_directories(a.output);
-    write_file_atomic(fs::path(a.output) / "evaluation.md", markdown);
-    write_file_atomic(fs::path(a.output) / "evaluation.json", nn::evaluation_json(e));
+  if (keep) {
+    write_file_atomic(plan.output / "evaluation.md", markdown);
+    nlohmann::json j = nlohmann::json::parse(nn::evaluation_json(r.evaluation));
+    for (const auto& [set, counts] : r.draped) j["sets"][set]["draped"] = {{"ok", counts.first}, {"patterns", counts.second}};
+    j["config"] = fs::absolute(plan.config).string();
+    write_file_atomic(plan.output / "evaluation.json", j.dump(2) + "\n");
+    std::fprintf(stderr, "written %s/evaluation.md, evaluation.json; the predictions are in %s/predictions\n",
+                 plan.output.c_str(), plan.output.c_str());
+  } else {
+    fs::remove_all(plan.output);
   }
   return 0;
 }
@@ -325,12 +524,13 @@ int sweep_command(const std::string& config, const std::string& dataset, const s
   if (c.model.empty()) throw ConfigError(block->where, "sweep", "model", "the model folder is required");
   if (!fs::is_directory(c.model))
     throw ConfigError(block->get("model")->where, "sweep", "model", "model folder \"" + c.model.string() + "\" does not exist");
+  if (!fs::exists(c.pipeline))
+    throw ConfigError(block->get("pipeline") ? block->get("pipeline")->where : block->where, "sweep", "pipeline",
+                      "pipeline config \"" + c.pipeline.string() + "\" does not exist");
   if (c.sigmas.empty()) throw ConfigError(block->where, "sweep", "noise_sigma_cm", "needs at least one noise level");
   for (double v : c.sigmas)
     if (!(v >= 0)) throw ConfigError(block->get("noise_sigma_cm")->where, "sweep", "noise_sigma_cm", "noise levels must be >= 0");
-  nn::configure_threads(threads);
-  EvalModels m = load_eval_models(c.model);
-  const SampleSets sets = load_eval_sets(dataset, c.mesh, m.info);
+  configure_inference_threads();
   std::vector<nn::Evaluation> runs;
   std::ostringstream csv, md;
   csv << "sigma_cm,set,patterns,panel_l2_cm,panels_pct,edges_pct,rotation_l2,translation_l2_cm,stitch_precision_pct,"
@@ -338,13 +538,20 @@ int sweep_command(const std::string& config, const std::string& dataset, const s
   md << "| sigma (cm) | set | patterns | Panel L2 (cm) | #Panels | #Edges | Rot L2 | Transl L2 (cm) | stitch P | stitch R |\n"
         "|---|---|---|---|---|---|---|---|---|---|\n";
   const auto start = std::chrono::steady_clock::now();
+  const fs::path out(output);
   for (size_t i = 0; i < c.sigmas.size(); ++i) {
-    nn::EvaluationOptions o;
-    o.noise_sigma_cm = c.sigmas[i];
-    o.seed = std::uint64_t(c.seed);
-    o.symmetry = c.symmetry;
-    o.reading.padding_tolerance = c.padding_tolerance;
-    runs.push_back(evaluate(m, sets, o));
+    EvalPlan plan;
+    plan.config = c.pipeline;
+    plan.model = c.model;
+    plan.dataset = dataset;
+    plan.mesh = c.mesh;
+    plan.noise_sigma_cm = c.sigmas[i];
+    plan.seed = c.seed;
+    plan.threads = threads;
+    char folder[64];
+    std::snprintf(folder, sizeof folder, "sigma_%g", c.sigmas[i]);
+    plan.output = out / folder;
+    runs.push_back(evaluate_through_pipeline(plan).evaluation);
     for (const auto& set : runs.back().sets) {
       const MetricsSummary& s = set.overall;
       char line[512];
@@ -361,13 +568,32 @@ int sweep_command(const std::string& config, const std::string& dataset, const s
     std::fprintf(stderr, "sigma %g cm done (%zu/%zu, %.0f s)\n", c.sigmas[i], i + 1, c.sigmas.size(),
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
-  const fs::path out(output);
   fs::create_directories(out);
   write_file_atomic(out / "sweep.csv", csv.str());
   write_file_atomic(out / "sweep.md", md.str());
   write_file_atomic(out / "sweep.svg", sweep_svg(c.sigmas, runs, c.mesh == "sim" ? "noise" : "scan imitation + noise"));
   std::fputs(md.str().c_str(), stdout);
   std::fprintf(stderr, "written %s/sweep.csv, sweep.md, sweep.svg\n", output.c_str());
+  return 0;
+}
+
+int compare_command(const std::string& predicted, const std::string& truth) {
+  const PanelClasses classes = PanelClasses::defaults();
+  Pattern p = read_specification(predicted), t = read_specification(truth);
+  assign_panel_classes(p, classes);
+  assign_panel_classes(t, classes);
+  const fs::path summary = fs::path(predicted).parent_path() / "summary.json";
+  const PatternMetrics m = evaluate_pattern(t, p, classes, open_loops_of(summary));
+  nlohmann::ordered_json j = {{"true_panels", m.true_panels},
+                              {"predicted_panels", m.predicted_panels},
+                              {"panel_count_correct", m.panel_count_correct},
+                              {"edge_count_accuracy", m.edge_count_accuracy},
+                              {"panel_l2_cm", m.panel_l2_cm()},
+                              {"rotation_l2", m.rotation_l2()},
+                              {"translation_l2_cm", m.translation_l2_cm()}};
+  if (m.stitch_precision) j["stitch_precision"] = *m.stitch_precision;
+  if (m.stitch_recall) j["stitch_recall"] = *m.stitch_recall;
+  std::printf("%s\n", j.dump(2).c_str());
   return 0;
 }
 

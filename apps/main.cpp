@@ -50,21 +50,30 @@ usage:
       every garment type of the config's `dataset:` block, sampled, draped on
       the body and written in the dataset layout, with split.json. Resumable:
       finished samples are kept. --per-type N makes N samples of every type.
-  neuraltailor train CONFIG --output MODEL_DIR [--set train.OPTION=V ...]
+  neuraltailor train CONFIG --output MODEL_DIR [--nproc N] [--set train.OPTION=V ...]
       Train the shape model on a dataset (configs/train/*.yaml), then the
       stitch model on its predictions. Checkpoints every epoch: running the
-      same command again resumes.
-  neuraltailor eval MODEL_DIR --input DATASET [--output DIR] [--mesh sim|scan_imitation]
-                    [--symmetry] [--noise SIGMA_CM] [--padding-tolerance T] [--validation]
+      same command again resumes. --nproc N trains data-parallel in N
+      processes on this machine (c10d, Gloo); across machines, start one
+      process per rank with MASTER_ADDR, MASTER_PORT, RANK and WORLD_SIZE set.
+  neuraltailor eval MODEL_DIR --input DATASET [--output DIR] [--config CONFIG]
+                    [--mesh sim|scan_imitation] [--noise SIGMA_CM] [--validation]
+                    [--drape] [--threads N] [--batch N] [--set S.O=V ...]
       The paper's Table 1 and Table 2 on the dataset's test samples (seen
       types) and unseen types, overall and per type, as Markdown (and JSON
-      in DIR). --symmetry applies post.symmetry to the predictions; --noise
-      adds Gaussian noise to the points first; --padding-tolerance sets how
-      predicted rows are read as padding (nn.decode_panels' option);
-      --validation measures the validation split instead (to tune on).
+      in DIR). The pipeline of CONFIG (default configs/neuraltailor.yaml), its
+      nn stages pointed at MODEL_DIR, runs over the samples as `run` would,
+      and the metrics come from the specification.json files it writes (kept
+      in DIR/predictions). --noise inserts noise.gaussian after pcl.resample;
+      --validation measures the validation split instead (to tune on);
+      --drape drapes every prediction with configs/drape_patterns.yaml beside
+      CONFIG and reports the share that sews and drapes again.
+  neuraltailor compare PREDICTED TRUTH
+      The metrics of one specification.json against the true one, as JSON.
   neuraltailor sweep CONFIG --input DATASET --output DIR
       Table 1 and 2 at each noise level of the config's `sweep:` block
-      (configs/robustness_sweep.yaml): sweep.csv, sweep.md and sweep.svg.
+      (configs/robustness_sweep.yaml), through its pipeline: sweep.csv,
+      sweep.md and sweep.svg.
   neuraltailor render SAMPLE... --output DIR [--size PIXELS]
       Front and back pictures (PNG) of dataset samples or OBJ garments over
       the body, coloured by panel, and a contact sheet of them all.
@@ -82,10 +91,10 @@ struct UsageError : std::runtime_error {
 struct Args {
   std::vector<std::string> positional;
   std::vector<std::string> overrides;
-  std::string input, output, shard, mesh = "sim";
-  int threads = 1, per_type = -1, size = 320, batch = 1;
-  double noise = 0, padding_tolerance = 0.1;
-  bool overwrite = false, verbose = false, quiet = false, symmetry = false, validation = false;
+  std::string input, output, shard, mesh = "sim", config = "configs/neuraltailor.yaml";
+  int threads = 1, per_type = -1, size = 320, batch = 1, nproc = 1;
+  double noise = 0;
+  bool overwrite = false, verbose = false, quiet = false, validation = false, drape = false;
 };
 
 Args parse(int argc, char** argv, int first) {
@@ -112,6 +121,7 @@ Args parse(int argc, char** argv, int first) {
     else if (s == "--mesh") a.mesh = value(i, "--mesh");
     else if (s == "--threads") a.threads = number(i, "--threads", 1, 256);
     else if (s == "--batch") a.batch = number(i, "--batch", 1, 4096);
+    else if (s == "--nproc") a.nproc = number(i, "--nproc", 1, 64);
     else if (s == "--per-type") a.per_type = number(i, "--per-type", 0, 1000000);
     else if (s == "--size") a.size = number(i, "--size", 32, 4096);
     else if (s == "--noise") {
@@ -121,14 +131,8 @@ Args parse(int argc, char** argv, int first) {
       if (t.empty() || *end || !(a.noise >= 0 && a.noise <= 100))
         throw UsageError("--noise expects a sigma in cm from 0 to 100, got \"" + t + "\"");
     }
-    else if (s == "--padding-tolerance") {
-      const std::string t = value(i, "--padding-tolerance");
-      char* end = nullptr;
-      a.padding_tolerance = std::strtod(t.c_str(), &end);
-      if (t.empty() || *end || !(a.padding_tolerance >= 0))
-        throw UsageError("--padding-tolerance expects a number >= 0, got \"" + t + "\"");
-    }
-    else if (s == "--symmetry") a.symmetry = true;
+    else if (s == "--config") a.config = value(i, "--config");
+    else if (s == "--drape") a.drape = true;
     else if (s == "--validation") a.validation = true;
     else if (s == "--overwrite") a.overwrite = true;
     else if (s == "--verbose" || s == "-v") a.verbose = true;
@@ -169,6 +173,9 @@ int run(const Args& a) {
   if (a.positional.size() != 1) throw UsageError("run takes one CONFIG");
   if (a.input.empty() || a.output.empty()) throw UsageError("run needs --input and --output");
   nt::Pipeline pipeline = nt::Pipeline::load(a.positional[0], a.overrides);
+#ifdef NT_WITH_NN
+  nt::configure_inference_threads();
+#endif
   nt::RunOptions o;
   o.input = a.input;
   o.output = a.output;
@@ -226,13 +233,28 @@ int main(int argc, char** argv) {
 #ifdef NT_WITH_NN
     if (command == "train") {
       if (a.positional.size() != 1 || a.output.empty()) throw UsageError("train takes one CONFIG and --output MODEL_DIR");
-      return nt::train_command(a.positional[0], a.output, a.overrides);
+      return nt::train_command(a.positional[0], a.output, a.overrides, a.nproc, std::vector<std::string>(argv, argv + argc));
     }
     if (command == "eval") {
       if (a.positional.size() != 1 || a.input.empty()) throw UsageError("eval takes one MODEL_DIR and --input DATASET");
       if (a.mesh != "sim" && a.mesh != "scan_imitation") throw UsageError("--mesh is sim or scan_imitation");
-      return nt::eval_command({a.positional[0], a.input, a.output, a.mesh, a.threads, a.symmetry, a.noise,
-                               a.padding_tolerance, a.validation});
+      nt::EvalArgs e;
+      e.model_dir = a.positional[0];
+      e.dataset = a.input;
+      e.output = a.output;
+      e.config = a.config;
+      e.input_kind = a.mesh;
+      e.threads = a.threads;
+      e.batch = a.batch;
+      e.noise_sigma_cm = a.noise;
+      e.validation = a.validation;
+      e.drape = a.drape;
+      e.overrides = a.overrides;
+      return nt::eval_command(e);
+    }
+    if (command == "compare") {
+      if (a.positional.size() != 2) throw UsageError("compare takes PREDICTED and TRUTH (specification.json files)");
+      return nt::compare_command(a.positional[0], a.positional[1]);
     }
     if (command == "sweep") {
       if (a.positional.size() != 1 || a.input.empty() || a.output.empty())

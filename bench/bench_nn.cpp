@@ -122,7 +122,7 @@ void part(benchmark::State& state, int which) {
   for (auto _ : state) {
     if (which == 0) benchmark::DoNotOptimize(encoder->forward(points).data_ptr());
     if (which == 1) benchmark::DoNotOptimize(attention->forward(features).first.data_ptr());
-    if (which == 2) benchmark::DoNotOptimize(decoder->forward(codes).first.data_ptr());
+    if (which == 2) benchmark::DoNotOptimize(decoder->forward(codes).edges.data_ptr());
   }
 }
 BENCHMARK_CAPTURE(part, encoder, 0)->Unit(benchmark::kMillisecond)->UseRealTime();

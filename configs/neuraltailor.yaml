@@ -7,22 +7,26 @@
 pipeline:
   - stage: io.load_scan
     with: {units: cm}
-  # Into the training frame: cm (a metre- or millimetre-sized input is detected),
-  # Y up, facing +Z, centred. Set up/front for scans from a Z-up scanner.
+  # Into the networks' frame: cm (a metre- or millimetre-sized input is
+  # detected), Y up, facing +Z, the surface's centroid at the origin, so that
+  # where the scanner put its origin does not matter. Set up/front for scans
+  # from a Z-up scanner. The pattern is written back in the input's frame.
   - stage: pcl.align
-    with: {units: auto, up: +y, front: +z, center: xz}
+    with: {units: auto, up: +y, front: +z, center: xyz}
   # As many points as the model was trained with (models/neuraltailor/CARD.md).
   - stage: pcl.resample
     with: {points: 500, method: auto}
   - stage: nn.encode
     with: {model: ../models/neuraltailor}
-  # padding_tolerance 0.3: tuned for this model on the validation set (CARD.md).
+  # Panels where the presence logits of their group say so; edges up to the
+  # first padding row.
   - stage: nn.decode_panels
-    with: {model: ../models/neuraltailor, padding_tolerance: 0.3}
+    with: {model: ../models/neuraltailor}
+  # The stitch threshold is the model's own, tuned on validation patterns.
   - stage: nn.classify_stitches
-    with: {model: ../models/neuraltailor, threshold: 0.5}
-  # Left-right symmetry after the stitches are classified (as `neuraltailor
-  # eval --symmetry` measures it): Panel L2 7.3 -> 4.6 cm on seen types.
+    with: {model: ../models/neuraltailor}
+  # Left-right symmetry after the stitches are classified (models/neuraltailor/CARD.md
+  # gives the tables with and without it).
   - stage: post.symmetry
     with: {pairs: true, self: true, stitch_lengths: true}
   - stage: io.write_pattern

@@ -1,12 +1,11 @@
 # Robustness to noise, as the paper's noise figure: Table 1 and 2 on the test
 # samples of the seen types and on the unseen types, with Gaussian noise of
 # sigma 0 to 1 cm added to every point.
-#   neuraltailor sweep configs/robustness_sweep.yaml --input data/medium --output out/sweep
+#   neuraltailor sweep configs/robustness_sweep.yaml --input data/fresh_test --output out/sweep
 # writes sweep.csv, sweep.md and sweep.svg (Panel L2 and #Panels against sigma).
 sweep:
   model: ../models/neuraltailor
+  pipeline: neuraltailor.yaml  # what `run` runs; noise.gaussian goes in after pcl.resample
   mesh: sim
   noise_sigma_cm: [0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]
-  symmetry: true
-  padding_tolerance: 0.3  # as configs/neuraltailor.yaml
   seed: 0

@@ -18,11 +18,21 @@ struct SurfaceSample {
 // `n` points, seeded. Throws when the mesh has no faces of positive area.
 SurfaceSample sample_surface(const TriangleMesh& mesh, int n, std::uint64_t seed);
 
+// The centroid of the surface (each triangle weighted by its area): where the
+// networks' frame has its origin, the same for a mesh however it is tessellated.
+// Throws when the mesh has no faces of positive area.
+Eigen::Vector3d area_centroid(const TriangleMesh& mesh);
+
+struct CachedSurface {
+  Eigen::MatrixX3f points;
+  Eigen::Vector3d centroid;  // area_centroid of the mesh
+};
+
 // The points of `mesh_file` sampled once and kept in `cache_dir` (a small binary
-// file named after the mesh path, point count and seed), so that training reads
-// each garment's cloud from disk instead of sampling it every epoch. A cache file
-// that does not match is rebuilt.
-Eigen::MatrixX3f cached_surface_points(const std::filesystem::path& mesh_file, int n, std::uint64_t seed,
-                                       const std::filesystem::path& cache_dir);
+// file named after the mesh path, point count and seed) with the mesh's area
+// centroid, so that training reads each garment's cloud from disk instead of
+// sampling it every epoch. A cache file that does not match is rebuilt.
+CachedSurface cached_surface_sample(const std::filesystem::path& mesh_file, int n, std::uint64_t seed,
+                                    const std::filesystem::path& cache_dir);
 
 }  // namespace nt

@@ -105,4 +105,11 @@ Eigen::Vector3d origin_translation_from_universal(const Panel& shape_and_rotatio
   return t_universal - panel_rotation(shape_and_rotation) * Eigen::Vector3d(m.x(), m.y(), 0);
 }
 
+void move_pattern(Pattern& pattern, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation) {
+  for (Panel& panel : pattern.panels) {
+    panel.rotation_deg = euler_deg_from_rotation(rotation * panel_rotation(panel));
+    panel.translation = rotation * panel.translation + translation;
+  }
+}
+
 }  // namespace nt

@@ -42,6 +42,9 @@ Eigen::Vector3d to_world(const Panel& panel, const Eigen::Vector2d& point);
 Eigen::Vector2d universal_anchor(const Panel& shape_and_rotation);
 // World position of that anchor: R * [m2d, 0] + T.
 Eigen::Vector3d universal_translation(const Panel& panel);
+// Every panel moved rigidly: p -> rotation * p + translation (rotation orthonormal).
+void move_pattern(Pattern& pattern, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation);
+
 // The inverse: T_origin = T_univ - R * [m2d, 0] (the panel's own translation is ignored).
 Eigen::Vector3d origin_translation_from_universal(const Panel& shape_and_rotation,
                                                   const Eigen::Vector3d& t_universal);

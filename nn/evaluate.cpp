@@ -1,9 +1,5 @@
 #include "nn/evaluate.hpp"
 
-#include "nn/predict.hpp"
-
-#include <ATen/CPUGeneratorImpl.h>
-
 #include <nlohmann/json.hpp>
 
 #include <cstdio>
@@ -35,39 +31,6 @@ nlohmann::json summary_json(const MetricsSummary& m) {
 }
 
 }  // namespace
-
-EvaluationSet evaluate_set(const std::string& name, ShapeModel& shape, const ShapeModelInfo& info, StitchMlp* stitch,
-                           const StitchModelInfo* stitch_info, const std::vector<TrainingSample>& samples,
-                           const EvaluationOptions& options) {
-  std::vector<torch::Tensor> clouds;
-  torch::Generator noise = at::detail::createCPUGenerator(options.seed);
-  for (const auto& s : samples) {
-    clouds.push_back(s.points);
-    if (options.noise_sigma_cm > 0)
-      clouds.back() = s.points + options.noise_sigma_cm * torch::randn(s.points.sizes(), noise, s.points.options());
-  }
-  const std::vector<Prediction> predictions = predict_patterns(shape, info, clouds, 16, options.reading);
-  SymmetryOptions shape_only = options.symmetry_options, stitches_only = options.symmetry_options;
-  shape_only.stitch_lengths = false;
-  stitches_only.pairs = stitches_only.self = false;
-  MetricsAggregate aggregate;
-  for (size_t i = 0; i < samples.size(); ++i) {
-    Pattern predicted = predictions[i].pattern.pattern;
-    const bool before = options.symmetry && options.symmetry_before_stitches;
-    if (before) symmetrize(predicted, shape_only);
-    if (stitch) predicted.stitches = predict_stitches(*stitch, *stitch_info, predicted);
-    if (options.symmetry) symmetrize(predicted, before ? stitches_only : options.symmetry_options);
-    PatternMetrics m = evaluate_pattern(samples[i].truth, predicted, info.classes, predictions[i].pattern.open_loops);
-    if (!stitch) {
-      m.stitch_precision.reset();
-      m.stitch_recall.reset();
-    }
-    aggregate.add(samples[i].type, m);
-  }
-  // Unseen types: stitches only where the panel count is right (the paper's rule).
-  const bool only_right_count = name == "unseen";
-  return {name, aggregate.overall(only_right_count), aggregate.per_type(only_right_count)};
-}
 
 int training_points(const ShapeModelInfo& info, int fallback) {
   if (info.training_json.empty()) return fallback;

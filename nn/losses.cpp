@@ -1,8 +1,24 @@
 #include "nn/losses.hpp"
 
+#include <algorithm>
+
 namespace nt::nn {
 
-ShapeTargets make_targets(const std::vector<PatternTensors>& patterns, const Standardization& stats, torch::Dtype dtype) {
+LossScale LossScale::of(const std::vector<PatternTensors>& patterns) {
+  LossScale s;
+  if (patterns.empty()) return s;
+  double rows = 0, panels = 0;
+  for (const PatternTensors& p : patterns) {
+    rows += p.edge_counts.sum().item<double>();
+    panels += (p.edge_counts > 0).sum().item<double>();
+  }
+  s.rows = std::max(1.0, rows / double(patterns.size()));
+  s.panels = std::max(1.0, panels / double(patterns.size()));
+  return s;
+}
+
+ShapeTargets make_targets(const std::vector<PatternTensors>& patterns, const Standardization& stats, torch::Dtype dtype,
+                          const std::optional<LossScale>& scale) {
   std::vector<torch::Tensor> edges, placement, counts;
   ShapeTargets t;
   for (const PatternTensors& p : patterns) {
@@ -10,34 +26,55 @@ ShapeTargets make_targets(const std::vector<PatternTensors>& patterns, const Sta
     // An absent class is all zero in standardized space: min-max scaling would
     // otherwise put its zeros far outside [0, 1] (e.g. at -105 for a height).
     const torch::Tensor present = (p.edge_counts > 0).to(torch::kFloat64).unsqueeze(-1);
-    placement.push_back(stats.standardize_placement(p.placement.to(torch::kFloat64)) * present);
+    placement.push_back(stats.standardize_placement(stats.canonical_placement(p.placement.to(torch::kFloat64))) * present);
     counts.push_back(p.edge_counts);
     t.stitches.push_back(p.stitches.defined() ? p.stitches : torch::zeros({0, 4}, torch::kInt64));
   }
   t.edges = torch::stack(edges).to(dtype);
   t.placement = torch::stack(placement).to(dtype);
   t.edge_counts = torch::stack(counts);
+  t.present = (t.edge_counts > 0).to(dtype);
+  const int64_t e = t.edges.size(2);
+  t.real_rows = (torch::arange(e, t.edge_counts.options()) < t.edge_counts.unsqueeze(-1)).to(dtype);
+  t.placement_min = torch::tensor(std::vector<double>(stats.placement_min.begin(), stats.placement_min.end())).to(dtype);
+  t.placement_range =
+      torch::tensor(std::vector<double>(stats.placement_range.begin(), stats.placement_range.end())).to(dtype);
+  t.scale = scale ? *scale : LossScale::of(patterns);
   return t;
 }
 
-torch::Tensor edge_loss(const torch::Tensor& predicted_edges, const torch::Tensor& target_edges) {
-  return torch::mse_loss(predicted_edges.narrow(-1, 0, 4), target_edges);
+namespace {
+double batch_size(const ShapeTargets& t) { return double(t.edge_counts.size(0)); }
+}  // namespace
+
+torch::Tensor edge_loss(const torch::Tensor& predicted_edges, const ShapeTargets& t) {
+  const torch::Tensor squared = (predicted_edges.narrow(-1, 0, 4) - t.edges).pow(2).sum(-1);  // [B, P, E]
+  return (squared * t.real_rows).sum() / (4 * t.scale.rows * batch_size(t));
 }
 
-torch::Tensor loop_loss(const torch::Tensor& predicted_edges, const torch::Tensor& edge_counts) {
-  const int64_t e = predicted_edges.size(-2);
-  const torch::Tensor counts = edge_counts.to(predicted_edges.device());
-  const torch::Tensor real = (torch::arange(e, counts.options()) < counts.unsqueeze(-1)).to(predicted_edges.dtype());
-  const torch::Tensor end = (predicted_edges.narrow(-1, 0, 2) * real.unsqueeze(-1)).sum(-2);  // [B, P, 2]
-  const torch::Tensor panels = (counts >= 3).to(predicted_edges.dtype());
-  const torch::Tensor n = panels.sum();
-  if (n.item<double>() == 0) return (predicted_edges.sum() * 0);  // keeps the graph
-  return (end.pow(2).sum(-1) * panels).sum() / n;
+torch::Tensor loop_loss(const torch::Tensor& predicted_edges, const ShapeTargets& t) {
+  const torch::Tensor end = (predicted_edges.narrow(-1, 0, 2) * t.real_rows.unsqueeze(-1)).sum(-2);  // [B, P, 2]
+  const torch::Tensor panels = (t.edge_counts >= 3).to(predicted_edges.dtype());
+  return (end.pow(2).sum(-1) * panels).sum() / (t.scale.panels * batch_size(t));
 }
 
-torch::Tensor placement_loss(const torch::Tensor& predicted, const torch::Tensor& target) {
-  return torch::mse_loss(predicted.narrow(-1, 0, 4), target.narrow(-1, 0, 4)) +
-         torch::mse_loss(predicted.narrow(-1, 4, 3), target.narrow(-1, 4, 3));
+torch::Tensor placement_loss(const torch::Tensor& predicted, const ShapeTargets& t) {
+  const torch::Tensor range = t.placement_range.narrow(0, 0, 4), low = t.placement_min.narrow(0, 0, 4);
+  const torch::Tensor q = predicted.narrow(-1, 0, 4) * range + low, target = t.placement.narrow(-1, 0, 4) * range + low;
+  const torch::Tensor same = (q - target).pow(2).sum(-1), opposite = (q + target).pow(2).sum(-1);
+  const torch::Tensor rotation = torch::minimum(same, opposite);  // [B, P]
+  const torch::Tensor translation = (predicted.narrow(-1, 4, 3) - t.placement.narrow(-1, 4, 3)).pow(2).sum(-1);
+  return ((rotation + translation) * t.present).sum() / (t.scale.panels * batch_size(t));
+}
+
+torch::Tensor presence_loss(const torch::Tensor& logits, const ShapeTargets& t) {
+  return torch::binary_cross_entropy_with_logits(logits, t.present, {}, {}, at::Reduction::Sum) /
+         (double(t.present.size(1)) * batch_size(t));
+}
+
+torch::Tensor rows_loss(const torch::Tensor& logits, const ShapeTargets& t) {
+  const torch::Tensor bce = torch::binary_cross_entropy_with_logits(logits, t.real_rows, {}, {}, at::Reduction::None);
+  return (bce * t.present.unsqueeze(-1)).sum() / (double(logits.size(-1)) * t.scale.panels * batch_size(t));
 }
 
 StitchTagLosses stitch_tag_losses(const torch::Tensor& predicted_edges, const ShapeTargets& targets, double delta) {
@@ -77,10 +114,12 @@ StitchTagLosses stitch_tag_losses(const torch::Tensor& predicted_edges, const Sh
 ShapeLosses shape_losses(const ShapePrediction& prediction, const ShapeTargets& targets, int epoch,
                          const ShapeLossOptions& options) {
   ShapeLosses l;
-  l.edge = edge_loss(prediction.edges, targets.edges);
-  l.loop = loop_loss(prediction.edges, targets.edge_counts);
-  l.placement = placement_loss(prediction.placement, targets.placement);
-  l.total = l.edge + l.loop + l.placement;
+  l.edge = edge_loss(prediction.edges, targets);
+  l.loop = loop_loss(prediction.edges, targets);
+  l.placement = placement_loss(prediction.placement, targets);
+  l.presence = presence_loss(prediction.presence, targets);
+  l.rows = rows_loss(prediction.rows, targets);
+  l.total = l.edge + l.loop + l.placement + l.presence + l.rows;
   if (prediction.edges.size(-1) >= 8 && epoch >= options.tag_losses_from_epoch) {
     l.tags = stitch_tag_losses(prediction.edges, targets, options.separation_delta);
     l.total = l.total + l.tags.similarity + l.tags.separation + l.tags.free_class;

@@ -90,16 +90,30 @@ Json read_description(const fs::path& folder) {
 }
 
 Json shape_info_json(const ShapeModelInfo& info) {
-  return {{"panel_classes", Json::parse(info.classes.format())},
+  return {{"representation", kShapeRepresentation},
+          {"panel_classes", Json::parse(info.classes.format())},
           {"standardization", Json::parse(format_standardization(info.stats))},
+          {"presence_groups", info.presence_groups.groups},
           {"training", Json::parse(info.training_json)}};
 }
 
 ShapeModelInfo read_shape_info(const Json& j, const fs::path& file) {
   const Reader r(j, file.string() + ":");
+  if (!j.contains("representation") || !j["representation"].is_number_integer() ||
+      j["representation"].get<int>() != kShapeRepresentation)
+    throw std::runtime_error(file.string() + ": the model was made for representation " +
+                             (j.contains("representation") ? j["representation"].dump() : std::string("1")) +
+                             " of the patterns; this neuraltailor reads " + std::to_string(kShapeRepresentation) +
+                             " (straight edges as (0.5, 0), presence and row logits, centred frame): train it again");
   ShapeModelInfo info;
   info.classes = PanelClasses::parse(r.at("panel_classes").json().dump(), file.string() + ": panel_classes");
   info.stats = parse_standardization(r.at("standardization").json().dump(), file.string());
+  info.presence_groups.groups = r.get<std::vector<std::vector<int>>>("presence_groups");
+  for (const auto& group : info.presence_groups.groups)
+    for (int slot : group)
+      if (slot < 0 || slot >= info.classes.size())
+        throw std::runtime_error(file.string() + ": presence_groups: slot " + std::to_string(slot) +
+                                 " is not one of the " + std::to_string(info.classes.size()) + " panel classes");
   info.training_json = r.at("training").json().dump();
   return info;
 }
@@ -198,6 +212,7 @@ void save_model(const fs::path& folder, StitchMlp& model, const StitchModelInfo&
             {"sizes", {{"in", o.in}, {"hidden", o.hidden}}},
             {"feature_min", info.feature_min},
             {"feature_range", info.feature_range},
+            {"threshold", info.threshold},
             {"training", Json::parse(info.training_json)}};
   write_folder(folder, *model, d);
 }
@@ -244,6 +259,7 @@ LoadedStitchMlp load_stitch_mlp(const fs::path& folder) {
   StitchModelInfo info;
   info.feature_min = r.get<std::vector<double>>("feature_min");
   info.feature_range = r.get<std::vector<double>>("feature_range");
+  info.threshold = j.contains("threshold") ? r.get<double>("threshold") : 0.5;
   info.training_json = r.at("training").json().dump();
   LoadedStitchMlp out{StitchMlp(o), info};
   read_weights(folder, *out.model);

@@ -18,16 +18,24 @@
 
 namespace nt::nn {
 
+// What the shape model's outputs mean: version 2 (the only one read) has straight
+// edges as control point (0.5, 0), presence and row logits, and placements
+// relative to the input cloud's centroid (the frame pcl.align's center: xyz makes).
+constexpr int kShapeRepresentation = 2;
+
 struct ShapeModelInfo {
   PanelClasses classes = PanelClasses::defaults();
   Standardization stats{};
+  PresenceGroups presence_groups{};
   std::string training_json = "{}";  // a JSON object: recipe, data, time
 };
 
-// Min-max statistics of the 16 pair features of the stitch model.
+// Min-max statistics of the 16 pair features of the stitch model, and the
+// probability above which a pair is stitched (tuned on validation patterns).
 struct StitchModelInfo {
   std::vector<double> feature_min = std::vector<double>(16, 0.0);
   std::vector<double> feature_range = std::vector<double>(16, 1.0);
+  double threshold = 0.5;
   std::string training_json = "{}";
 };
 

@@ -15,10 +15,12 @@ EdgeConvOptions edge_conv_options(const PointEncoderOptions& o, int64_t in) {
 
 ShapePrediction decode(PanelDecoder& decoder, const torch::Tensor& codes) {
   const int64_t b = codes.size(0), p = codes.size(1);
-  auto [edges, placement] = decoder->forward(codes.reshape({b * p, -1}));
+  const PanelOutput d = decoder->forward(codes.reshape({b * p, -1}));
   ShapePrediction out;
-  out.edges = edges.reshape({b, p, edges.size(1), edges.size(2)});
-  out.placement = placement.reshape({b, p, -1});
+  out.edges = d.edges.reshape({b, p, d.edges.size(1), d.edges.size(2)});
+  out.rows = d.rows.reshape({b, p, d.rows.size(1)});
+  out.presence = d.presence.reshape({b, p});
+  out.placement = d.placement.reshape({b, p, -1});
   out.codes = codes;
   return out;
 }

@@ -17,6 +17,8 @@ namespace nt::nn {
 
 struct ShapePrediction {
   torch::Tensor edges;      // [B, P, max_edges, edge_features]
+  torch::Tensor rows;       // [B, P, max_edges] logits: the row is a real edge (not padding)
+  torch::Tensor presence;   // [B, P] logits: the panel class is in the pattern
   torch::Tensor placement;  // [B, P, 7]: quaternion (x, y, z, w), universal translation
   torch::Tensor attention;  // [B, N, P] attention weights (NeuralTailor only; undefined for the baseline)
   torch::Tensor codes;      // [B, P, code] panel codes

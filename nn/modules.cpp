@@ -73,19 +73,21 @@ std::pair<torch::Tensor, torch::Tensor> AttentionPoolingImpl::forward(const torc
 PanelDecoderImpl::PanelDecoderImpl(const PanelDecoderOptions& options) : options_(options) {
   lstm_ = register_module(
       "lstm", torch::nn::LSTM(torch::nn::LSTMOptions(options.code, options.hidden).num_layers(options.layers).batch_first(true)));
-  to_edge_ = register_module("to_edge", torch::nn::Linear(options.hidden, options.edge_features));
+  to_edge_ = register_module("to_edge", torch::nn::Linear(options.hidden, options.edge_features + 1));
   to_placement_ = register_module("to_placement", torch::nn::Linear(options.code, options.placement));
+  to_presence_ = register_module("to_presence", torch::nn::Linear(options.code, 1));
 }
 
-std::pair<torch::Tensor, torch::Tensor> PanelDecoderImpl::forward(const torch::Tensor& codes) {
+PanelOutput PanelDecoderImpl::forward(const torch::Tensor& codes) {
   const int64_t steps = options_.max_edges;
-  const torch::Tensor edges = map_row_blocks(codes, [&](const torch::Tensor& rows) {
+  const torch::Tensor per_step = map_row_blocks(codes, [&](const torch::Tensor& rows) {
     const torch::Tensor input = rows.unsqueeze(1).expand({rows.size(0), steps, rows.size(1)}).contiguous();
     // No initial state given: LibTorch starts from zeros, the same for every forward.
     const torch::Tensor hidden = std::get<0>(lstm_->forward(input));
     return to_edge_(hidden);
   });
-  return {edges, to_placement_(codes)};
+  const int64_t f = options_.edge_features;
+  return {per_step.narrow(-1, 0, f), per_step.select(-1, f), to_presence_(codes).squeeze(-1), to_placement_(codes)};
 }
 
 StitchMlpImpl::StitchMlpImpl(const StitchMlpOptions& options) : options_(options) {

@@ -48,20 +48,28 @@ class AttentionPoolingImpl : public torch::nn::Module {
 };
 TORCH_MODULE(AttentionPooling);
 
+struct PanelOutput {
+  torch::Tensor edges;      // [M, max_edges, edge_features]
+  torch::Tensor rows;       // [M, max_edges] logits: the row is a real edge
+  torch::Tensor presence;   // [M] logits: the panel exists
+  torch::Tensor placement;  // [M, 7]
+};
+
 // One panel code -> edge sequence (LSTM fed the code at every step, zero
-// initial state, Linear per step) and placement (Linear from the code).
+// initial state, Linear per step to the edge features and a row logit), and
+// from the code itself the placement and a presence logit (Linear each).
 class PanelDecoderImpl : public torch::nn::Module {
  public:
   explicit PanelDecoderImpl(const PanelDecoderOptions& options);
-  // codes [M, code] -> {edges [M, max_edges, edge_features], placement [M, 7]}
-  std::pair<torch::Tensor, torch::Tensor> forward(const torch::Tensor& codes);
+  PanelOutput forward(const torch::Tensor& codes);  // codes [M, code]
   const PanelDecoderOptions& options() const { return options_; }
 
  private:
   PanelDecoderOptions options_;
   torch::nn::LSTM lstm_{nullptr};
-  torch::nn::Linear to_edge_{nullptr};
-  torch::nn::Linear to_placement_{nullptr};
+  torch::nn::Linear to_edge_{nullptr};       // hidden -> edge_features + 1 (the row logit)
+  torch::nn::Linear to_placement_{nullptr};  // code -> 7
+  torch::nn::Linear to_presence_{nullptr};   // code -> 1
 };
 TORCH_MODULE(PanelDecoder);
 

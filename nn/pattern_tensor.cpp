@@ -4,6 +4,7 @@
 #include "garment/placement.hpp"
 #include "nn/standardization.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -39,7 +40,9 @@ Panel panel_from_rows(const std::string& name, const std::vector<Eigen::Vector4d
     e.start = i;
     e.end = (i + 1) % vertex_count;
     const Eigen::Vector2d c = rows[static_cast<std::size_t>(i)].tail<2>();
-    e.curved = std::abs(c.x()) > straight_tolerance || std::abs(c.y()) > straight_tolerance;
+    // With a tolerance the control point's distance from the line decides; without
+    // one (the exact inverse) anything but the midpoint (0.5, 0) is a curve.
+    e.curved = std::abs(c.y()) > straight_tolerance || (straight_tolerance == 0 && c.x() != 0.5);
     if (e.curved) e.curvature = c;
     panel.edges.push_back(e);
   }
@@ -95,7 +98,7 @@ PatternTensors pattern_to_tensors(const Pattern& pattern, const PanelClasses& cl
                                 panel.vertices.at(static_cast<std::size_t>(e.start));
       edges[slot][i][0] = d.x();
       edges[slot][i][1] = d.y();
-      edges[slot][i][2] = e.curved ? e.curvature.x() : 0.0;
+      edges[slot][i][2] = e.curved ? e.curvature.x() : 0.5;  // a straight edge's control point is its midpoint
       edges[slot][i][3] = e.curved ? e.curvature.y() : 0.0;
     }
     counts[slot] = n;
@@ -147,22 +150,62 @@ Pattern pattern_from_tensors(const PatternTensors& tensors, const PanelClasses& 
   return pattern;
 }
 
-PredictedPattern pattern_from_prediction(const torch::Tensor& edges, const torch::Tensor& placement,
-                                         const Standardization& stats, const PanelClasses& classes,
+PresenceGroups fit_presence_groups(const std::vector<PatternTensors>& patterns) {
+  PresenceGroups out;
+  if (patterns.empty()) return out;
+  const int64_t p = patterns.front().edge_counts.size(0);
+  std::vector<std::vector<bool>> present(static_cast<std::size_t>(p));  // per slot, per pattern
+  for (const PatternTensors& t : patterns) {
+    const auto counts = t.edge_counts.accessor<int64_t, 1>();
+    for (int64_t s = 0; s < p; ++s) present[static_cast<std::size_t>(s)].push_back(counts[s] > 0);
+  }
+  std::vector<bool> taken(static_cast<std::size_t>(p), false);
+  for (int64_t a = 0; a < p; ++a) {
+    const auto& pa = present[static_cast<std::size_t>(a)];
+    if (taken[static_cast<std::size_t>(a)] || std::find(pa.begin(), pa.end(), true) == pa.end()) continue;
+    std::vector<int> group{static_cast<int>(a)};
+    for (int64_t b = a + 1; b < p; ++b)
+      if (!taken[static_cast<std::size_t>(b)] && present[static_cast<std::size_t>(b)] == pa) {
+        group.push_back(static_cast<int>(b));
+        taken[static_cast<std::size_t>(b)] = true;
+      }
+    if (group.size() > 1) out.groups.push_back(group);
+  }
+  return out;
+}
+
+PredictedPattern pattern_from_prediction(const GarmentOutput& output, const Standardization& stats,
+                                         const PanelClasses& classes, const PresenceGroups& groups,
                                          const PredictionReading& reading) {
-  const torch::Tensor standardized = edges.detach().narrow(-1, 0, 4).to(torch::kFloat64).cpu();
-  const torch::Tensor padding_distance = (standardized - stats.edge_padding()).abs().amax(-1);  // [P, E]
+  const torch::Tensor standardized = output.edges.detach().narrow(-1, 0, 4).to(torch::kFloat64).cpu();
   const torch::Tensor raw = stats.unstandardize_edges(standardized).contiguous();
-  const torch::Tensor place_raw = stats.unstandardize_placement(placement.detach().to(torch::kFloat64).cpu()).contiguous();
+  const torch::Tensor place_raw = stats.unstandardize_placement(output.placement.detach().to(torch::kFloat64).cpu()).contiguous();
+  const torch::Tensor row_p = torch::sigmoid(output.rows.detach().to(torch::kFloat64).cpu()).contiguous();
+  const torch::Tensor presence_p = torch::sigmoid(output.presence.detach().to(torch::kFloat64).cpu()).contiguous();
   const auto rows_a = raw.accessor<double, 3>();
-  const auto pad_a = padding_distance.accessor<double, 2>();
+  const auto row_pa = row_p.accessor<double, 2>();
+  const auto presence_a = presence_p.accessor<double, 1>();
+  const int64_t slots = rows_a.size(0), max_rows = rows_a.size(1);
+
+  // Presence, group by group: the mean probability decides for all its slots.
+  std::vector<double> decided(static_cast<std::size_t>(slots));
+  for (int64_t s = 0; s < slots; ++s) decided[static_cast<std::size_t>(s)] = presence_a[s];
+  for (const auto& group : groups.groups) {
+    double mean = 0;
+    for (int s : group) mean += presence_a[s];
+    mean /= static_cast<double>(group.size());
+    for (int s : group) decided[static_cast<std::size_t>(s)] = mean;
+  }
+
   PredictedPattern out;
-  for (int64_t slot = 0; slot < rows_a.size(0); ++slot) {
+  for (int64_t slot = 0; slot < slots; ++slot) {
+    if (!(decided[static_cast<std::size_t>(slot)] > reading.presence_threshold)) continue;
+    int64_t n = 0;
+    while (n < max_rows && row_pa[slot][n] > reading.row_threshold) ++n;
+    n = std::min<int64_t>(max_rows, std::max<int64_t>(n, reading.min_edges));
     std::vector<Eigen::Vector4d> rows;
-    for (int64_t i = 0; i < rows_a.size(1); ++i)
-      if (pad_a[slot][i] > reading.padding_tolerance)
-        rows.emplace_back(rows_a[slot][i][0], rows_a[slot][i][1], rows_a[slot][i][2], rows_a[slot][i][3]);
-    if (static_cast<int>(rows.size()) < reading.min_edges) continue;
+    for (int64_t i = 0; i < n; ++i)
+      rows.emplace_back(rows_a[slot][i][0], rows_a[slot][i][1], rows_a[slot][i][2], rows_a[slot][i][3]);
     Eigen::Vector2d end = Eigen::Vector2d::Zero();
     for (const Eigen::Vector4d& r : rows) end += r.head<2>();
     const bool open = end.norm() > reading.closure_tolerance_cm;

@@ -1,14 +1,17 @@
 #pragma once
 // Sewing patterns as the networks see them (FACTS.md "Network-side
 // representation"): one slot per panel class; a panel is up to max_edges rows
-// (ex, ey, cx, cy) = edge vector + relative curvature, its loop starting at the
-// panel origin, padding rows zero; its placement is the quaternion (x, y, z, w)
-// and the universal translation. Units: cm, not standardized.
+// (ex, ey, cx, cy) = edge vector + the relative position of the Bezier control
+// point, (0.5, 0) for a straight edge (its midpoint), so that the target is
+// continuous between straight and slightly curved edges; the loop starts at the
+// panel origin, padding rows are zero; its placement is the quaternion
+// (x, y, z, w) and the universal translation. Units: cm, not standardized.
 //
 //   nt::nn::PatternTensors t = nt::nn::pattern_to_tensors(pattern, nt::PanelClasses::defaults());
 //   nt::Pattern same = nt::nn::pattern_from_tensors(t, classes);     // exact inverse
 //   // from a network output (standardized):
-//   nt::nn::PredictedPattern p = nt::nn::pattern_from_prediction(edges[0], placement[0], stats, classes);
+//   nt::nn::PredictedPattern p = nt::nn::pattern_from_prediction(nt::nn::garment_output(prediction, 0), stats,
+//                                                                 classes, groups);
 
 #include "garment/panel_classes.hpp"
 #include "garment/pattern.hpp"
@@ -38,18 +41,35 @@ PatternTensors pattern_to_tensors(const Pattern& pattern, const PanelClasses& cl
 
 // The exact inverse for tensors from pattern_to_tensors: panels named after their
 // class, vertices 0..n-1 along the loop from the origin (cumulative edge vectors),
-// curved where (cx, cy) != 0, translation from the universal one, rotation from the
-// quaternion; stitches restored. World positions equal the original's.
+// curved where (cx, cy) != (0.5, 0), translation from the universal one, rotation
+// from the quaternion; stitches restored. World positions equal the original's.
 Pattern pattern_from_tensors(const PatternTensors& tensors, const PanelClasses& classes);
 
-// How a network output becomes panels (FACTS.md "Empty panel / edge count at inference").
+// Panel classes whose presence is decided together (the sleeve pieces, the two
+// halves of a hood, the panels of a pair of trousers): every group holds the
+// slots that were present or absent together in every training pattern, so a
+// prediction never has one sleeve piece of four or a left panel without its right.
+// A slot in no group is decided alone.
+struct PresenceGroups {
+  std::vector<std::vector<int>> groups;
+};
+// The groups of a training set: slots whose presence is equal in every pattern
+// (slots present in no pattern stay alone).
+PresenceGroups fit_presence_groups(const std::vector<PatternTensors>& patterns);
+
+// One garment's network output, standardized: edges [P, E, >= 4], row logits
+// [P, E] (the row is a real edge), presence logits [P], placement [P, 7].
+struct GarmentOutput {
+  torch::Tensor edges, rows, presence, placement;
+};
+
+// How a network output becomes panels.
 struct PredictionReading {
-  // A row whose standardized features all lie within this of the standardized
-  // padding row is padding.
-  double padding_tolerance = 0.1;
-  int min_edges = 3;                 // fewer real edges: no panel
+  double presence_threshold = 0.5;    // mean presence probability of a slot's group above this: the panels exist
+  double row_threshold = 0.5;         // the edges are the rows before the first with probability below this
+  int min_edges = 3;                  // a present panel has at least this many edges
   double closure_tolerance_cm = 3.0;  // a loop ending farther from its start gets a closing edge
-  double straight_tolerance = 1e-3;  // |cx|, |cy| both below: a straight edge
+  double straight_tolerance = 0.02;   // |cy| below this: a straight edge (the control point is on the line)
 };
 
 struct PredictedPattern {
@@ -59,11 +79,12 @@ struct PredictedPattern {
   std::vector<std::string> open_loops;
 };
 
-// edges [P, E, >= 4] and placement [P, 7], standardized (one garment of a
-// ShapePrediction). Real rows are read in order; a loop that ends within the
-// closure tolerance has its last edge end at the start vertex.
-PredictedPattern pattern_from_prediction(const torch::Tensor& edges, const torch::Tensor& placement,
-                                         const Standardization& stats, const PanelClasses& classes,
+// Panels from one garment's output: a panel exists where its group's presence
+// says so; its edges are the rows up to the first padding row (at least
+// min_edges); a loop that ends within the closure tolerance has its last edge
+// end at the start vertex.
+PredictedPattern pattern_from_prediction(const GarmentOutput& output, const Standardization& stats,
+                                         const PanelClasses& classes, const PresenceGroups& groups,
                                          const PredictionReading& reading = {});
 
 }  // namespace nt::nn

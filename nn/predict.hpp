@@ -8,12 +8,16 @@
 
 namespace nt::nn {
 
+// Garment `b` of a batch prediction, as pattern_from_prediction reads it.
+GarmentOutput garment_output(const ShapePrediction& prediction, int64_t b);
+
 struct Prediction {
   PredictedPattern pattern;
   torch::Tensor attention;  // [N, P] (NeuralTailor), undefined for the baseline
 };
 
-// clouds: [N, 3] in cm each (not standardized).
+// clouds: [N, 3] in cm each, in the model's frame (centred on the input's
+// centroid, as pcl.align and the training data make them), not standardized.
 std::vector<Prediction> predict_patterns(ShapeModel& model, const ShapeModelInfo& info,
                                          const std::vector<torch::Tensor>& clouds, int batch = 16,
                                          const PredictionReading& reading = {});

@@ -50,23 +50,71 @@ torch::Tensor Standardization::standardize_placement(const torch::Tensor& p) con
 torch::Tensor Standardization::unstandardize_placement(const torch::Tensor& p) const {
   return apply(p, placement_min, placement_range, false);
 }
-torch::Tensor Standardization::edge_padding() const {
-  return standardize_edges(torch::zeros({4}, torch::kFloat64));
+torch::Tensor Standardization::canonical_placement(const torch::Tensor& placement) const {
+  const int64_t p = placement.size(-2);
+  if (rotation_reference.empty()) return placement;
+  if (static_cast<int64_t>(rotation_reference.size()) != p)
+    throw std::invalid_argument("canonical_placement: " + std::to_string(p) + " slots but " +
+                                std::to_string(rotation_reference.size()) + " rotation references");
+  std::vector<double> flat;
+  for (const auto& r : rotation_reference) flat.insert(flat.end(), r.begin(), r.end());
+  const torch::Tensor reference = torch::tensor(flat, torch::kFloat64).reshape({p, 4}).to(placement.options());
+  const torch::Tensor q = placement.narrow(-1, 0, 4);
+  const torch::Tensor sign = torch::where((q * reference).sum(-1, true) < 0, -torch::ones_like(q.narrow(-1, 0, 1)),
+                                          torch::ones_like(q.narrow(-1, 0, 1)));
+  return torch::cat({q * sign, placement.narrow(-1, 4, placement.size(-1) - 4)}, -1);
 }
 
 bool Standardization::operator==(const Standardization& o) const {
   return point_mean == o.point_mean && point_std == o.point_std && edge_mean == o.edge_mean && edge_std == o.edge_std &&
-         placement_min == o.placement_min && placement_range == o.placement_range;
+         placement_min == o.placement_min && placement_range == o.placement_range &&
+         rotation_reference == o.rotation_reference;
 }
+
+namespace {
+
+// Per slot, the unit quaternion q maximising the sum of (q . q_i)^2 over the
+// slot's training rotations: the principal eigenvector of their scatter matrix,
+// which does not depend on the signs the q_i come with. Its own sign: w >= 0 where
+// w is not nearly 0, else the largest component positive.
+std::vector<std::array<double, 4>> fit_rotation_references(const std::vector<PatternTensors>& patterns) {
+  if (patterns.empty()) return {};
+  const int64_t p = patterns.front().placement.size(0);
+  std::vector<torch::Tensor> scatter(static_cast<std::size_t>(p), torch::zeros({4, 4}, torch::kFloat64));
+  for (const PatternTensors& t : patterns) {
+    const torch::Tensor q = t.placement.to(torch::kFloat64).narrow(-1, 0, 4);
+    const auto counts = t.edge_counts.accessor<int64_t, 1>();
+    for (int64_t s = 0; s < p; ++s)
+      if (counts[s] > 0) scatter[static_cast<std::size_t>(s)] += torch::outer(q[s], q[s]);
+  }
+  std::vector<std::array<double, 4>> out;
+  for (const torch::Tensor& m : scatter) {
+    std::array<double, 4> r{0, 0, 0, 1};
+    if (m.abs().sum().item<double>() > 0) {
+      const torch::Tensor v = std::get<1>(torch::linalg::eigh(m, "L")).select(1, 3);  // ascending eigenvalues
+      const auto a = v.accessor<double, 1>();
+      int largest = 0;
+      for (int j = 1; j < 4; ++j)
+        if (std::abs(a[j]) > std::abs(a[largest])) largest = j;
+      const double sign = std::abs(a[3]) > 1e-3 ? (a[3] < 0 ? -1 : 1) : (a[largest] < 0 ? -1 : 1);
+      for (int j = 0; j < 4; ++j) r[static_cast<std::size_t>(j)] = sign * a[j];
+    }
+    out.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace
 
 Standardization fit_standardization(const std::vector<PatternTensors>& patterns, const std::vector<torch::Tensor>& clouds) {
   Standardization s;
+  s.rotation_reference = fit_rotation_references(patterns);
   std::vector<torch::Tensor> rows, placements;
   for (const PatternTensors& t : patterns) {
     const int64_t e = t.edges.size(1);
     const torch::Tensor real = torch::arange(e).unsqueeze(0) < t.edge_counts.unsqueeze(1);  // [P, E]
     rows.push_back(t.edges.to(torch::kFloat64).index({real}));
-    placements.push_back(t.placement.to(torch::kFloat64).index({t.edge_counts > 0}));
+    placements.push_back(s.canonical_placement(t.placement.to(torch::kFloat64)).index({t.edge_counts > 0}));
   }
   if (!rows.empty()) {
     const torch::Tensor all = torch::cat(rows, 0);
@@ -107,6 +155,7 @@ std::string format_standardization(const Standardization& s) {
   j["edge_std"] = s.edge_std;
   j["placement_min"] = s.placement_min;
   j["placement_range"] = s.placement_range;
+  j["rotation_reference"] = s.rotation_reference;
   return j.dump(2);
 }
 
@@ -125,6 +174,15 @@ Standardization parse_standardization(const std::string& json_text, const std::s
   read_array(j, "edge_std", s.edge_std, source);
   read_array(j, "placement_min", s.placement_min, source);
   read_array(j, "placement_range", s.placement_range, source);
+  if (j.contains("rotation_reference")) {
+    const auto& refs = j["rotation_reference"];
+    if (!refs.is_array()) throw std::runtime_error(source + ": standardization.rotation_reference: expected a list");
+    for (std::size_t i = 0; i < refs.size(); ++i) {
+      std::array<double, 4> r{};
+      read_array(nlohmann::json{{"r", refs[i]}}, "r", r, source + ": rotation_reference[" + std::to_string(i) + "]");
+      s.rotation_reference.push_back(r);
+    }
+  }
   return s;
 }
 

@@ -3,8 +3,12 @@
 // axis mean/std; edge features mean/std over real (non-padding) rows with the
 // shift of the edge vector (ex, ey) fixed at 0, so standardized edge vectors of
 // a closed loop still sum to zero; quaternions and universal translations
-// min-max to [0, 1] over present panels. Statistics come from the training set
-// and are saved with the model.
+// min-max to [0, 1] over present panels. q and -q are one rotation: each panel
+// class has a reference quaternion (the principal direction of its training
+// rotations) and targets take the sign that lies on its side, so a back panel
+// turned 180 degrees about Y gets one target, not two that differ by floating-
+// point noise in w. Statistics come from the training set and are saved with the
+// model.
 //
 //   nt::nn::Standardization stats = nt::nn::fit_standardization(train_patterns, train_clouds);
 //   torch::Tensor x = stats.standardize_points(cloud);           // [..., 3]
@@ -27,6 +31,8 @@ struct Standardization {
   std::array<double, 4> edge_std{1, 1, 1, 1};
   std::array<double, 7> placement_min{0, 0, 0, 0, 0, 0, 0};  // quaternion xyzw, translation
   std::array<double, 7> placement_range{1, 1, 1, 1, 1, 1, 1};
+  // Per panel slot, the reference (x, y, z, w) of its rotations' hemisphere; empty: w >= 0.
+  std::vector<std::array<double, 4>> rotation_reference;
 
   // Each works on the last dimension (3, 4 or 7 values) of any shape and keeps the dtype.
   torch::Tensor standardize_points(const torch::Tensor& points) const;
@@ -35,8 +41,8 @@ struct Standardization {
   torch::Tensor unstandardize_edges(const torch::Tensor& edges) const;
   torch::Tensor standardize_placement(const torch::Tensor& placement) const;
   torch::Tensor unstandardize_placement(const torch::Tensor& placement) const;
-  // A padding row (all zeros) after standardization, [4] float64.
-  torch::Tensor edge_padding() const;
+  // placement [..., P, 7] (raw) with each slot's quaternion on its reference's side.
+  torch::Tensor canonical_placement(const torch::Tensor& placement) const;
 
   bool operator==(const Standardization& o) const;
 };

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <memory>
 
 namespace fs = std::filesystem;
 
@@ -54,41 +55,79 @@ State load_state(const fs::path& file) {
 
 double value(const torch::Tensor& t) { return t.defined() ? t.item<double>() : 0.0; }
 
+// Presence, rows and (for the baseline with tags) the tag terms.
 double extra(const ShapeLosses& l) {
-  return value(l.tags.similarity) + value(l.tags.separation) + value(l.tags.free_class);
+  return value(l.presence) + value(l.rows) + value(l.tags.similarity) + value(l.tags.separation) +
+         value(l.tags.free_class);
 }
 
 }  // namespace
 
 ShapeLosses evaluate_losses(ShapeModel& model, const std::vector<TrainingSample>& samples, const Standardization& stats,
-                            int batch, int epoch, const ShapeLossOptions& loss) {
+                            int batch, int epoch, int points, const LossScale& scale, const ShapeLossOptions& loss,
+                            DataParallel* parallel) {
   torch::NoGradGuard no_grad;
   model.module().eval();
-  ShapeLosses mean;
-  double total = 0, edge = 0, loop = 0, placement = 0, tags = 0;
-  size_t count = 0;
-  for (size_t i = 0; i < samples.size(); i += size_t(batch)) {
-    std::vector<int> idx;
-    for (size_t j = i; j < std::min(samples.size(), i + size_t(batch)); ++j) idx.push_back(int(j));
-    const ShapeTargets targets = make_targets(batch_tensors(samples, idx), stats);
-    const ShapeLosses l = shape_losses(model.forward(batch_points(samples, idx, stats)), targets, epoch, loss);
+  std::vector<int> all;
+  for (size_t i = 0; i < samples.size(); ++i) all.push_back(int(i));
+  const std::vector<int> mine = parallel ? shard_of_batch(all, parallel->rank(), parallel->world()) : all;
+  // Weighted sums: total, edge, loop, placement, the rest; and the count.
+  torch::Tensor sums = torch::zeros({6}, torch::kFloat64);
+  auto acc = sums.accessor<double, 1>();
+  for (size_t i = 0; i < mine.size(); i += size_t(batch)) {
+    const std::vector<int> idx(mine.begin() + long(i), mine.begin() + long(std::min(mine.size(), i + size_t(batch))));
+    const ShapeTargets targets = make_targets(batch_tensors(samples, idx), stats, torch::kFloat32, scale);
+    const ShapeLosses l =
+        shape_losses(model.forward(batch_points(samples, idx, stats, PointDraw{points, 0, nullptr})), targets, epoch, loss);
     const double w = double(idx.size());
-    total += w * value(l.total), edge += w * value(l.edge), loop += w * value(l.loop);
-    placement += w * value(l.placement), tags += w * extra(l);
-    count += idx.size();
+    acc[0] += w * value(l.total), acc[1] += w * value(l.edge), acc[2] += w * value(l.loop);
+    acc[3] += w * value(l.placement), acc[4] += w * extra(l), acc[5] += w;
   }
-  const double n = std::max<double>(1, double(count));
-  mean.total = torch::tensor(total / n), mean.edge = torch::tensor(edge / n), mean.loop = torch::tensor(loop / n);
-  mean.placement = torch::tensor(placement / n);
-  mean.tags.similarity = torch::tensor(tags / n);
+  if (parallel) parallel->sum(sums);
+  const double n = std::max(1.0, sums[5].item<double>());
+  ShapeLosses mean;
+  mean.total = torch::tensor(sums[0].item<double>() / n), mean.edge = torch::tensor(sums[1].item<double>() / n);
+  mean.loop = torch::tensor(sums[2].item<double>() / n), mean.placement = torch::tensor(sums[3].item<double>() / n);
+  mean.tags.similarity = torch::tensor(sums[4].item<double>() / n);
   return mean;
+}
+
+ShapeLosses batch_gradients(ShapeModel& model, const std::vector<TrainingSample>& samples, const std::vector<int>& batch,
+                            const Standardization& stats, const LossScale& scale, const PointDraw& draw, int epoch,
+                            const ShapeLossOptions& loss, DataParallel* parallel) {
+  const std::vector<int> mine = parallel ? shard_of_batch(batch, parallel->rank(), parallel->world()) : batch;
+  ShapeLosses l;
+  if (!mine.empty()) {
+    const ShapeTargets targets = make_targets(batch_tensors(samples, mine), stats, torch::kFloat32, scale);
+    l = shape_losses(model.forward(batch_points(samples, mine, stats, draw)), targets, epoch, loss);
+    l.total.backward();
+  }
+  if (!parallel) return l;
+  // Each process's gradient is of its share's mean loss: weigh it by the share,
+  // sum over the processes, divide by the batch. One flat buffer, one reduction.
+  std::vector<torch::Tensor> grads;
+  for (auto& p : model.module().parameters())
+    grads.push_back(p.grad().defined() ? p.grad().reshape({-1}) : torch::zeros({p.numel()}, p.options()));
+  torch::Tensor flat = torch::cat(grads) * double(mine.size());
+  parallel->sum(flat);
+  flat /= double(batch.size());
+  int64_t offset = 0;
+  for (auto& p : model.module().parameters()) {
+    const torch::Tensor g = flat.narrow(0, offset, p.numel()).view(p.sizes());
+    if (p.grad().defined()) p.mutable_grad().copy_(g);
+    else p.mutable_grad() = g.clone();
+    offset += p.numel();
+  }
+  return l;
 }
 
 ShapeTrainingResult train_shape_model(const ShapeTrainingOptions& o, const std::vector<TrainingSample>& train,
                                       const std::vector<TrainingSample>& validation, const PanelClasses& classes,
                                       const fs::path& output) {
   if (train.empty()) throw std::invalid_argument("no training samples");
-  fs::create_directories(output);
+  DataParallel* const parallel = o.parallel;
+  const bool writer = !parallel || parallel->rank() == 0;  // only rank 0 writes
+  if (writer) fs::create_directories(output);
   const fs::path checkpoint = output / "checkpoint";
   torch::manual_seed(o.seed);
 
@@ -102,14 +141,15 @@ ShapeTrainingResult train_shape_model(const ShapeTrainingOptions& o, const std::
     state = load_state(checkpoint / "state.json");
     if (model.architecture() != o.architecture)
       throw std::runtime_error(checkpoint.string() + ": holds a " + model.architecture() + " model, not " + o.architecture);
-  } else {
-    std::vector<PatternTensors> tensors;
+  }
+  std::vector<PatternTensors> train_tensors;
+  for (const auto& s : train) train_tensors.push_back(s.tensors);
+  const LossScale scale = LossScale::of(train_tensors);
+  if (!resume) {
     std::vector<torch::Tensor> clouds;
-    for (const auto& s : train) {
-      tensors.push_back(s.tensors);
-      clouds.push_back(s.points);
-    }
-    info.stats = fit_standardization(tensors, clouds);  // from the training set only
+    for (const auto& s : train) clouds.push_back(s.points);
+    info.stats = fit_standardization(train_tensors, clouds);  // from the training set only
+    info.presence_groups = fit_presence_groups(train_tensors);
     if (o.architecture == "neuraltailor") {
       NeuralTailorOptions nto = o.neuraltailor;
       nto.panel_classes = classes.size();
@@ -123,6 +163,11 @@ ShapeTrainingResult train_shape_model(const ShapeTrainingOptions& o, const std::
     }
   }
   info.training_json = o.recipe_json;
+  if (parallel) {  // the same start everywhere (the seeds make it so; this makes sure)
+    std::vector<torch::Tensor> weights;
+    for (auto& p : model.module().parameters()) weights.push_back(p.data());
+    parallel->broadcast(weights);
+  }
 
   torch::optim::Adam optimizer(model.module().parameters(), torch::optim::AdamOptions(o.max_lr));
   if (resume && fs::exists(checkpoint / "optimizer.pt")) torch::load(optimizer, (checkpoint / "optimizer.pt").string());
@@ -130,8 +175,8 @@ ShapeTrainingResult train_shape_model(const ShapeTrainingOptions& o, const std::
   std::mt19937_64 rng(o.seed);
   const long steps_per_epoch = long(balanced_batches(train, o.batch, rng).size());
   OneCycle schedule{o.max_lr, o.warmup, 25, 1e4, std::max(1L, steps_per_epoch * o.epochs)};
-  LossLog log(output);
-  if (resume) log.restore(state.next_epoch);
+  std::unique_ptr<LossLog> log = writer ? std::make_unique<LossLog>(output) : nullptr;
+  if (resume && log) log->restore(state.next_epoch);
 
   ShapeTrainingResult result;
   for (int epoch = state.next_epoch; epoch < o.epochs; ++epoch) {
@@ -139,43 +184,51 @@ ShapeTrainingResult train_shape_model(const ShapeTrainingOptions& o, const std::
     std::mt19937_64 epoch_rng(o.seed * 1000003ull + std::uint64_t(epoch));  // the same batches on resume
     const auto batches = balanced_batches(train, o.batch, epoch_rng);
     model.module().train();
-    double sums[5] = {0, 0, 0, 0, 0};
+    // The points of each process's garments are drawn with a generator of its own.
+    std::mt19937_64 point_rng(o.seed * 7919ull + std::uint64_t(epoch) * 104729ull +
+                              std::uint64_t(parallel ? parallel->rank() : 0));
+    torch::Tensor sums = torch::zeros({5}, torch::kFloat64);
+    auto acc = sums.accessor<double, 1>();
     double lr = 0;
     for (const auto& idx : batches) {
       lr = schedule.at(state.step++);
       for (auto& group : optimizer.param_groups()) static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
-      const ShapeTargets targets = make_targets(batch_tensors(train, idx), info.stats);
-      const ShapeLosses l = shape_losses(model.forward(batch_points(train, idx, info.stats)), targets, epoch, o.loss);
       optimizer.zero_grad();
-      l.total.backward();
+      const ShapeLosses l = batch_gradients(model, train, idx, info.stats, scale,
+                                            PointDraw{o.points, o.jitter_cm, &point_rng}, epoch, o.loss, parallel);
       optimizer.step();
-      const double w = double(idx.size());
-      sums[0] += w * value(l.total), sums[1] += w * value(l.edge), sums[2] += w * value(l.loop);
-      sums[3] += w * value(l.placement), sums[4] += w * extra(l);
+      const double w = parallel ? double(shard_of_batch(idx, parallel->rank(), parallel->world()).size()) : double(idx.size());
+      acc[0] += w * value(l.total), acc[1] += w * value(l.edge), acc[2] += w * value(l.loop);
+      acc[3] += w * value(l.placement), acc[4] += w * extra(l);
     }
-    const ShapeLosses val = evaluate_losses(model, validation.empty() ? train : validation, info.stats, o.batch, epoch, o.loss);
+    if (parallel) parallel->sum(sums);
+    const ShapeLosses val = evaluate_losses(model, validation.empty() ? train : validation, info.stats, o.batch, epoch,
+                                            o.points, scale, o.loss, parallel);
     const double n = double(train.size());
-    EpochRecord r{epoch, lr, sums[0] / n, sums[1] / n, sums[2] / n, sums[3] / n, sums[4] / n, value(val.total), seconds_since(t0)};
+    EpochRecord r{epoch, lr, sums[0].item<double>() / n, sums[1].item<double>() / n, sums[2].item<double>() / n,
+                  sums[3].item<double>() / n, sums[4].item<double>() / n, value(val.total), seconds_since(t0)};
     state.train_seconds += r.seconds;
     state.next_epoch = epoch + 1;
     if (std::isfinite(r.validation_total) && r.validation_total < state.best_validation) {
       state.best_validation = r.validation_total;
       state.best_epoch = epoch;
       state.stale = 0;
-      model.save(output / "model", info);
+      if (writer) model.save(output / "model", info);
     } else {
       ++state.stale;
     }
     if (!std::isfinite(r.train_total)) throw std::runtime_error("training diverged at epoch " + std::to_string(epoch) + " (loss is not finite)");
-    model.save(checkpoint / "model", info);
-    torch::save(optimizer, (checkpoint / "optimizer.pt").string());
-    save_state(checkpoint / "state.json", state);
-    log.add(r);
-    if (o.progress) {
+    if (writer) {
+      model.save(checkpoint / "model", info);
+      torch::save(optimizer, (checkpoint / "optimizer.pt").string());
+      save_state(checkpoint / "state.json", state);
+      log->add(r);
+    }
+    if (o.progress && writer) {
       const double per_epoch = state.train_seconds / double(state.next_epoch);
-      std::fprintf(stderr, "epoch %d/%d  train %.4f (edge %.4f loop %.4f placement %.4f%s)  validation %.4f  best %.4f @%d  lr %.2e  %.1f s  left %s\n",
-                   epoch + 1, o.epochs, r.train_total, r.train_edge, r.train_loop, r.train_placement,
-                   r.train_extra > 0 ? (" tags " + std::to_string(r.train_extra)).c_str() : "", r.validation_total,
+      std::fprintf(stderr, "epoch %d/%d  train %.4f (edge %.4f loop %.4f placement %.4f presence/rows %.4f)  validation %.4f  best %.4f @%d  lr %.2e  %.1f s  left %s\n",
+                   epoch + 1, o.epochs, r.train_total, r.train_edge, r.train_loop, r.train_placement, r.train_extra,
+                   r.validation_total,
                    state.best_validation, state.best_epoch + 1, lr, r.seconds,
                    clock_text(per_epoch * double(o.epochs - state.next_epoch)).c_str());
     }
@@ -183,7 +236,10 @@ ShapeTrainingResult train_shape_model(const ShapeTrainingOptions& o, const std::
       result.stopped_early = true;
       break;
     }
-    if (o.max_hours > 0 && state.train_seconds >= o.max_hours * 3600) {
+    // Out of time when any process is (their clocks differ a little).
+    torch::Tensor late = torch::tensor({o.max_hours > 0 && state.train_seconds >= o.max_hours * 3600 ? 1.0 : 0.0});
+    if (parallel) parallel->max(late);
+    if (late.item<double>() > 0) {
       result.out_of_time = true;
       break;
     }

@@ -5,7 +5,11 @@
 //
 // The output folder holds: model/ (the best model so far, by validation loss),
 // checkpoint/ (the last epoch's model, optimizer and state), log.csv, loss.svg.
+// With several processes (ShapeTrainingOptions::parallel) each takes every
+// world-th garment of each batch and the gradients are summed before the step:
+// the same steps as one process on the whole batch.
 
+#include "nn/distributed.hpp"
 #include "nn/losses.hpp"
 #include "nn/options.hpp"
 #include "nn/shape_model.hpp"
@@ -20,6 +24,8 @@ struct ShapeTrainingOptions {
   std::string architecture = "neuraltailor";  // or "lstm_baseline"
   NeuralTailorOptions neuraltailor{};
   LstmBaselineOptions baseline{};
+  int points = 2000;        // drawn afresh each epoch from every garment's dense cloud
+  double jitter_cm = 0.1;   // Gaussian jitter of the training points
   int epochs = 350;
   int batch = 30;
   double max_lr = 0.002;
@@ -30,6 +36,9 @@ struct ShapeTrainingOptions {
   ShapeLossOptions loss{};
   bool progress = true;
   std::string recipe_json = "{}";  // recorded in the model's description (data, command, machine)
+  // Data-parallel: this process's group (null: one process). Every process
+  // takes its share of each batch; only rank 0 writes the output folder.
+  DataParallel* parallel = nullptr;
 };
 
 struct ShapeTrainingResult {
@@ -45,8 +54,19 @@ ShapeTrainingResult train_shape_model(const ShapeTrainingOptions& options, const
                                       const std::vector<TrainingSample>& validation, const PanelClasses& classes,
                                       const std::filesystem::path& output);
 
-// Mean losses of a model over samples, in batches (no gradients).
+// Mean losses of a model over samples, in batches (no gradients), on the first
+// `points` of each cloud; with `parallel`, each process measures its share and
+// every process gets the mean over all samples.
 ShapeLosses evaluate_losses(ShapeModel& model, const std::vector<TrainingSample>& samples, const Standardization& stats,
-                            int batch, int epoch, const ShapeLossOptions& loss = {});
+                            int batch, int epoch, int points, const LossScale& scale, const ShapeLossOptions& loss = {},
+                            DataParallel* parallel = nullptr);
+
+// One optimizer step's gradients (accumulated into the parameters' .grad, which
+// should be zero) for the garments `batch` of `samples`, whose loss is returned:
+// with `parallel`, this process's share, summed over the processes so that the
+// gradient is that of the whole batch's mean loss.
+ShapeLosses batch_gradients(ShapeModel& model, const std::vector<TrainingSample>& samples, const std::vector<int>& batch,
+                            const Standardization& stats, const LossScale& scale, const PointDraw& draw, int epoch,
+                            const ShapeLossOptions& loss = {}, DataParallel* parallel = nullptr);
 
 }  // namespace nt::nn

@@ -40,14 +40,32 @@ StitchModelInfo fit_feature_range(const std::vector<StitchExample>& examples) {
   return info;
 }
 
+// How far apart two edges lie in 3D: the endpoint distances summed, in the
+// better of the two directions.
+double pair_distance(const Pattern& pattern, const EdgePair& p) {
+  const EdgeFeature a = edge_feature(*pattern.find(p.a.panel), p.a.edge);
+  const EdgeFeature b = edge_feature(*pattern.find(p.b.panel), p.b.edge);
+  const double same = (a.head<3>() - b.head<3>()).norm() + (a.segment<3>(3) - b.segment<3>(3)).norm();
+  const double crossed = (a.head<3>() - b.segment<3>(3)).norm() + (a.segment<3>(3) - b.head<3>()).norm();
+  return std::min(same, crossed);
+}
+
 // Features [2 * pairs_per_pattern, 16] and labels of one pattern's training pairs.
-void sample_pairs(const StitchExample& ex, const StitchModelInfo& info, int count, std::mt19937_64& rng,
-                  std::vector<float>& features, std::vector<float>& labels) {
+void sample_pairs(const StitchExample& ex, const StitchModelInfo& info, int count, double hard_share,
+                  std::mt19937_64& rng, std::vector<float>& features, std::vector<float>& labels) {
   const auto pairs = cross_panel_pairs(ex.predicted);
   std::vector<const EdgePair*> pos, neg;
   for (const auto& p : pairs)
     (ex.stitched.count(ordered({p.a.panel, p.a.edge}, {p.b.panel, p.b.edge})) ? pos : neg).push_back(&p);
-  std::bernoulli_distribution coin(0.5);
+  // The hard negatives: the non-stitched pairs nearest in 3D, three per stitched pair.
+  std::vector<std::pair<double, const EdgePair*>> by_distance;
+  for (const EdgePair* p : neg) by_distance.emplace_back(pair_distance(ex.predicted, *p), p);
+  const size_t hard_count = std::min(by_distance.size(), std::max<size_t>(1, 3 * pos.size()));
+  std::partial_sort(by_distance.begin(), by_distance.begin() + long(hard_count), by_distance.end(),
+                    [](const auto& x, const auto& y) { return x.first < y.first; });
+  std::vector<const EdgePair*> hard;
+  for (size_t k = 0; k < hard_count; ++k) hard.push_back(by_distance[k].second);
+  std::bernoulli_distribution coin(0.5), take_hard(hard_share);
   auto emit = [&](const EdgePair& p, float label) {
     EdgeFeature a = edge_feature(*ex.predicted.find(p.a.panel), p.a.edge);
     EdgeFeature b = edge_feature(*ex.predicted.find(p.b.panel), p.b.edge);
@@ -58,10 +76,13 @@ void sample_pairs(const StitchExample& ex, const StitchModelInfo& info, int coun
     for (int d = 0; d < 8; ++d) features.push_back(float((b[d] - info.feature_min[size_t(d + 8)]) / info.feature_range[size_t(d + 8)]));
     labels.push_back(label);
   };
-  for (const auto* group : {&pos, &neg}) {
-    if (group->empty()) continue;
-    std::uniform_int_distribution<size_t> pick(0, group->size() - 1);
-    for (int k = 0; k < count; ++k) emit(*(*group)[pick(rng)], group == &pos ? 1.f : 0.f);
+  if (!pos.empty()) {
+    std::uniform_int_distribution<size_t> pick(0, pos.size() - 1);
+    for (int k = 0; k < count; ++k) emit(*pos[pick(rng)], 1.f);
+  }
+  if (!neg.empty()) {
+    std::uniform_int_distribution<size_t> pick(0, neg.size() - 1), pick_hard(0, hard.empty() ? 0 : hard.size() - 1);
+    for (int k = 0; k < count; ++k) emit(!hard.empty() && take_hard(rng) ? *hard[pick_hard(rng)] : *neg[pick(rng)], 0.f);
   }
 }
 
@@ -81,11 +102,12 @@ StitchExample label_prediction(const Pattern& truth, const Pattern& predicted, c
   return ex;
 }
 
-StitchScores score_stitches(StitchMlp& model, const StitchModelInfo& info, const std::vector<StitchExample>& examples) {
+StitchScores score_stitches(StitchMlp& model, const StitchModelInfo& info, const std::vector<StitchExample>& examples,
+                            double threshold) {
   StitchScores s;
   double precision = 0, recall = 0;
   for (const auto& ex : examples) {
-    const auto found = predict_stitches(model, info, ex.predicted);
+    const auto found = predict_stitches(model, info, ex.predicted, threshold);
     int correct = 0;
     for (const auto& st : found) correct += int(ex.stitched.count(ordered({st.a.panel, st.a.edge}, {st.b.panel, st.b.edge})));
     precision += found.empty() ? (ex.stitched.empty() ? 1.0 : 0.0) : double(correct) / double(found.size());
@@ -97,6 +119,22 @@ StitchScores score_stitches(StitchMlp& model, const StitchModelInfo& info, const
     s.recall = recall / s.patterns;
   }
   return s;
+}
+
+namespace {
+double f1(const StitchScores& s) {
+  return s.precision + s.recall > 0 ? 2 * s.precision * s.recall / (s.precision + s.recall) : 0;
+}
+}  // namespace
+
+double tune_stitch_threshold(StitchMlp& model, const StitchModelInfo& info, const std::vector<StitchExample>& examples) {
+  double best = 0.5, best_f1 = -1;
+  for (int k = 1; k <= 19; ++k) {
+    const double t = 0.05 * k;
+    const double score = f1(score_stitches(model, info, examples, t));
+    if (score > best_f1 + 1e-12) best_f1 = score, best = t;
+  }
+  return best;
 }
 
 StitchTrainingResult train_stitch_model(const StitchTrainingOptions& o, const std::vector<StitchExample>& train,
@@ -127,7 +165,7 @@ StitchTrainingResult train_stitch_model(const StitchTrainingOptions& o, const st
     for (size_t i = 0; i < order.size(); i += size_t(o.patterns_per_batch)) {
       std::vector<float> features, labels;
       for (size_t j = i; j < std::min(order.size(), i + size_t(o.patterns_per_batch)); ++j)
-        sample_pairs(train[order[j]], info, o.pairs_per_pattern, rng, features, labels);
+        sample_pairs(train[order[j]], info, o.pairs_per_pattern, o.hard_negatives, rng, features, labels);
       if (labels.empty()) continue;
       lr = schedule.at(step++);
       for (auto& g : optimizer.param_groups()) static_cast<torch::optim::AdamOptions&>(g.options()).lr(lr);
@@ -140,18 +178,18 @@ StitchTrainingResult train_stitch_model(const StitchTrainingOptions& o, const st
       loss_sum += loss.item<double>() * double(labels.size());
       n += long(labels.size());
     }
-    const StitchScores val = score_stitches(model, info, validation.empty() ? train : validation);
-    const double f1 = val.precision + val.recall > 0 ? 2 * val.precision * val.recall / (val.precision + val.recall) : 0;
+    const StitchScores val = score_stitches(model, info, validation.empty() ? train : validation, info.threshold);
+    const double val_f1 = f1(val);
     EpochRecord r;
     r.epoch = epoch;
     r.lr = lr;
     r.train_total = n ? loss_sum / double(n) : 0;
-    r.validation_total = 1 - f1;  // plotted as a loss: lower is better
+    r.validation_total = 1 - val_f1;  // plotted as a loss: lower is better
     r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     seconds += r.seconds;
     log.add(r);
-    if (f1 > best_f1) {
-      best_f1 = f1;
+    if (val_f1 > best_f1) {
+      best_f1 = val_f1;
       result.best = val;
       result.best_epoch = epoch;
       stale = 0;
@@ -165,6 +203,16 @@ StitchTrainingResult train_stitch_model(const StitchTrainingOptions& o, const st
     result.epochs_run = epoch + 1;
     if (stale >= o.patience) break;
   }
+  // The threshold, tuned on validation for the best epoch's model.
+  LoadedStitchMlp best = load_stitch_mlp(output / "model");
+  const auto& tuning = validation.empty() ? train : validation;
+  best.info.threshold = tune_stitch_threshold(best.model, best.info, tuning);
+  save_model(output / "model", best.model, best.info);
+  result.threshold = best.info.threshold;
+  result.best = score_stitches(best.model, best.info, tuning, best.info.threshold);
+  if (o.progress)
+    std::fprintf(stderr, "stitch threshold %.2f (tuned on validation): precision %.3f recall %.3f\n", result.threshold,
+                 result.best.precision, result.best.recall);
   result.hours = seconds / 3600;
   return result;
 }

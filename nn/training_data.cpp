@@ -52,9 +52,18 @@ std::vector<TrainingSample> load_samples(const DataOptions& options, const std::
     } catch (const std::exception& e) {
       throw PatternError(sample.specification().string() + ": " + e.what());
     }
-    const Eigen::MatrixX3f pts = cached_surface_points(mesh, options.points, id_seed(id), cache);
-    Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor> row_major = pts;
+    const int dense = options.dense_points > 0 ? options.dense_points : 8 * options.points;
+    const CachedSurface surface = cached_surface_sample(mesh, dense, id_seed(id), cache);
+    s.centroid = surface.centroid;
+    s.mesh = mesh;
+    Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor> row_major =
+        surface.points.rowwise() - surface.centroid.transpose().cast<float>();
     s.points = torch::from_blob(row_major.data(), {row_major.rows(), 3}, torch::kFloat32).clone();
+    // Universal translations relative to the centroid (absent classes stay zero).
+    const torch::Tensor shift = torch::tensor({surface.centroid.x(), surface.centroid.y(), surface.centroid.z()},
+                                              torch::kFloat64);
+    const torch::Tensor present = (s.tensors.edge_counts > 0).to(torch::kFloat64).unsqueeze(-1);
+    s.tensors.placement.narrow(-1, 4, 3).sub_(shift * present);
     out.push_back(std::move(s));
     if (options.progress && (done % 500 == 0 || done == ids.size()))
       std::fprintf(stderr, "  read %zu/%zu samples\n", done, ids.size());
@@ -87,10 +96,40 @@ std::vector<std::vector<int>> balanced_batches(const std::vector<TrainingSample>
   return batches;
 }
 
+torch::Tensor fixed_points(const TrainingSample& sample, int points) {
+  if (sample.points.size(0) < points)
+    throw std::invalid_argument(sample.id + ": the cloud has " + std::to_string(sample.points.size(0)) +
+                                " points, fewer than the " + std::to_string(points) + " asked for");
+  return sample.points.narrow(0, 0, points);
+}
+
 torch::Tensor batch_points(const std::vector<TrainingSample>& samples, const std::vector<int>& indices,
-                           const Standardization& stats) {
+                           const Standardization& stats, const PointDraw& draw) {
   std::vector<torch::Tensor> clouds;
-  for (int i : indices) clouds.push_back(samples[size_t(i)].points);
+  for (int i : indices) {
+    const TrainingSample& s = samples[size_t(i)];
+    if (!draw.rng) {
+      clouds.push_back(fixed_points(s, draw.points));
+      continue;
+    }
+    const int64_t n = s.points.size(0);
+    // A random subset of a uniform sample is a uniform sample: partial Fisher-Yates.
+    std::vector<int64_t> order(static_cast<size_t>(n));
+    for (int64_t k = 0; k < n; ++k) order[size_t(k)] = k;
+    const int64_t take = std::min<int64_t>(n, draw.points);
+    for (int64_t k = 0; k < take; ++k) {
+      std::uniform_int_distribution<int64_t> pick(k, n - 1);
+      std::swap(order[size_t(k)], order[size_t(pick(*draw.rng))]);
+    }
+    order.resize(size_t(take));
+    torch::Tensor cloud = s.points.index_select(0, torch::tensor(order, torch::kInt64));
+    if (draw.jitter_cm > 0) {
+      std::normal_distribution<float> noise(0.f, float(draw.jitter_cm));
+      float* p = cloud.data_ptr<float>();
+      for (int64_t k = 0; k < cloud.numel(); ++k) p[k] += noise(*draw.rng);
+    }
+    clouds.push_back(cloud);
+  }
   return stats.standardize_points(torch::stack(clouds));
 }
 

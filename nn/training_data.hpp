@@ -1,8 +1,14 @@
 #pragma once
 // Training samples read from a dataset in the NeuralTailor layout
-// (garment/dataset.hpp): each sample's pattern as tensors and its point cloud,
-// sampled once by area from the garment mesh and cached on disk, and batches
+// (garment/dataset.hpp): each sample's pattern as tensors and a dense point
+// cloud, sampled once by area from the garment mesh and cached on disk, from
+// which every epoch draws a fresh subset (with a small jitter); and batches
 // balanced across garment types.
+//
+// The networks' frame: each garment is centred on its mesh's area centroid, the
+// points and the universal translations alike, so that what the model sees does
+// not depend on where a scanner put its origin (pcl.align's center: xyz does the
+// same to an input at inference).
 
 #include "garment/dataset.hpp"
 #include "garment/panel_classes.hpp"
@@ -23,15 +29,18 @@ namespace nt::nn {
 struct TrainingSample {
   std::string id;    // "<type>_<N>/<sample>"
   std::string type;  // garment type
-  Pattern truth;
-  PatternTensors tensors;
-  torch::Tensor points;  // [N, 3] float32, cm
+  Pattern truth;     // as in the dataset (the body's frame)
+  PatternTensors tensors;    // universal translations relative to `centroid`
+  torch::Tensor points;      // [dense, 3] float32, cm, relative to `centroid`
+  Eigen::Vector3d centroid;  // the mesh's area centroid, in the body's frame
+  std::filesystem::path mesh;  // the mesh the points come from
 };
 
 struct DataOptions {
   std::filesystem::path root;       // the dataset folder (with split.json)
   std::string input = "sim";        // "sim": the draped mesh; "scan_imitation": its scanner-visible part
-  int points = 2000;
+  int points = 2000;                // points the network sees
+  int dense_points = 0;             // points cached per garment to draw from (0: 8 * points)
   std::filesystem::path cache_dir;  // where sampled clouds are kept (default: <root>/.point_cache)
   PanelClasses classes = PanelClasses::defaults();
   int64_t max_edges = 14;
@@ -50,9 +59,19 @@ DatasetSplit read_dataset_split(const std::filesystem::path& root);  // <root>/s
 std::vector<std::vector<int>> balanced_batches(const std::vector<TrainingSample>& samples, int batch,
                                                std::mt19937_64& rng);
 
-// Standardized points of the chosen samples, [B, N, 3].
+// How the points of a training batch are drawn: `points` of each garment's dense
+// cloud, a fresh random subset each time, with Gaussian jitter of sigma jitter_cm.
+struct PointDraw {
+  int points = 2000;
+  double jitter_cm = 0.1;
+  std::mt19937_64* rng = nullptr;  // null: the first `points` of the cloud, no jitter (validation, evaluation)
+};
+
+// Standardized points of the chosen samples, [B, points, 3].
 torch::Tensor batch_points(const std::vector<TrainingSample>& samples, const std::vector<int>& indices,
-                           const Standardization& stats);
+                           const Standardization& stats, const PointDraw& draw);
+// The first `points` of a sample's cloud (cm, centred): what evaluation feeds the model.
+torch::Tensor fixed_points(const TrainingSample& sample, int points);
 
 std::vector<PatternTensors> batch_tensors(const std::vector<TrainingSample>& samples, const std::vector<int>& indices);
 

@@ -46,6 +46,7 @@ struct Packet {
   Eigen::MatrixXf codes;      // panel classes x code size
   Eigen::MatrixXf attention;  // points x panel classes
   std::optional<Pattern> pattern;
+  std::vector<std::string> open_loops;  // predicted panels whose loop did not close (a closing edge was added)
   std::map<std::string, double> metrics;
 
   // A seed for a stage's random numbers on this packet: the same for the same

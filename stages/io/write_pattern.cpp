@@ -85,7 +85,7 @@ std::string panels_obj(const Pattern& pattern, const Eigen::Affine3d& to_output)
   return s.str();
 }
 
-std::string summary_json(const Pattern& pattern, const Packet& packet) {
+std::string summary_json(const Pattern& pattern, const Packet& packet, const std::string& frame) {
   nlohmann::json panels = nlohmann::json::array();
   for (const Panel& p : pattern.panels) {
     int curved = 0;
@@ -93,7 +93,7 @@ std::string summary_json(const Pattern& pattern, const Packet& packet) {
     panels.push_back({{"name", p.name}, {"class", p.panel_class}, {"edges", p.edges.size()}, {"curved_edges", curved}});
   }
   nlohmann::json j = {{"input", packet.source.string()}, {"panel_count", pattern.panels.size()}, {"panels", panels},
-                      {"stitches", pattern.stitches.size()}};
+                      {"stitches", pattern.stitches.size()}, {"open_loops", packet.open_loops}, {"frame", frame}};
   for (const auto& [key, value] : packet.metadata) j["metadata"][key] = value;
   if (!packet.warnings.empty()) j["warnings"] = packet.warnings;
   return j.dump(2) + "\n";
@@ -114,7 +114,8 @@ class WritePattern : public Stage {
     p.add_choice("source", &source_, "auto", {"auto", "prediction", "truth"},
                  "Which pattern: the prediction, the ground truth, or auto (the prediction when there is one)");
     p.add_choice("frame", &frame_, "input", {"input", "training"},
-                 "Frame of panels.obj and attention.ply: the input file's (undoing pcl.align), or the training frame");
+                 "Frame of the outputs: the input file's (undoing pcl.align; specification.json stays in cm), or "
+                 "the networks' own (centred on the input)");
     p.add("required", &required_, true,
           "An input without such a pattern is an error; false: write nothing for it and add a warning");
   }
@@ -133,13 +134,23 @@ class WritePattern : public Stage {
       return;
     }
     validate(*pattern, packet.source.string());
-    const Eigen::Affine3d to_output =
-        frame_ == "input" ? recorded_alignment(packet).value_or(Eigen::Affine3d::Identity()).inverse() : Eigen::Affine3d::Identity();
+    const std::optional<Eigen::Affine3d> alignment = recorded_alignment(packet);
+    // The truth is read in the input's frame already; a prediction is in the networks'.
+    const bool predicted = packet.pattern && pattern == &*packet.pattern;
+    const bool to_input = frame_ == "input" && alignment && predicted;
+    const Eigen::Affine3d to_output = to_input ? alignment->inverse() : Eigen::Affine3d::Identity();
+    // The pattern in cm in the input's frame: a prediction for a garment in the
+    // body's frame lands on the body again (and drapes there).
+    Pattern placed = *pattern;
+    if (to_input) {
+      const Eigen::Isometry3d back = input_motion_cm(*alignment);
+      move_pattern(placed, back.linear(), back.translation());
+    }
     for (const auto& f : formats_) {
-      if (f == "json") write_specification(*pattern, output_file(packet, "specification.json"));
+      if (f == "json") write_specification(placed, output_file(packet, "specification.json"));
       if (f == "svg") write_svg(*pattern, output_file(packet, "pattern.svg"));
       if (f == "obj") write_file_atomic(output_file(packet, "panels.obj"), panels_obj(*pattern, to_output));
-      if (f == "summary") write_file_atomic(output_file(packet, "summary.json"), summary_json(*pattern, packet));
+      if (f == "summary") write_file_atomic(output_file(packet, "summary.json"), summary_json(*pattern, packet, frame_));
       if (f == "attention") write_attention(packet, to_output);
     }
   }

@@ -7,11 +7,13 @@ namespace nt {
 
 class ClassifyStitches : public Stage {
   ModelOption model_;
-  double threshold_ = 0.5;
+  double threshold_ = -1;
 
   void declare(Params& p) override {
     model_.declare(p);
-    p.add("threshold", &threshold_, 0.5, "Edge pairs more probable than this are stitched").range(0, 1);
+    p.add("threshold", &threshold_, -1.0,
+          "Edge pairs more probable than this are stitched; -1: the model's own, tuned on validation")
+        .range(-1, 1);
   }
   void prepare() override {
     if (!model_.get().stitch) throw StageError(model_.folder.string() + ": no stitch model (stitch/) in the folder");
@@ -22,7 +24,8 @@ class ClassifyStitches : public Stage {
   void run(Packet& packet) override {
     const LoadedModels& m = model_.get();
     nn::StitchMlp stitch = m.stitch;
-    packet.pattern->stitches = nn::predict_stitches(stitch, m.stitch_info, *packet.pattern, threshold_);
+    const double threshold = threshold_ < 0 ? m.stitch_info.threshold : threshold_;
+    packet.pattern->stitches = nn::predict_stitches(stitch, m.stitch_info, *packet.pattern, threshold);
     validate(*packet.pattern, packet.source.string() + " (predicted)");
   }
 };

@@ -1,5 +1,5 @@
 #include "garment/validate.hpp"
-#include "nn/pattern_tensor.hpp"
+#include "nn/predict.hpp"
 #include "pipeline/registry.hpp"
 #include "stages/nn/model_option.hpp"
 
@@ -9,14 +9,19 @@ namespace nt {
 
 class DecodePanels : public Stage {
   ModelOption model_;
-  double closure_cm_ = 3.0, padding_tolerance_ = 0.1;
+  nn::PredictionReading reading_;
 
   void declare(Params& p) override {
     model_.declare(p);
-    p.add("closure_cm", &closure_cm_, 3.0, "A panel loop ending farther than this from its start gets a closing edge, cm").min(0);
-    p.add("padding_tolerance", &padding_tolerance_, 0.1,
-          "A predicted edge row within this of the padding row (standardized units) is padding; fewer than 3 "
-          "real rows: no panel (the model's card gives the value tuned for it)")
+    p.add("closure_cm", &reading_.closure_tolerance_cm, 3.0,
+          "A panel loop ending farther than this from its start gets a closing edge, cm")
+        .min(0);
+    p.add("presence_threshold", &reading_.presence_threshold, 0.5,
+          "A panel exists where the mean presence probability of its group (sleeve pieces, left and right "
+          "halves, ...) is above this")
+        .range(0, 1);
+    p.add("straight_tolerance", &reading_.straight_tolerance, 0.02,
+          "An edge whose control point lies within this (relative to the edge length) of the line is straight")
         .min(0);
   }
   void prepare() override { model_.get(); }
@@ -58,18 +63,17 @@ class DecodePanels : public Stage {
     if (!good.empty()) {
       torch::NoGradGuard no_grad;
       const nn::ShapePrediction p = const_cast<nn::ShapeModel&>(m.shape).decode(torch::stack(codes));
-      nn::PredictionReading reading;
-      reading.closure_tolerance_cm = closure_cm_;
-      reading.padding_tolerance = padding_tolerance_;
       for (size_t k = 0; k < good.size(); ++k) {
         Packet& packet = *packets[good[k]];
         try {
-          nn::PredictedPattern predicted = nn::pattern_from_prediction(p.edges[int64_t(k)], p.placement[int64_t(k)],
-                                                                       m.shape_info.stats, m.shape_info.classes, reading);
+          nn::PredictedPattern predicted =
+              nn::pattern_from_prediction(nn::garment_output(p, int64_t(k)), m.shape_info.stats, m.shape_info.classes,
+                                          m.shape_info.presence_groups, reading_);
           predicted.pattern.name = packet.source.stem().string();
           validate(predicted.pattern, packet.source.string() + " (predicted)");
           for (const auto& panel : predicted.open_loops)
             packet.warnings.push_back("panel " + panel + " did not close; an edge was added");
+          packet.open_loops = predicted.open_loops;
           packet.pattern = std::move(predicted.pattern);
         } catch (const std::exception& e) {
           errors[good[k]] = e.what();

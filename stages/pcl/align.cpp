@@ -4,6 +4,7 @@
 // the packet so that outputs can be written back in the scan's frame.
 #include "stages/pcl/align.hpp"
 
+#include "garment/mesh_sampling.hpp"
 #include "pipeline/registry.hpp"
 #include "stages/io/scan_io.hpp"
 
@@ -55,7 +56,8 @@ Eigen::Vector3d axis_direction(const std::string& name) {
   throw std::invalid_argument("\"" + name + "\" is not an axis (+x, -x, +y, -y, +z or -z)");
 }
 
-Alignment estimate_alignment(const Eigen::MatrixX3d& points, const AlignOptions& o) {
+Alignment estimate_alignment(const Eigen::MatrixX3d& points, const AlignOptions& o,
+                             const std::optional<Eigen::Vector3d>& surface_centroid) {
   if (points.rows() < 3) throw std::invalid_argument("needs at least 3 points, got " + std::to_string(points.rows()));
   Alignment a;
   const Eigen::Vector3d lo = points.colwise().minCoeff(), hi = points.colwise().maxCoeff();
@@ -106,7 +108,8 @@ Alignment estimate_alignment(const Eigen::MatrixX3d& points, const AlignOptions&
   rotation.row(2) = front.transpose();
 
   const Eigen::Affine3d turned = Eigen::Affine3d(Eigen::Scaling(a.scale) * rotation);
-  const Eigen::Vector3d centroid = turned * Eigen::Vector3d(points.colwise().mean().transpose());
+  const Eigen::Vector3d centroid =
+      turned * surface_centroid.value_or(Eigen::Vector3d(points.colwise().mean().transpose()));
   Eigen::Vector3d shift = Eigen::Vector3d::Zero();
   if (o.center == "xz" || o.center == "xyz") {
     shift.x() = o.target.x() - centroid.x();
@@ -138,9 +141,19 @@ void record_alignment(Packet& packet, const Eigen::Affine3d& to_training) {
   packet.metadata["align.to_training"] = out.str();
 }
 
+Eigen::Isometry3d input_motion_cm(const Eigen::Affine3d& to_training) {
+  const Eigen::Matrix3d linear = to_training.linear();
+  const double scale = std::cbrt(std::abs(linear.determinant()));
+  const Eigen::Matrix3d rotation = linear / scale;
+  Eigen::Isometry3d back = Eigen::Isometry3d::Identity();
+  back.linear() = rotation.transpose();
+  back.translation() = -(rotation.transpose() * to_training.translation());
+  return back;
+}
+
 class Align : public Stage {
   AlignOptions o_;
-  std::vector<double> target_{0, 95, 3};
+  std::vector<double> target_{0, 0, 0};
 
   void declare(Params& p) override {
     p.add_choice("units", &o_.units, "auto", {"auto", "keep", "cm", "mm", "m", "in"},
@@ -149,9 +162,10 @@ class Align : public Stage {
                  "The input's up axis; auto: the longer of the two axes across the front (with a warning)");
     p.add_choice("front", &o_.front, "+z", kAxisChoices,
                  "The direction the garment faces; auto: the principal axis of least spread, signed +z for a Y-up input and -y for a Z-up one (with a warning)");
-    p.add_choice("center", &o_.center, "xz", {"xz", "xyz", "none"},
-                 "Move the centroid to `target` along these axes (xz keeps the height)");
-    p.add("target", &target_, {0, 95, 3}, "Where the centroid goes, cm, training frame (x, y, z)");
+    p.add_choice("center", &o_.center, "xyz", {"xyz", "xz", "none"},
+                 "Move the centroid (by area for a mesh) to `target` along these axes; the models are trained "
+                 "with xyz and target (0, 0, 0)");
+    p.add("target", &target_, {0, 0, 0}, "Where the centroid goes, cm, in the networks' frame (x, y, z)");
   }
   void prepare() override {
     if (target_.size() != 3) throw StageError("target needs 3 numbers (x, y, z), got " + std::to_string(target_.size()));
@@ -166,8 +180,10 @@ class Align : public Stage {
     const Eigen::MatrixX3f pts = packet.mesh ? packet.mesh->vertices : cloud_points(*packet.cloud);
     Alignment a;
     try {
-      a = estimate_alignment(pts.cast<double>(), o_);
-    } catch (const std::invalid_argument& e) {
+      std::optional<Eigen::Vector3d> centroid;
+      if (packet.mesh && packet.mesh->faces.rows() > 0) centroid = area_centroid(*packet.mesh);
+      a = estimate_alignment(pts.cast<double>(), o_, centroid);
+    } catch (const std::exception& e) {
       throw StageError(packet.source.string() + ": " + e.what());
     }
     const Eigen::Affine3f t = a.to_training.cast<float>();

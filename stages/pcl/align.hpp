@@ -1,6 +1,6 @@
 #pragma once
-// Bringing a scan into the training frame (cm, Y up, facing +Z, centred where
-// the training garments sit) and back. The math is here, apart from the stage,
+// Bringing a scan into the networks' frame (cm, Y up, facing +Z, the surface's
+// centroid at the origin) and back. The math is here, apart from the stage,
 // so that tests and other stages can use it.
 
 #include "pipeline/packet.hpp"
@@ -16,8 +16,8 @@ struct AlignOptions {
   std::string units = "auto";  // auto, keep, cm, mm, m, in
   std::string up = "+y";       // +x -x +y -y +z -z, or auto
   std::string front = "+z";    // the same, or auto
-  std::string center = "xz";   // xz, xyz, none
-  Eigen::Vector3d target{0, 95, 3};  // where the centroid goes (the axes `center` names)
+  std::string center = "xyz";  // xyz, xz, none
+  Eigen::Vector3d target{0, 0, 0};  // where the centroid goes (the axes `center` names)
 };
 
 struct Alignment {
@@ -27,8 +27,10 @@ struct Alignment {
 };
 
 // Thrown for options that cannot make a frame (e.g. up and front parallel).
-// `points` are in the scan's own frame and units.
-Alignment estimate_alignment(const Eigen::MatrixX3d& points, const AlignOptions& options);
+// `points` are in the scan's own frame and units; `centroid` (same frame) is the
+// surface's area centroid where the input is a mesh, else the points' mean is taken.
+Alignment estimate_alignment(const Eigen::MatrixX3d& points, const AlignOptions& options,
+                             const std::optional<Eigen::Vector3d>& centroid = std::nullopt);
 
 // "+y" -> (0, 1, 0); throws std::invalid_argument for anything else.
 Eigen::Vector3d axis_direction(const std::string& name);
@@ -37,5 +39,10 @@ Eigen::Vector3d axis_direction(const std::string& name);
 // 16 numbers, row-major), if the packet went through it.
 std::optional<Eigen::Affine3d> recorded_alignment(const Packet& packet);
 void record_alignment(Packet& packet, const Eigen::Affine3d& to_training);
+
+// The rigid motion that takes the networks' frame back to the input's, in cm (the
+// unit conversion left out: patterns stay in cm): rotation R^T, translation -R^T t
+// for to_training = t + s * R.
+Eigen::Isometry3d input_motion_cm(const Eigen::Affine3d& to_training);
 
 }  // namespace nt

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The shipped model on the shipped examples, through the default pipeline:
 # the panel count is right on at least 80 % of them; a scan turned to Z-up, in
-# metres and moved gives the same pattern once pcl.align is told its axes.
+# metres and moved on every axis gives the same pattern, placed as the scan
+# was, once pcl.align is told its axes.
 set -euo pipefail
 nt=$1 work=$2 src=$3
 rm -rf "$work" && mkdir -p "$work"
@@ -37,9 +38,9 @@ for t in sorted(os.listdir(examples)):
 print(f"largest vertex difference, batch 1 against batch 4: {worst:.6f} cm")
 assert worst < 1e-3
 PY
-# The same scan in a scanner's frame: Z up, metres, 1.5 m off the origin
-# sideways and 0.4 m in depth (not in height: pcl.align keeps the height, as
-# the network reads it).
+# The same scan in a scanner's frame: Z up, metres, and off the origin on every
+# axis by (2, 3, 0.5) m. pcl.align centres it, so the network sees the same
+# cloud; the pattern comes back in the scanner's frame (cm).
 mkdir -p "$work/turned/tee"
 python3 - "$src/examples/tee/tee_scan.obj" "$work/turned/tee/tee_scan.obj" <<'PY'
 import sys
@@ -49,7 +50,7 @@ with open(src) as f, open(dst, "w") as g:
         if line.startswith("v "):
             x, y, z = map(float, line.split()[1:4])
             # a quarter turn about x takes +y (up) to +z and +z (front) to -y
-            g.write(f"v {x / 100 + 1.5:.7f} {-z / 100 - 0.4:.7f} {y / 100:.7f}\n")
+            g.write(f"v {x / 100 + 2:.7f} {-z / 100 + 3:.7f} {y / 100 + 0.5:.7f}\n")
         else:
             g.write(line)
 PY
@@ -60,19 +61,39 @@ for v in plain turned; do
 done
 grep -q "metres" "$work/turned.out/tee/tee_scan/summary.json" || { echo "the unit guess was not reported"; exit 1; }
 python3 - "$work/plain.out/tee/tee_scan" "$work/turned.out/tee/tee_scan" <<'PY'
-import json, sys
+import json, math, sys
 a, b = (json.load(open(d + "/specification.json"))["pattern"]["panels"] for d in sys.argv[1:])
 assert sorted(a) == sorted(b), (sorted(a), sorted(b))
 worst = max(abs(p - q) for name in a for u, v in zip(a[name]["vertices"], b[name]["vertices"]) for p, q in zip(u, v))
 print(f"largest vertex difference between the plain and the turned scan: {worst:.4f} cm")
 assert worst < 0.5, "pcl.align did not bring the turned scan back"
-# panels.obj is in each input's own frame: the turned one is in metres, Z up.
+# Placements in each input's frame (cm): the turned pattern is the plain one
+# turned and moved as the scan was.
+def rot(deg):
+    x, y, z = (math.radians(d) for d in deg)
+    rx = [[1, 0, 0], [0, math.cos(x), -math.sin(x)], [0, math.sin(x), math.cos(x)]]
+    ry = [[math.cos(y), 0, math.sin(y)], [0, 1, 0], [-math.sin(y), 0, math.cos(y)]]
+    rz = [[math.cos(z), -math.sin(z), 0], [math.sin(z), math.cos(z), 0], [0, 0, 1]]
+    mul = lambda p, q: [[sum(p[i][k] * q[k][j] for k in range(3)) for j in range(3)] for i in range(3)]
+    return mul(rz, mul(ry, rx))
+def world(panel, v):
+    r = rot(panel["rotation"])
+    return [sum(r[i][k] * [v[0], v[1], 0][k] for k in range(3)) + panel["translation"][i] for i in range(3)]
+gap = 0
+for name in a:
+    for u, v in zip(a[name]["vertices"], b[name]["vertices"]):
+        p, q = world(a[name], u), world(b[name], v)
+        expected = [p[0] + 200, -p[2] + 300, p[1] + 50]
+        gap = max(gap, max(abs(s - t) for s, t in zip(q, expected)))
+print(f"largest 3D vertex difference of the placed panels: {gap:.4f} cm")
+assert gap < 0.5, "the pattern did not come back in the scanner's frame"
+# panels.obj is in each input's own units too: the turned one in metres, Z up.
 def first_vertex(d):
     for line in open(d + "/panels.obj"):
         if line.startswith("v "):
             return list(map(float, line.split()[1:4]))
 pa, pb = first_vertex(sys.argv[1]), first_vertex(sys.argv[2])
-expected = [pa[0] / 100 + 1.5, -pa[2] / 100 - 0.4, pa[1] / 100]
+expected = [pa[0] / 100 + 2, -pa[2] / 100 + 3, pa[1] / 100 + 0.5]
 assert max(abs(p - q) for p, q in zip(pb, expected)) < 0.01, (pb, expected)
 PY
 echo "examples end to end: ok"

@@ -13,14 +13,44 @@ for f in shape/model.json shape/weights.pt stitch/model.json training/shape/log.
   [ -s "$work/model/$f" ] || { echo "missing $f"; exit 1; }
 done
 [ "$(wc -l < "$work/model/training/shape/log.csv")" -eq 4 ] || { echo "log.csv should hold 3 epochs"; exit 1; }
-"$nt" eval "$work/model" --input "$data" --output "$work/eval" > "$work/eval.md"
+# The default pipeline, read with a low presence threshold: the tiny model is
+# too short-trained to be sure of any panel, and the checks below need panels.
+python3 - "$src/configs/neuraltailor.yaml" "$work/pipeline.yaml" "$work/model" <<'PY'
+import sys
+t = open(sys.argv[1]).read().replace("points: 500", "points: 256").replace("model: ../models/neuraltailor", "model: " + sys.argv[3])
+t = t.replace("stage: nn.decode_panels\n    with: {", "stage: nn.decode_panels\n    with: {presence_threshold: 0.02, ")
+assert "presence_threshold: 0.02" in t and "../models" not in t, t
+open(sys.argv[2], "w").write(t)
+PY
+"$nt" eval "$work/model" --input "$data" --output "$work/eval" --config "$work/pipeline.yaml" > "$work/eval.md"
 grep -q "Table 1" "$work/eval.md" && grep -q "Table 2" "$work/eval.md" && grep -q '| \*\*unseen\*\*' "$work/eval.md" \
   || { cat "$work/eval.md"; exit 1; }
 python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['sets']['unseen']['overall']['patterns'] > 0" "$work/eval/evaluation.json"
+# eval measures what `run` gives: one unseen sample run through the same config,
+# its specification.json compared with the truth, gives eval's numbers for it
+# (the tiny set holds one sample per type, so its type's row is that sample).
+unseen=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['unseen'][0])" "$data/split.json")
+name=$(basename "$unseen")
+"$nt" run "$work/pipeline.yaml" --input "$data/$unseen/${name}_sim.obj" --output "$work/one" --quiet
+"$nt" compare "$work/one/${name}_sim/specification.json" "$data/$unseen/specification.json" > "$work/compare.json"
+python3 - "$work/compare.json" "$work/eval/evaluation.json" "$unseen" <<'PY'
+import json, sys
+one = json.load(open(sys.argv[1]))
+type_ = sys.argv[3].split("/")[0].rsplit("_", 1)[0]
+row = json.load(open(sys.argv[2]))["sets"]["unseen"]["per_type"][type_]
+assert row["patterns"] == 1, row
+for a, b in (("panel_l2_cm", "panel_l2_cm"), ("rotation_l2", "rotation_l2"), ("translation_l2_cm", "translation_l2_cm"),
+             ("edge_count_accuracy", "edge_count_accuracy")):
+    assert abs(one[a] - row[b]) < 1e-9, (a, one[a], row[b])
+assert row["panel_count_accuracy"] == (1.0 if one["panel_count_correct"] else 0.0), (one, row)
+assert one["predicted_panels"] > 0 and one["panel_l2_cm"] > 0, one  # a comparison of something
+print(f"eval and run agree on {sys.argv[3]}: Panel L2 {one['panel_l2_cm']:.4f} cm")
+PY
 # The noise sweep on the tiny set: a CSV row per level and set, and the plot.
 cat > "$work/sweep.yaml" <<YAML
 sweep:
   model: $work/model
+  pipeline: $work/pipeline.yaml
   noise_sigma_cm: [0, 0.5, 1.0]
 YAML
 "$nt" sweep "$work/sweep.yaml" --input "$data" --output "$work/sweep" > "$work/sweep.md" 2> "$work/sweep.log"
@@ -40,6 +70,7 @@ sample=$(python3 -c "import json,sys; print(json.load(open(sys.argv[1]))['train'
 cat > "$work/run.yaml" <<YAML
 pipeline:
   - stage: io.load_scan
+  - stage: pcl.align
   - stage: pcl.resample
     with: {points: 256}
   - stage: nn.encode

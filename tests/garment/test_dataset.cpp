@@ -103,22 +103,39 @@ TEST(MeshSampling, CachedPointsAreTheSampledOnesAndComeFromTheCache) {
   m.faces << 0, 1, 2, 0, 2, 3;
   write_obj(m, dir.path() / "m.obj");
   const Eigen::MatrixX3f fresh = sample_surface(m, 300, 4).points;
-  const Eigen::MatrixX3f first = cached_surface_points(dir.path() / "m.obj", 300, 4, dir.path() / "cache");
-  EXPECT_TRUE(first.isApprox(fresh, 1e-5f));  // the OBJ keeps 4 decimals; these are whole numbers
+  const CachedSurface first = cached_surface_sample(dir.path() / "m.obj", 300, 4, dir.path() / "cache");
+  EXPECT_TRUE(first.points.isApprox(fresh, 1e-5f));
+  EXPECT_LT((first.centroid - Eigen::Vector3d(5, 5, 0)).norm(), 1e-12);  // the OBJ keeps 4 decimals; these are whole numbers
   ASSERT_EQ(std::distance(std::filesystem::directory_iterator(dir.path() / "cache"), {}), 1);
   const auto cache = std::filesystem::directory_iterator(dir.path() / "cache")->path();
   // Scribble over the points in the cache: a second read must return the scribble.
   {
     std::fstream f(cache, std::ios::in | std::ios::out | std::ios::binary);
-    f.seekp(10);
+    f.seekp(10 + 3 * 8);  // past the magic, the count and the centroid
     const float seven = 7.f;
     f.write(reinterpret_cast<const char*>(&seven), 4);
   }
-  const Eigen::MatrixX3f second = cached_surface_points(dir.path() / "m.obj", 300, 4, dir.path() / "cache");
+  const Eigen::MatrixX3f second = cached_surface_sample(dir.path() / "m.obj", 300, 4, dir.path() / "cache").points;
   EXPECT_EQ(second(0, 0), 7.f);
   EXPECT_TRUE(second.bottomRows(299).isApprox(fresh.bottomRows(299), 1e-5f));
   // Another count is another cache entry.
-  EXPECT_EQ(cached_surface_points(dir.path() / "m.obj", 50, 4, dir.path() / "cache").rows(), 50);
+  EXPECT_EQ(cached_surface_sample(dir.path() / "m.obj", 50, 4, dir.path() / "cache").points.rows(), 50);
+}
+
+TEST(MeshSampling, AreaCentroidWeighsTrianglesByArea) {
+  // A big triangle and a small one far away: the centroid stays near the big one,
+  // where a mean of the vertices would not.
+  TriangleMesh m;
+  m.vertices.resize(6, 3);
+  m.vertices << 0, 0, 0, 30, 0, 0, 0, 30, 0, 100, 0, 0, 101, 0, 0, 100, 1, 0;
+  m.faces.resize(2, 3);
+  m.faces << 0, 1, 2, 3, 4, 5;
+  const double big = 450, small = 0.5;
+  const Eigen::Vector3d expected = (big * Eigen::Vector3d(10, 10, 0) + small * Eigen::Vector3d(301.0 / 3, 1.0 / 3, 0)) / (big + small);
+  EXPECT_LT((area_centroid(m) - expected).norm(), 1e-9);
+  TriangleMesh flat = m;
+  flat.vertices.col(1).setZero();
+  EXPECT_THROW(area_centroid(flat), std::runtime_error);
 }
 
 }  // namespace

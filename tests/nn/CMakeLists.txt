@@ -7,4 +7,4 @@ add_executable(test_nn
 )
 target_link_libraries(test_nn PRIVATE neuraltailor_nn GTest::gtest_main)
 gtest_discover_tests(test_nn WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 120)
-target_sources(test_nn PRIVATE test_trainer.cpp)
+target_sources(test_nn PRIVATE test_trainer.cpp test_data_parallel.cpp)

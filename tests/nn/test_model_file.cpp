@@ -16,11 +16,15 @@ TEST(ModelFile, NeuralTailorReloadsToIdenticalOutputs) {
   info.stats.point_mean = {1.5, -2, 0.25};
   info.stats.edge_std = {12.5, 9, 0.3, 0.1};
   info.training_json = R"({"epochs": 3})";
+  info.stats.rotation_reference = std::vector<std::array<double, 4>>(23, {0, 0, 0, 1});
+  info.stats.rotation_reference[2] = {0, 1, 0, 0};
+  info.presence_groups.groups = {{0, 2}, {3, 4, 5, 6}};
   save_model(dir.path() / "m", model, info);
   EXPECT_EQ(model_architecture(dir.path() / "m"), "neuraltailor");
 
   LoadedNeuralTailor loaded = load_neuraltailor(dir.path() / "m");
   EXPECT_TRUE(loaded.info.stats == info.stats);
+  EXPECT_EQ(loaded.info.presence_groups.groups, info.presence_groups.groups);
   EXPECT_EQ(loaded.info.classes, PanelClasses::defaults());
   EXPECT_EQ(loaded.info.training_json, R"({"epochs":3})");
   EXPECT_EQ(loaded.model->options().decoder.code, 24);
@@ -30,6 +34,10 @@ TEST(ModelFile, NeuralTailorReloadsToIdenticalOutputs) {
   const ShapePrediction a = model->forward(x), b = loaded.model->forward(x);
   EXPECT_TRUE(torch::equal(a.edges, b.edges));
   EXPECT_TRUE(torch::equal(a.placement, b.placement));
+  EXPECT_TRUE(torch::equal(a.rows, b.rows));
+  EXPECT_TRUE(torch::equal(a.presence, b.presence));
+  EXPECT_EQ(a.rows.sizes(), (std::vector<int64_t>{2, 23, 14}));
+  EXPECT_EQ(a.presence.sizes(), (std::vector<int64_t>{2, 23}));
   EXPECT_TRUE(torch::equal(a.attention, b.attention));
   EXPECT_THROW(load_lstm_baseline(dir.path() / "m"), std::runtime_error);
 }
@@ -52,9 +60,11 @@ TEST(ModelFile, BaselineAndStitchModelsReload) {
   StitchMlp stitch;
   StitchModelInfo info;
   info.feature_min[3] = -40;
+  info.threshold = 0.35;
   save_model(dir.path() / "s", stitch, info);
   LoadedStitchMlp s = load_stitch_mlp(dir.path() / "s");
   EXPECT_EQ(s.info.feature_min, info.feature_min);
+  EXPECT_EQ(s.info.threshold, 0.35);
   const torch::Tensor pairs = torch::randn({5, 16});
   EXPECT_TRUE(torch::equal(stitch->forward(pairs), s.model->forward(pairs)));
 }
@@ -74,6 +84,28 @@ TEST(ModelFile, MismatchedSizesAreReported) {
   std::ofstream(file) << text;
   EXPECT_THROW(load_neuraltailor(dir.path() / "m"), std::runtime_error);
   EXPECT_THROW(load_neuraltailor(dir.path() / "missing"), std::exception);
+}
+
+TEST(ModelFile, AModelOfTheEarlierRepresentationIsRefusedWithAClearError) {
+  test::ScratchDir dir;
+  NeuralTailor model(test::small_neuraltailor());
+  save_model(dir.path() / "m", model, {});
+  const std::filesystem::path file = dir.path() / "m" / "model.json";
+  std::ifstream in(file);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  const std::string from = "\"representation\": 2,";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.erase(text.find(from), from.size());
+  std::ofstream(file) << text;
+  try {
+    load_neuraltailor(dir.path() / "m");
+    ADD_FAILURE() << "an old model was loaded";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(file.string()), std::string::npos) << what;
+    EXPECT_NE(what.find("train it again"), std::string::npos) << what;
+  }
 }
 
 }  // namespace

@@ -126,17 +126,19 @@ TEST(NeuralTailor, PaperSizesGiveThePaperShapes) {
   int64_t parameters = 0;
   for (const auto& p : model->parameters()) parameters += p.numel();
   // EdgeConv 6-200-200-150 and 300-200-200-150, attention 153-153-153-23, Linear 153-250,
-  // LSTM 3 x 250, Linear 250-4, Linear 250-7.
+  // LSTM 3 x 250, Linear 250-(4 + 1 row logit), Linear 250-7, Linear 250-1 (presence).
   const int64_t expected = (6 * 200 + 200 + 200 * 200 + 200 + 200 * 150 + 150) +
                            (300 * 200 + 200 + 200 * 200 + 200 + 200 * 150 + 150) +
                            (153 * 153 + 153 + 153 * 153 + 153 + 153 * 23 + 23) + (153 * 250 + 250) +
-                           3 * (4 * 250 * (250 + 250) + 2 * 4 * 250) + (250 * 4 + 4) + (250 * 7 + 7);
+                           3 * (4 * 250 * (250 + 250) + 2 * 4 * 250) + (250 * 5 + 5) + (250 * 7 + 7) + (250 + 1);
   EXPECT_EQ(parameters, expected);
   model->eval();
   torch::NoGradGuard no_grad;
   const ShapePrediction out = model->forward(torch::randn({2, 64, 3}));
   EXPECT_EQ(out.edges.sizes(), (std::vector<int64_t>{2, 23, 14, 4}));
   EXPECT_EQ(out.placement.sizes(), (std::vector<int64_t>{2, 23, 7}));
+  EXPECT_EQ(out.rows.sizes(), (std::vector<int64_t>{2, 23, 14}));
+  EXPECT_EQ(out.presence.sizes(), (std::vector<int64_t>{2, 23}));
   EXPECT_EQ(out.attention.sizes(), (std::vector<int64_t>{2, 64, 23}));
 }
 

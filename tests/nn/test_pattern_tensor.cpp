@@ -1,10 +1,13 @@
 #include "garment/errors.hpp"
+#include "garment/metrics.hpp"
 #include "garment/placement.hpp"
 #include "nn/pattern_tensor.hpp"
 #include "nn/standardization.hpp"
 #include "nn_test_support.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 namespace nt::nn {
 namespace {
@@ -47,6 +50,9 @@ TEST(PatternTensors, LayoutFollowsTheClassSlots) {
   EXPECT_DOUBLE_EQ(t.edges[front][1][0].item<double>(), 2.0);
   EXPECT_DOUBLE_EQ(t.edges[front][1][1].item<double>(), 55.0);
   EXPECT_DOUBLE_EQ(t.edges[front][0][2].item<double>(), 0.4);
+  // A straight edge's control point is its midpoint: (0.5, 0), continuous with slight curves.
+  EXPECT_DOUBLE_EQ(t.edges[front][1][2].item<double>(), 0.5);
+  EXPECT_DOUBLE_EQ(t.edges[front][1][3].item<double>(), 0.0);
   EXPECT_EQ(t.edges[front].narrow(0, 5, 9).abs().sum().item<double>(), 0.0);  // padding
   EXPECT_EQ(t.placement[*classes.index_of("skirt_front")].abs().sum().item<double>(), 0.0);
   // Quaternion w >= 0 and the universal translation of the front (top midpoint, rotated 5 deg about x).
@@ -98,7 +104,7 @@ TEST(Standardization, FitsRealRowsAndInvertsExactly) {
   EXPECT_EQ(s.edge_mean[0], 0.0);
   EXPECT_EQ(s.edge_mean[1], 0.0);
   // cx mean over the 24 real rows (not the 2 * 23 * 14 rows with padding).
-  const double cx_sum = 2 * (0.4 + 0.55 + 0.3 + 0.5);
+  const double cx_sum = 2 * (0.4 + 0.55 + 0.3 + 0.5) + 2 * 8 * 0.5;  // + 8 straight edges per pattern at 0.5
   EXPECT_NEAR(s.edge_mean[2], cx_sum / 24, 1e-12);
   EXPECT_NEAR(s.point_mean[0], cloud.select(1, 0).mean().item<double>(), 1e-9);
   const torch::Tensor e = set[1].edges;
@@ -114,36 +120,109 @@ TEST(Standardization, FitsRealRowsAndInvertsExactly) {
   EXPECT_THROW(parse_standardization("{\"point_mean\": [1, 2]}", "test"), std::runtime_error);
 }
 
-TEST(PredictionReading, PaddingMissingPanelsAndLoopClosure) {
+// The network output that reads back as `t`: confident presence and row logits.
+GarmentOutput output_of(const PatternTensors& t, const Standardization& s) {
+  GarmentOutput o;
+  o.edges = s.standardize_edges(t.edges).to(torch::kFloat32);
+  o.placement = s.standardize_placement(s.canonical_placement(t.placement)).to(torch::kFloat32);
+  o.presence = ((t.edge_counts > 0).to(torch::kFloat32) * 2 - 1) * 10;
+  o.rows = ((torch::arange(t.edges.size(1)).unsqueeze(0) < t.edge_counts.unsqueeze(1)).to(torch::kFloat32) * 2 - 1) * 10;
+  return o;
+}
+
+TEST(PredictionReading, ExactOutputsReadBackAsThePattern) {
+  const PanelClasses classes = PanelClasses::defaults();
+  const Pattern truth = test::three_panel_pattern();
+  const PatternTensors t = pattern_to_tensors(truth, classes);
+  const Standardization s = fit_standardization({t});
+  const PredictedPattern p = pattern_from_prediction(output_of(t, s), s, classes, {});
+  ASSERT_EQ(p.pattern.panels.size(), 3u);
+  for (const Panel& panel : truth.panels) {
+    const Panel& back = *p.pattern.find(panel.name);
+    EXPECT_LT(panel_l2_cm(panel, back), 1e-4) << panel.name;
+    EXPECT_LT((panel_rotation(panel) - panel_rotation(back)).norm(), 1e-5) << panel.name;
+    for (size_t e = 0; e < panel.edges.size(); ++e) EXPECT_EQ(back.edges[e].curved, panel.edges[e].curved);
+  }
+  EXPECT_TRUE(p.open_loops.empty());
+}
+
+TEST(PredictionReading, StraightEdgesStayStraightUnderSmallCurvatureNoise) {
+  // Exact edge vectors, curvature off by 0.005: the old read-out took every such
+  // edge for a curve with its control point at the start vertex (Panel L2 of
+  // centimetres); now the control point moves by 0.005 of the edge length.
+  const PanelClasses classes = PanelClasses::defaults();
+  const Pattern truth = test::three_panel_pattern();
+  const PatternTensors t = pattern_to_tensors(truth, classes);
+  const Standardization s = fit_standardization({t});
+  PatternTensors noisy = t;
+  noisy.edges = t.edges.clone();
+  noisy.edges.narrow(-1, 2, 2).add_(0.005);
+  const PredictedPattern p = pattern_from_prediction(output_of(noisy, s), s, classes, {});
+  for (const Panel& panel : truth.panels) {
+    const Panel& back = *p.pattern.find(panel.name);
+    EXPECT_LT(panel_l2_cm(panel, back), 0.35) << panel.name;
+    for (size_t e = 0; e < panel.edges.size(); ++e)
+      EXPECT_EQ(back.edges[e].curved, panel.edges[e].curved) << panel.name << " edge " << e;
+  }
+}
+
+TEST(PredictionReading, EdgesEndAtTheFirstPaddingRowAndLoopsClose) {
   const PanelClasses classes = PanelClasses::defaults();
   const Pattern truth = test::three_panel_pattern();
   PatternTensors t = pattern_to_tensors(truth, classes);
-  Standardization s = fit_standardization({t});
-  const int front = *classes.index_of("top_front"), back = *classes.index_of("top_back"),
-            sleeve = *classes.index_of("sleeve_lf");
-  // Open the back's loop by 5 cm (beyond 3 cm): a closing edge is added.
-  t.edges[back][1][1] -= 5.0;
-  // Open the front's loop by 1 cm (within 3 cm): the last edge snaps to the start.
-  t.edges[front][2][0] += 1.0;
-  torch::Tensor edges = s.standardize_edges(t.edges);
-  // The sleeve keeps 2 real rows: no panel.
-  edges[sleeve][2] = s.edge_padding();
-  // Near-padding noise is still padding.
-  edges[front][7] = s.edge_padding() + 0.02;
-  const PredictedPattern p = pattern_from_prediction(edges.to(torch::kFloat32), s.standardize_placement(t.placement),
-                                                     s, classes);
-  ASSERT_EQ(p.pattern.panels.size(), 2u);
-  EXPECT_EQ(p.pattern.find("sleeve_lf"), nullptr);
+  const Standardization s = fit_standardization({t});
+  const int front = *classes.index_of("top_front"), back = *classes.index_of("top_back");
+  t.edges[back][1][1] -= 5.0;   // the back's loop opens by 5 cm (beyond 3 cm): a closing edge is added
+  t.edges[front][2][0] += 1.0;  // the front's by 1 cm (within 3 cm): the last edge snaps to the start
+  GarmentOutput o = output_of(t, s);
+  // A real-looking row after the front's first padding row is not an edge: no
+  // row is dropped from the middle, none is taken from beyond the end.
+  o.rows[front][7] = 10;
+  const PredictedPattern p = pattern_from_prediction(o, s, classes, {});
   const Panel& f = *p.pattern.find("top_front");
   EXPECT_EQ(f.edges.size(), 5u);
   EXPECT_EQ(f.edges.back().end, 0);
-  EXPECT_TRUE(f.edges[0].curved);
-  EXPECT_FALSE(f.edges[1].curved);
   const Panel& b = *p.pattern.find("top_back");
   EXPECT_EQ(b.edges.size(), 5u);
-  EXPECT_EQ(b.vertices.size(), 5u);
   EXPECT_EQ(p.open_loops, std::vector<std::string>{"top_back"});
   EXPECT_LT((b.vertices[4] - Eigen::Vector2d(0, -5)).norm(), 1e-4);
+  // A present panel with fewer real rows than min_edges gets min_edges (and,
+  // its first three edges ending 65 cm from the start, a closing edge).
+  o.rows[front].narrow(0, 1, 13).fill_(-10);
+  EXPECT_EQ(pattern_from_prediction(o, s, classes, {}).pattern.find("top_front")->edges.size(), 4u);
+}
+
+TEST(PredictionReading, GroupsDecidePresenceTogether) {
+  const PanelClasses classes = PanelClasses::defaults();
+  Pattern tee = test::three_panel_pattern();
+  for (const char* name : {"sleeve_lb", "sleeve_rf", "sleeve_rb"}) {
+    Panel sleeve = tee.panels[2];
+    sleeve.name = name;
+    tee.panels.push_back(sleeve);
+  }
+  Pattern vest = test::three_panel_pattern();
+  vest.panels.pop_back();
+  vest.stitches.pop_back();
+  const std::vector<PatternTensors> train{pattern_to_tensors(tee, classes), pattern_to_tensors(vest, classes)};
+  const PresenceGroups groups = fit_presence_groups(train);
+  const int lf = *classes.index_of("sleeve_lf"), lb = *classes.index_of("sleeve_lb"), rf = *classes.index_of("sleeve_rf"),
+            rb = *classes.index_of("sleeve_rb"), front = *classes.index_of("top_front"), back = *classes.index_of("top_back");
+  ASSERT_EQ(groups.groups.size(), 2u);
+  EXPECT_EQ(groups.groups[0], (std::vector<int>{front, back}));
+  EXPECT_EQ(groups.groups[1], (std::vector<int>{lf, lb, rf, rb}));
+
+  const Standardization s = fit_standardization(train);
+  GarmentOutput o = output_of(train[0], s);
+  auto logit = [](double p) { return float(std::log(p / (1 - p))); };
+  // One sleeve piece sure, three unsure: no sleeves at all (mean 0.375).
+  o.presence[lf] = logit(0.9);
+  for (int slot : {lb, rf, rb}) o.presence[slot] = logit(0.2);
+  EXPECT_EQ(pattern_from_prediction(o, s, classes, groups).pattern.panels.size(), 2u);
+  EXPECT_EQ(pattern_from_prediction(o, s, classes, {}).pattern.panels.size(), 3u);  // alone: one sleeve piece of four
+  // Three fairly sure, one not: all four (mean 0.525).
+  for (int slot : {lf, lb, rf}) o.presence[slot] = logit(0.6);
+  o.presence[rb] = logit(0.3);
+  EXPECT_EQ(pattern_from_prediction(o, s, classes, groups).pattern.panels.size(), 6u);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include "nn_test_support.hpp"
 
 #include "garment/mesh_io.hpp"
+#include "garment/placement.hpp"
 #include "garment/specification.hpp"
 #include "nn/one_cycle.hpp"
 #include "nn/stitch_model.hpp"
@@ -143,9 +144,17 @@ TEST(ShapeTraining, TrainsCheckpointsAndResumes) {
   const auto validation = load_samples(data, split.validation);
   ASSERT_EQ(train.size(), 6u);
   ASSERT_EQ(validation.size(), 2u);
-  EXPECT_EQ(train[0].points.sizes(), (std::vector<int64_t>{128, 3}));
+  EXPECT_EQ(train[0].points.sizes(), (std::vector<int64_t>{8 * 128, 3}));  // the dense cloud to draw from
+  // Centred: the points on their area centroid, the translations relative to it.
+  EXPECT_LT(train[0].points.mean(0).abs().max().item<double>(), 3.0);
+  const auto u = train[0].tensors.placement;
+  const int front = *PanelClasses::defaults().index_of("top_front");
+  const Eigen::Vector3d truth_u = universal_translation(*train[0].truth.find("top_front"));
+  for (int j = 0; j < 3; ++j)
+    EXPECT_NEAR(u[front][4 + j].item<double>(), truth_u[j] - train[0].centroid[j], 1e-9);
 
   ShapeTrainingOptions o;
+  o.points = 128;
   o.neuraltailor = test::small_neuraltailor();
   o.epochs = 6;
   o.batch = 4;
@@ -166,7 +175,10 @@ TEST(ShapeTraining, TrainsCheckpointsAndResumes) {
   ShapeModelInfo info;
   ShapeModel best = ShapeModel::load(out / "model", &info);
   // The saved model is the best one: its validation loss is the best recorded.
-  const ShapeLosses again = evaluate_losses(best, validation, info.stats, o.batch, rest.best_epoch);
+  std::vector<PatternTensors> train_tensors;
+  for (const auto& sample : train) train_tensors.push_back(sample.tensors);
+  const ShapeLosses again =
+      evaluate_losses(best, validation, info.stats, o.batch, rest.best_epoch, o.points, LossScale::of(train_tensors));
   EXPECT_NEAR(again.total.item<double>(), rest.best_validation, 1e-4 * rest.best_validation);
   EXPECT_LE(rest.best_validation, first.best_validation);
   EXPECT_TRUE(fs::exists(out / "loss.svg"));

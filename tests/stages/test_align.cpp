@@ -2,6 +2,7 @@
 #include "../pipeline/fake_stages.hpp"
 
 #include "garment/mesh_io.hpp"
+#include "garment/mesh_sampling.hpp"
 #include "pipeline/config.hpp"
 #include "pipeline/pipeline.hpp"
 #include "stages/builtin.hpp"
@@ -37,21 +38,20 @@ double largest_gap(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return (a - b).rowwise().norm().maxCoeff();
 }
 
-// A scanner's frame: Z up, in metres, somewhere on the turntable.
+// A scanner's frame: Z up, in metres, somewhere on the turntable and off the
+// floor: offsets on every axis.
 Eigen::Affine3d scanner_frame() {
-  return Eigen::Translation3d(0.4, -1.2, 0.05) * Eigen::Scaling(0.01) *
+  return Eigen::Translation3d(2.0, 3.0, 0.5) * Eigen::Scaling(0.01) *
          Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitX());  // y -> z
 }
 
-TEST(Align, UndoesAKnownTurnScaleAndShift) {
+TEST(Align, UndoesAKnownTurnScaleAndShiftOnEveryAxis) {
   const Eigen::MatrixX3d original = example("pants_straight_sides");
   AlignOptions plain;
   plain.units = "cm";
   const Eigen::MatrixX3d reference = apply(estimate_alignment(original, plain).to_training, original);
-  // Centred in x and z at the target, the height kept.
-  EXPECT_NEAR(reference.col(0).mean(), 0.0, 1e-9);
-  EXPECT_NEAR(reference.col(2).mean(), 3.0, 1e-9);
-  EXPECT_NEAR(reference.col(1).mean(), original.col(1).mean(), 1e-9);
+  // The vertices' centroid at the origin (no faces given: the mean of the points).
+  for (int axis = 0; axis < 3; ++axis) EXPECT_NEAR(reference.col(axis).mean(), 0.0, 1e-9);
 
   const Eigen::MatrixX3d scanned = apply(scanner_frame(), original);
   AlignOptions o;
@@ -61,11 +61,22 @@ TEST(Align, UndoesAKnownTurnScaleAndShift) {
   EXPECT_DOUBLE_EQ(a.scale, 100);
   ASSERT_EQ(a.notes.size(), 1u);
   EXPECT_NE(a.notes[0].find("metres"), std::string::npos);
-  const Eigen::MatrixX3d back = apply(a.to_training, scanned);
-  EXPECT_LT(largest_gap(back.leftCols(1), reference.leftCols(1)), 1e-6);
-  EXPECT_LT(largest_gap(back.rightCols(1), reference.rightCols(1)), 1e-6);
-  // The height is the scanner's (0.05 m up) plus the turned skirt's own.
-  EXPECT_NEAR(back.col(1).mean() - reference.col(1).mean(), 5.0, 1e-6);
+  EXPECT_LT(largest_gap(apply(a.to_training, scanned), reference), 1e-6);
+
+  // And back: the networks' frame to the scanner's, in cm (no unit change).
+  const Eigen::Isometry3d back = input_motion_cm(a.to_training);
+  EXPECT_LT(largest_gap(apply(Eigen::Affine3d(back.matrix()), reference), scanned * 100), 1e-6);
+}
+
+TEST(Align, AMeshIsCentredOnItsAreaCentroid) {
+  const TriangleMesh mesh = read_obj(examples / "tee" / "tee_scan.obj");
+  AlignOptions o;
+  o.units = "cm";
+  const Eigen::Vector3d centroid = area_centroid(mesh);
+  const Alignment a = estimate_alignment(mesh.vertices.cast<double>(), o, centroid);
+  EXPECT_LT((a.to_training * centroid).norm(), 1e-9);
+  // Not the vertex mean: the scan's tessellation is not uniform.
+  EXPECT_GT((Eigen::Vector3d(mesh.vertices.cast<double>().colwise().mean().transpose()) - centroid).norm(), 1e-3);
 }
 
 TEST(Align, EstimatesUpAndFrontOfATiltedZUpScan) {
@@ -113,8 +124,7 @@ TEST(Align, StageMovesTheMeshAndRecordsTheTransform) {
   p.run(packet);
   const auto t = recorded_alignment(packet);
   ASSERT_TRUE(t.has_value());
-  EXPECT_NEAR(packet.mesh->vertices.col(0).cast<double>().mean(), 0.0, 1e-2);
-  EXPECT_NEAR(packet.mesh->vertices.col(2).cast<double>().mean(), 3.0, 1e-2);
+  EXPECT_LT(area_centroid(*packet.mesh).norm(), 1e-3);
   // The recorded transform takes the loaded (cm) vertices to the aligned ones.
   const Eigen::MatrixX3d loaded = example("skirt_4_panels") * 100;  // units: m
   EXPECT_LT(largest_gap(apply(*t, loaded), packet.mesh->vertices.cast<double>()), 0.05);
