@@ -8,6 +8,17 @@
 namespace nt::nn {
 namespace {
 
+// Replaces `from` (which must be there) by `to` in a saved model's model.json.
+void edit_description(const std::filesystem::path& folder, const std::string& from, const std::string& to) {
+  const std::filesystem::path file = folder / "model.json";
+  std::ifstream in(file);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  ASSERT_NE(text.find(from), std::string::npos) << from;
+  text.replace(text.find(from), from.size(), to);
+  std::ofstream(file) << text;
+}
+
 TEST(ModelFile, NeuralTailorReloadsToIdenticalOutputs) {
   torch::manual_seed(11);
   test::ScratchDir dir;
@@ -74,14 +85,7 @@ TEST(ModelFile, MismatchedSizesAreReported) {
   NeuralTailor model(test::small_neuraltailor());
   save_model(dir.path() / "m", model, {});
   // Edit the description: the weights no longer fit.
-  const std::filesystem::path file = dir.path() / "m" / "model.json";
-  std::ifstream in(file);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  in.close();
-  const std::string from = "\"features\": 12", to = "\"features\": 13";
-  ASSERT_NE(text.find(from), std::string::npos);
-  text.replace(text.find(from), from.size(), to);
-  std::ofstream(file) << text;
+  edit_description(dir.path() / "m", "\"features\": 12", "\"features\": 13");
   EXPECT_THROW(load_neuraltailor(dir.path() / "m"), std::runtime_error);
   EXPECT_THROW(load_neuraltailor(dir.path() / "missing"), std::exception);
 }
@@ -91,13 +95,7 @@ TEST(ModelFile, AModelOfTheEarlierRepresentationIsRefusedWithAClearError) {
   NeuralTailor model(test::small_neuraltailor());
   save_model(dir.path() / "m", model, {});
   const std::filesystem::path file = dir.path() / "m" / "model.json";
-  std::ifstream in(file);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  in.close();
-  const std::string from = "\"representation\": 2,";
-  ASSERT_NE(text.find(from), std::string::npos);
-  text.erase(text.find(from), from.size());
-  std::ofstream(file) << text;
+  edit_description(dir.path() / "m", "\"representation\": 2,", "");
   try {
     load_neuraltailor(dir.path() / "m");
     ADD_FAILURE() << "an old model was loaded";
