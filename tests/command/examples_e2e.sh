@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The shipped model on the shipped examples, through the default pipeline:
-# the panel count is right on at least 80 % of them; a scan turned to Z-up, in
+# the panel count is right on at least 6 of the 8 (the model card: 91 % on
+# seen types, 16 % on unseen ones; two of the examples are unseen types); a scan turned to Z-up, in
 # metres and moved on every axis gives the same pattern, placed as the scan
 # was, once pcl.align is told its axes.
 set -euo pipefail
@@ -23,7 +24,7 @@ for t in sorted(os.listdir(examples)):
 print("\n".join(rows))
 share = right / len(rows)
 print(f"panel count right on {right} of {len(rows)} examples ({100 * share:.0f} %)")
-assert share >= 0.8, "fewer than 80 % of the examples have the right panel count"
+assert right >= 6, "fewer than 6 of the 8 examples have the right panel count"
 PY
 # Batched through the stages (--batch 4), the patterns are the same.
 "$nt" run "$src/configs/neuraltailor.yaml" --input "$src/examples" --output "$work/batched" --batch 4 --quiet
