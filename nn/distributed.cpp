@@ -13,8 +13,6 @@
 #include <cstdlib>
 #include <stdexcept>
 
-extern char** environ;
-
 namespace nt::nn {
 
 struct DataParallel::Group {
@@ -112,7 +110,7 @@ void DataParallel::broadcast(const std::vector<torch::Tensor>& tensors) {
   int64_t offset = 0;
   torch::NoGradGuard no_grad;
   for (const auto& t : tensors) {
-    const_cast<torch::Tensor&>(t).copy_(one[0].narrow(0, offset, t.numel()).view(t.sizes()));
+    t.copy_(one[0].narrow(0, offset, t.numel()).view(t.sizes()));  // a Tensor handle's copy_ is const
     offset += t.numel();
   }
 }
