@@ -4,6 +4,7 @@
 
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 namespace nt {
 namespace {
@@ -17,10 +18,34 @@ SourceLocation at(const YAML::Mark& mark, const std::string& file) {
   return where;
 }
 
-ConfigValue convert(const YAML::Node& node, const std::string& file, const std::string& base_dir) {
+// Aliases let a few lines of YAML stand for a cycle (`x: &a [*a]`) or for
+// billions of values (nine levels of nine aliases); both are refused with the
+// place where they start, before they exhaust the stack or the memory.
+constexpr int kMaxDepth = 64;
+constexpr std::size_t kMaxValues = 100000;
+
+struct Conversion {
+  const std::string& file;
+  const std::string& base_dir;
+  std::vector<YAML::Node> open;  // the node being converted and its ancestors
+  std::size_t values = 0;
+};
+
+ConfigValue convert(const YAML::Node& node, Conversion& c) {
+  const std::string& file = c.file;
+  for (const auto& ancestor : c.open)
+    if (ancestor.is(node))
+      throw ConfigError(at(node.Mark(), file), "", "", "an alias refers to a value that contains it (a cycle)");
+  if (int(c.open.size()) >= kMaxDepth)
+    throw ConfigError(at(node.Mark(), file), "", "", "values nest more than " + std::to_string(kMaxDepth) + " levels deep");
+  if (++c.values > kMaxValues)
+    throw ConfigError(at(node.Mark(), file), "", "",
+                      "the file expands to more than " + std::to_string(kMaxValues) +
+                          " values (aliases repeating aliases?)");
+  c.open.push_back(node);
   ConfigValue v;
   v.where = at(node.Mark(), file);
-  v.base_dir = base_dir;
+  v.base_dir = c.base_dir;
   switch (node.Type()) {
     case YAML::NodeType::Scalar:
       v.kind = ConfigValue::Kind::Scalar;
@@ -28,7 +53,7 @@ ConfigValue convert(const YAML::Node& node, const std::string& file, const std::
       break;
     case YAML::NodeType::Sequence:
       v.kind = ConfigValue::Kind::List;
-      for (const auto& item : node) v.items.push_back(convert(item, file, base_dir));
+      for (const auto& item : node) v.items.push_back(convert(item, c));
       break;
     case YAML::NodeType::Map:
       v.kind = ConfigValue::Kind::Map;
@@ -43,13 +68,14 @@ ConfigValue convert(const YAML::Node& node, const std::string& file, const std::
             throw ConfigError(field.key_where, "", "",
                               "key \"" + field.key + "\" appears twice in the same map (first at line " +
                                   std::to_string(earlier.key_where.line) + ")");
-        field.value = convert(kv.second, file, base_dir);
+        field.value = convert(kv.second, c);
         v.fields.push_back(std::move(field));
       }
       break;
     default:
       v.kind = ConfigValue::Kind::Null;
   }
+  c.open.pop_back();
   return v;
 }
 
@@ -93,7 +119,8 @@ ConfigValue parse_yaml(const std::string& text, const std::string& file, const s
   } catch (const YAML::Exception& e) {
     throw ConfigError(at(e.mark, file), "", "", "YAML syntax error: " + e.msg);
   }
-  ConfigValue v = convert(root, file, base_dir);
+  Conversion conversion{file, base_dir, {}, 0};
+  ConfigValue v = convert(root, conversion);
   if (v.where.line == 0) v.where = SourceLocation{file, 1, 1};
   return v;
 }

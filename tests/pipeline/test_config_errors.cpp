@@ -28,6 +28,29 @@ TEST(ConfigErrors, YamlSyntax) {
             ":4:1: YAML syntax error: end of map flow not found");
 }
 
+TEST(ConfigErrors, AnAliasCycleIsRefusedWhereItStarts) {
+  EXPECT_EQ(error_of("x: &a [*a]\n"), ":1:4: an alias refers to a value that contains it (a cycle)");
+}
+
+TEST(ConfigErrors, AnAliasBombIsRefusedBeforeItExpands) {
+  // Nine levels of nine aliases: 9^9 = 387 million values from ten lines.
+  std::string yaml = "a0: &a0 [1, 2, 3, 4, 5, 6, 7, 8, 9]\n";
+  for (int i = 1; i <= 9; ++i) {
+    const std::string p = "*a" + std::to_string(i - 1);
+    yaml += "a" + std::to_string(i) + ": &a" + std::to_string(i) + " [" + p;
+    for (int k = 1; k < 9; ++k) yaml += ", " + p;
+    yaml += "]\n";
+  }
+  const std::string e = error_of(yaml);
+  EXPECT_NE(e.find("the file expands to more than 100000 values (aliases repeating aliases?)"), std::string::npos) << e;
+}
+
+TEST(ConfigErrors, DeepNestingIsRefused) {
+  const std::string yaml = "x: " + std::string(100, '[') + std::string(100, ']') + "\n";
+  const std::string e = error_of(yaml);
+  EXPECT_NE(e.find("values nest more than 64 levels deep"), std::string::npos) << e;
+}
+
 TEST(ConfigErrors, UnknownStageListsRegistered) {
   const std::string e = error_of("pipeline:\n  - stage: test.modle\n");
   EXPECT_EQ(e.substr(0, 53), ":2:12: unknown stage \"test.modle\" (did you mean \"test");
