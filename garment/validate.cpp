@@ -3,6 +3,7 @@
 #include "garment/errors.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <utility>
@@ -23,6 +24,21 @@ std::string stitch_location(std::size_t stitch, int side) {
 template <typename Derived>
 bool finite(const Eigen::MatrixBase<Derived>& m) {
   return m.allFinite();
+}
+
+// A garment is a few metres at most; a pattern with a coordinate a kilometre
+// away is corrupt, and such numbers overflow the simulator's arithmetic.
+constexpr double kMaxCoordinateCm = 1e5;
+
+// "not a finite number", "1e+200 cm is out of range ...", or "" when fine.
+template <typename Derived>
+std::string coordinate_problem(const Eigen::MatrixBase<Derived>& m) {
+  if (!finite(m)) return "not a finite number";
+  const double largest = m.cwiseAbs().maxCoeff();
+  if (largest <= kMaxCoordinateCm) return "";
+  char text[64];
+  std::snprintf(text, sizeof text, "%g cm is out of range (at most %g cm from the origin)", largest, kMaxCoordinateCm);
+  return text;
 }
 
 void check_edges(const Panel& panel, std::vector<std::string>& problems) {
@@ -73,9 +89,10 @@ void check_panels(const Pattern& pattern, std::vector<std::string>& problems) {
       problems.push_back(panel_location(panel) + ": two panels have this name");
     if (panel.vertices.empty()) problems.push_back(panel_location(panel) + ".vertices: panel has no vertices");
     for (std::size_t v = 0; v < panel.vertices.size(); ++v)
-      if (!finite(panel.vertices[v]))
-        problems.push_back(panel_location(panel) + ".vertices[" + std::to_string(v) + "]: not a finite number");
-    if (!finite(panel.translation)) problems.push_back(panel_location(panel) + ".translation: not a finite number");
+      if (const std::string why = coordinate_problem(panel.vertices[v]); !why.empty())
+        problems.push_back(panel_location(panel) + ".vertices[" + std::to_string(v) + "]: " + why);
+    if (const std::string why = coordinate_problem(panel.translation); !why.empty())
+      problems.push_back(panel_location(panel) + ".translation: " + why);
     if (!finite(panel.rotation_deg)) problems.push_back(panel_location(panel) + ".rotation: not a finite number");
     if (!panel.panel_class.empty()) {
       const auto [it, fresh] = panel_of_class.emplace(panel.panel_class, panel.name);
@@ -139,6 +156,7 @@ void check_panel_order(const Pattern& pattern, std::vector<std::string>& problem
 
 std::vector<std::string> validation_problems(const Pattern& pattern) {
   std::vector<std::string> problems;
+  if (pattern.panels.empty()) problems.push_back("pattern.panels: the pattern has no panels");
   check_panels(pattern, problems);
   check_stitches(pattern, problems);
   check_panel_order(pattern, problems);

@@ -98,6 +98,19 @@ TEST(Validate, VerticesNumbersAndNames) {
   EXPECT_TRUE(has_problem(degenerate, "pattern.panels.front.edges[0]: has zero length"));
 }
 
+TEST(Validate, CoordinatesAKilometreAwayAndEmptyPatternsAreRefused) {
+  Pattern far = two_rectangles();
+  far.panels[0].translation.y() = 1e200;  // once crashed the simulator
+  far.panels[1].vertices[3].x() = -2e5;
+  EXPECT_TRUE(has_problem(far, "pattern.panels.front.translation: 1e+200 cm is out of range (at most 100000 cm from the origin)"))
+      << all_problems(far);
+  EXPECT_TRUE(has_problem(far, "pattern.panels.back.vertices[3]: 200000 cm is out of range")) << all_problems(far);
+  Pattern near = two_rectangles();
+  near.panels[0].translation.y() = 99999;
+  EXPECT_TRUE(validation_problems(near).empty()) << all_problems(near);
+  EXPECT_EQ(all_problems(Pattern{}), "pattern.panels: the pattern has no panels\n");
+}
+
 TEST(Validate, OnePanelPerClassAndPanelOrder) {
   Pattern pattern = two_rectangles();
   pattern.panels[0].panel_class = "top_front";
