@@ -96,7 +96,7 @@ std::string summary_json(const Pattern& pattern, const Packet& packet, const std
                       {"stitches", pattern.stitches.size()}, {"open_loops", packet.open_loops}, {"frame", frame}};
   for (const auto& [key, value] : packet.metadata) j["metadata"][key] = value;
   if (!packet.warnings.empty()) j["warnings"] = packet.warnings;
-  return j.dump(2) + "\n";
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";  // file names need not be UTF-8
 }
 
 }  // namespace

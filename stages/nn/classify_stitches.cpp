@@ -25,7 +25,8 @@ class ClassifyStitches : public Stage {
     const LoadedModels& m = model_.get();
     nn::StitchMlp stitch = m.stitch;
     const double threshold = threshold_ < 0 ? m.stitch_info.threshold : threshold_;
-    packet.pattern->stitches = nn::predict_stitches(stitch, m.stitch_info, *packet.pattern, threshold);
+    packet.pattern->stitches =
+        without_torch_trace([&] { return nn::predict_stitches(stitch, m.stitch_info, *packet.pattern, threshold); });
     validate(*packet.pattern, packet.source.string() + " (predicted)");
   }
 };

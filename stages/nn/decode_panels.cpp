@@ -62,7 +62,8 @@ class DecodePanels : public Stage {
     }
     if (!good.empty()) {
       torch::NoGradGuard no_grad;
-      const nn::ShapePrediction p = const_cast<nn::ShapeModel&>(m.shape).decode(torch::stack(codes));
+      const nn::ShapePrediction p =
+          without_torch_trace([&] { return const_cast<nn::ShapeModel&>(m.shape).decode(torch::stack(codes)); });
       for (size_t k = 0; k < good.size(); ++k) {
         Packet& packet = *packets[good[k]];
         try {

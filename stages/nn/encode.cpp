@@ -40,8 +40,10 @@ class Encode : public Stage {
       clouds.push_back(torch::from_blob(pts.data(), {pts.rows(), 3}, torch::kFloat32).clone());
     }
     torch::NoGradGuard no_grad;
-    const torch::Tensor points = m.shape_info.stats.standardize_points(torch::stack(clouds)).to(torch::kFloat32);
-    auto [codes, attention] = const_cast<nn::ShapeModel&>(m.shape).encode(points);
+    auto [codes, attention] = without_torch_trace([&] {
+      const torch::Tensor points = m.shape_info.stats.standardize_points(torch::stack(clouds)).to(torch::kFloat32);
+      return const_cast<nn::ShapeModel&>(m.shape).encode(points);
+    });
     using Rows = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
     for (size_t i = 0; i < group.size(); ++i) {
       Packet& packet = *group[i];

@@ -5,6 +5,9 @@
 #include "nn/model_file.hpp"
 #include "nn/shape_model.hpp"
 #include "pipeline/params.hpp"
+#include "pipeline/stage.hpp"
+
+#include <c10/util/Exception.h>
 
 #include <filesystem>
 #include <memory>
@@ -28,5 +31,16 @@ struct ModelOption {
   }
   const LoadedModels& get() const;  // the pipeline names the stage in messages
 };
+
+// Runs f; LibTorch's errors come out as a StageError with their message only
+// (their what() carries a C++ backtrace of some 30 frames, of no use to a user).
+template <class F>
+decltype(auto) without_torch_trace(F&& f) {
+  try {
+    return f();
+  } catch (const c10::Error& e) {
+    throw StageError(e.what_without_backtrace());
+  }
+}
 
 }  // namespace nt
