@@ -188,8 +188,13 @@ int run(const Args& a) {
            (o.shard_count < 1 || o.shard_index < 0 || o.shard_index >= o.shard_count))
     throw UsageError("Slurm array variables give shard " + std::to_string(o.shard_index) + "/" +
                      std::to_string(o.shard_count) + ", which is not valid");
+  nt::install_stop_handlers();
   nt::RunSummary s = nt::run_folder(pipeline, o);
   std::fprintf(stderr, "%d ok, %d skipped, %d failed; report: %s\n", s.ok, s.skipped, s.failed, s.report.c_str());
+  if (s.not_run) {
+    std::fprintf(stderr, "stopped before %d inputs; the same command goes on where this run stopped\n", s.not_run);
+    return 130;
+  }
   return s.failed ? 1 : 0;
 }
 

@@ -119,6 +119,7 @@ int synth_command(const SynthArgs& a) {
   if (a.quiet) o.progress = RunOptions::Progress::Quiet;
   if (!a.shard.empty() && std::sscanf(a.shard.c_str(), "%d/%d", &o.shard_index, &o.shard_count) != 2)
     throw std::invalid_argument("--shard expects I/N, got \"" + a.shard + "\"");
+  install_stop_handlers();
   const RunSummary summary = run_jobs(pipeline, shard(jobs, o.shard_index, o.shard_count), o);
 
   // What each type folder holds now (this run's samples and those of earlier runs).
@@ -169,6 +170,10 @@ int synth_command(const SynthArgs& a) {
   std::fprintf(stderr, "%d ok, %d skipped, %d failed; %zu train, %zu validation, %zu test, %zu unseen in %s\n", summary.ok,
                summary.skipped, summary.failed, split.train.size(), split.validation.size(), split.test.size(),
                split.unseen.size(), a.output.c_str());
+  if (summary.not_run) {
+    std::fprintf(stderr, "stopped before %d samples; the same command goes on where this run stopped\n", summary.not_run);
+    return 130;
+  }
   return 0;
 }
 

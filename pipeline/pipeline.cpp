@@ -235,7 +235,20 @@ std::vector<std::string> Pipeline::run(std::vector<Packet>& batch) const {
       failed = e.errors;
       failed.resize(group.size());
     } catch (const std::exception& e) {
-      failed.assign(group.size(), e.what());
+      if (group.size() == 1) {
+        failed[0] = e.what();
+      } else {
+        // The stage failed the batch as a whole (a network that cannot stack
+        // one packet, say), leaving the packets as they were: one by one, only
+        // the packet at fault fails, with its own message.
+        for (size_t k = 0; k < group.size(); ++k) {
+          try {
+            s.stage->run(group[k]);
+          } catch (const std::exception& alone) {
+            failed[k] = alone.what();
+          }
+        }
+      }
     }
     for (size_t k = 0; k < alive.size(); ++k) {
       batch[alive[k]] = std::move(group[k]);

@@ -4,8 +4,13 @@
 #include "pipeline/progress.hpp"
 #include "pipeline/version.hpp"
 
+#include <fcntl.h>
 #include <fnmatch.h>
+#include <sys/file.h>
 #include <unistd.h>
+
+#include <csignal>
+#include <cstring>
 
 #include <nlohmann/json.hpp>
 
@@ -14,6 +19,7 @@
 #include <chrono>
 #include <cstdlib>
 #include <map>
+#include <set>
 #include <thread>
 
 namespace fs = std::filesystem;
@@ -21,11 +27,95 @@ namespace fs = std::filesystem;
 namespace nt {
 namespace {
 
+// Case does not matter: a camera's "SCAN.PLY" is a PLY file.
 bool matches(const std::string& name, const std::vector<std::string>& globs) {
   for (const auto& g : globs)
-    if (fnmatch(g.c_str(), name.c_str(), 0) == 0) return true;
+    if (fnmatch(g.c_str(), name.c_str(), FNM_CASEFOLD) == 0) return true;
   return false;
 }
+
+// What a path is when it is neither a folder nor a regular file.
+const char* special_kind(const fs::file_status& st) {
+  switch (st.type()) {
+    case fs::file_type::fifo: return "a FIFO";
+    case fs::file_type::socket: return "a socket";
+    case fs::file_type::block: return "a block device";
+    case fs::file_type::character: return "a character device";
+    default: return "not a regular file";
+  }
+}
+
+std::string join_globs(const std::vector<std::string>& globs) {
+  std::string s;
+  for (const auto& g : globs) s += (s.empty() ? "" : ", ") + g;
+  return s;
+}
+
+std::atomic<bool> stop_flag{false};
+
+extern "C" void on_stop_signal(int) {
+  stop_flag.store(true);
+  static const char message[] =
+      "\nstopping: finishing the inputs in flight, then writing the report (press again to abort)\n";
+  [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, message, sizeof message - 1);
+}
+
+// One run at a time on an output folder (or on one shard of it): a second run
+// would take the first one's staging folders for leftovers and delete them.
+// The lock is an flock() on a hidden file; the kernel releases it when the
+// process ends, however it ends.
+class OutputLock {
+  // Members, so that a lock already taken is released when the next one fails.
+  struct Fd {
+    int fd = -1;
+    Fd() = default;
+    Fd(const Fd&) = delete;
+    Fd& operator=(const Fd&) = delete;
+    ~Fd() {
+      if (fd >= 0) ::close(fd);
+    }
+  };
+
+ public:
+  OutputLock(const fs::path& output, int shard_index, int shard_count) {
+    // Shards of one run share the folder (a shared lock on `.lock`) but never a
+    // shard (an exclusive lock on its own file); an unsharded run has it alone.
+    if (shard_count > 1) {
+      shared_.fd = take(output / ".lock", LOCK_SH, output);
+      own_.fd = take(output / (".lock.shard-" + std::to_string(shard_index) + "-of-" + std::to_string(shard_count)),
+                     LOCK_EX, output);
+    } else {
+      own_.fd = take(output / ".lock", LOCK_EX, output);
+    }
+    const std::string pid = std::to_string(::getpid()) + "\n";
+    if (::ftruncate(own_.fd, 0) == 0) {
+      [[maybe_unused]] const ssize_t n = ::pwrite(own_.fd, pid.data(), pid.size(), 0);
+    }
+  }
+
+ private:
+  static int take(const fs::path& file, int how, const fs::path& output) {
+    const int fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0)
+      throw std::runtime_error("cannot lock the output folder " + output.string() + " (" + file.string() +
+                               "): " + std::strerror(errno));
+    if (::flock(fd, how | LOCK_NB) != 0) {
+      const int err = errno;
+      char pid[32] = {0};
+      [[maybe_unused]] const ssize_t n = ::pread(fd, pid, sizeof pid - 1, 0);
+      ::close(fd);
+      std::string holder(pid);
+      while (!holder.empty() && (holder.back() == '\n' || holder.back() == ' ')) holder.pop_back();
+      if (err == EWOULDBLOCK)
+        throw std::runtime_error("the output folder " + output.string() + " is in use by another run" +
+                                 (holder.empty() ? "" : " (process " + holder + ")") +
+                                 ": wait for it to finish, or choose another --output");
+      throw std::runtime_error("cannot lock the output folder " + output.string() + ": " + std::strerror(err));
+    }
+    return fd;
+  }
+  Fd shared_, own_;
+};
 
 // Staging and retired folders sit beside the final one and start with a dot, so
 // that a folder walk of the output never takes them for results.
@@ -84,9 +174,19 @@ void walk(const fs::path& folder, const InputSelection& selection, InputList& ou
         out.unreadable.emplace_back(entry.path(), "cannot read " + entry.path().string() + ": " + sec.message());
       continue;
     }
-    if (fs::is_directory(st) && !fs::is_symlink(entry.symlink_status(sec))) walk(entry.path(), selection, out);
-    else if (fs::is_regular_file(st) && matches(name, selection.include) && !matches(name, selection.exclude))
-      out.files.push_back(entry.path());
+    if (fs::is_directory(st)) {
+      if (!fs::is_symlink(entry.symlink_status(sec))) walk(entry.path(), selection, out);
+      continue;
+    }
+    if (!matches(name, selection.include) || matches(name, selection.exclude)) {
+      if (!fs::is_regular_file(st)) continue;
+      const std::string ext = entry.path().extension().string();
+      ++out.passed_over[ext.empty() ? "(no extension)" : ext];
+      continue;
+    }
+    if (fs::is_regular_file(st)) out.files.push_back(entry.path());
+    else  // reading a FIFO would wait forever, a device read without end
+      out.unreadable.emplace_back(entry.path(), entry.path().string() + " is " + special_kind(st) + ", not a file");
   }
 }
 
@@ -97,15 +197,50 @@ InputList list_inputs(const fs::path& input, const InputSelection& selection) {
   const auto status = fs::status(input, ec);
   if (ec || !fs::exists(status)) throw std::runtime_error("input " + input.string() + " does not exist");
   InputList out;
-  if (!fs::is_directory(status)) {
+  if (fs::is_regular_file(status)) {
     out.files.push_back(input);
     return out;
   }
+  if (!fs::is_directory(status))
+    throw std::runtime_error("input " + input.string() + " is " + special_kind(status) + ", not a file or a folder");
   walk(input, selection, out);
   if (out.files.empty() && out.unreadable.size() == 1 && out.unreadable[0].first == input)
     throw std::runtime_error(out.unreadable[0].second);
+  if (out.files.empty() && out.unreadable.empty()) {
+    std::string found;
+    for (const auto& [ext, n] : out.passed_over) found += (found.empty() ? "" : ", ") + ext + " (" + std::to_string(n) + ")";
+    throw std::runtime_error("no input files in " + input.string() + ": looked for " + join_globs(selection.include) +
+                             (selection.exclude.empty() ? "" : " except " + join_globs(selection.exclude)) +
+                             "; found " + (found.empty() ? "no files" : found));
+  }
   std::sort(out.files.begin(), out.files.end());
   return out;
+}
+
+void install_stop_handlers() {
+  stop_flag.store(false);
+  struct sigaction action {};
+  action.sa_handler = on_stop_signal;
+  sigemptyset(&action.sa_mask);
+  action.sa_flags = SA_RESETHAND;  // a second signal stops the process at once
+  ::sigaction(SIGINT, &action, nullptr);
+  ::sigaction(SIGTERM, &action, nullptr);
+}
+
+bool stop_requested() { return stop_flag.load(); }
+
+void check_output_outside_input(const fs::path& input, const fs::path& output) {
+  std::error_code ec;
+  if (!fs::is_directory(input, ec)) return;  // one file: its outputs are never inputs
+  const fs::path in = fs::weakly_canonical(fs::absolute(input)), out = fs::weakly_canonical(fs::absolute(output));
+  auto o = out.begin();
+  for (auto i = in.begin(); i != in.end(); ++i, ++o) {
+    if (i->empty()) continue;  // a trailing separator
+    if (o == out.end() || *o != *i) return;
+  }
+  const std::string where = out == in ? " is the input folder" : " is inside the input folder " + input.string();
+  throw std::invalid_argument("the output " + output.string() + where +
+                              ": a later run would take the results for inputs. Choose an output folder outside it");
 }
 
 void check_shard(int index, int count) {
@@ -126,23 +261,44 @@ bool shard_from_slurm(int& index, int& count) {
 
 std::vector<fs::path> output_folders(const fs::path& input_root, const std::vector<fs::path>& inputs,
                                      const fs::path& output_root) {
+  // An input's folder is its path without the extension, unless another input
+  // needs the same name: one of the same stem ("a.ply", "a.obj"), or one in a
+  // folder of that name ("a.obj" beside "a/b.obj"). Those keep their extension.
   std::map<fs::path, int> uses;
+  std::set<fs::path> folders;  // every folder that holds an input, relative to the root
   std::vector<fs::path> stems;
   for (const auto& in : inputs) {
-    fs::path rel = fs::path(relative_id(in, input_root)).replace_extension();
-    stems.push_back(rel);
-    ++uses[rel];
+    const fs::path rel = relative_id(in, input_root);
+    stems.push_back(fs::path(rel).replace_extension());
+    ++uses[stems.back()];
+    for (fs::path f = rel.parent_path(); !f.empty(); f = f.parent_path()) folders.insert(f);
   }
-  std::vector<fs::path> out;
+  std::vector<fs::path> rels;
   for (size_t i = 0; i < inputs.size(); ++i) {
     fs::path rel = stems[i];
-    if (uses[rel] > 1) rel += "_" + inputs[i].extension().string().substr(1);
-    out.push_back(output_root / rel);
+    const std::string ext = inputs[i].extension().string();
+    if ((uses[rel] > 1 || folders.count(rel)) && !ext.empty()) rel += "_" + ext.substr(1);
+    rels.push_back(rel);
   }
+  // What is still shared ("x.ply" and "x_ply.obj") is refused before anything runs.
+  std::map<fs::path, size_t> owner;
+  for (size_t i = 0; i < inputs.size(); ++i) {
+    const fs::path folder = output_root / rels[i];
+    if (folders.count(rels[i]))
+      throw std::invalid_argument("input " + inputs[i].string() + " would write to " + folder.string() +
+                                  ", where the results of the inputs in its folder of that name go: rename it");
+    const auto [it, fresh] = owner.emplace(rels[i], i);
+    if (!fresh)
+      throw std::invalid_argument("inputs " + inputs[it->second].string() + " and " + inputs[i].string() +
+                                  " would both write to " + folder.string() + ": rename one of them");
+  }
+  std::vector<fs::path> out;
+  for (const auto& rel : rels) out.push_back(output_root / rel);
   return out;
 }
 
 RunSummary run_folder(const Pipeline& pipeline, const RunOptions& options) {
+  check_output_outside_input(options.input, options.output);
   const InputList listed = list_inputs(options.input, pipeline.inputs());
   const std::vector<fs::path>& all = listed.files;
   const std::vector<fs::path> all_outputs = output_folders(options.input, all, options.output);
@@ -166,6 +322,7 @@ RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, cons
                     std::vector<InputResult> earlier) {
   const auto start = std::chrono::steady_clock::now();
   fs::create_directories(options.output);
+  const OutputLock lock(options.output, options.shard_index, options.shard_count);
   RunSummary summary;
   summary.results = std::move(earlier);
   const size_t first = summary.results.size();
@@ -185,6 +342,15 @@ RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, cons
   std::atomic<size_t> next{0};
   auto work = [&] {
     for (size_t begin = next.fetch_add(batch); begin < mine.size(); begin = next.fetch_add(batch)) {
+      if (stop_requested()) {  // what is not started stays for the next run
+        for (size_t i = begin; i < std::min(mine.size(), begin + batch); ++i) {
+          InputResult& r = summary.results[first + i];
+          r.input = mine[i].source.empty() ? fs::path(mine[i].id) : mine[i].source;
+          r.output = mine[i].output;
+          r.status = "not run";
+        }
+        continue;
+      }
       const size_t end = std::min(mine.size(), begin + batch);
       const auto t0 = std::chrono::steady_clock::now();
       std::vector<size_t> todo;
@@ -263,6 +429,7 @@ RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, cons
   for (const auto& r : summary.results) {
     if (r.status == "ok") ++summary.ok;
     else if (r.status == "skipped") ++summary.skipped;
+    else if (r.status == "not run") ++summary.not_run;
     else ++summary.failed;
     nlohmann::json j = {{"input", r.input.string()}, {"output", r.output.string()}, {"status", r.status},
                         {"seconds", r.seconds}};
@@ -271,12 +438,18 @@ RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, cons
     report["inputs"].push_back(j);
   }
   report["counts"] = {{"ok", summary.ok}, {"skipped", summary.skipped}, {"failed", summary.failed}};
+  if (summary.not_run) {
+    report["counts"]["not_run"] = summary.not_run;
+    report["interrupted"] = true;
+  }
   report["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const std::string name = options.shard_count > 1 ? "run_report.shard-" + std::to_string(options.shard_index) +
                                                          "-of-" + std::to_string(options.shard_count) + ".json"
                                                    : "run_report.json";
   summary.report = options.output / name;
-  write_file_atomic(summary.report, report.dump(2) + "\n");
+  // File names are bytes, JSON strings UTF-8: a name that is not valid UTF-8
+  // is written with U+FFFD in place of its bad bytes rather than losing the report.
+  write_file_atomic(summary.report, report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
   return summary;
 }
 

@@ -26,7 +26,7 @@ struct RunOptions {
 struct InputResult {
   std::filesystem::path input;
   std::filesystem::path output;
-  std::string status;  // "ok", "skipped", "failed"
+  std::string status;  // "ok", "skipped", "failed", "not run" (the run was stopped first)
   double seconds = 0;
   std::string error;
   std::vector<std::string> warnings;
@@ -36,18 +36,22 @@ struct InputResult {
 struct RunSummary {
   std::vector<InputResult> results;
   std::filesystem::path report;
-  int ok = 0, skipped = 0, failed = 0;
+  int ok = 0, skipped = 0, failed = 0, not_run = 0;
 };
 
 struct InputList {
   std::vector<std::filesystem::path> files;  // sorted
   std::vector<std::pair<std::filesystem::path, std::string>> unreadable;  // entry, why
+  std::map<std::string, int> passed_over;  // extension -> files that did not match the selection
 };
 
 // The inputs under `input` (sorted, recursive) that match the selection; a single
 // file is taken as it is. Folders and entries that cannot be read are listed with
-// the reason, so that a run can report them and go on. Throws std::runtime_error
-// when `input` itself does not exist or cannot be read.
+// the reason, so that a run can report them and go on; so are FIFOs, sockets and
+// devices, which are never read. Names match whatever their case. Throws
+// std::runtime_error when `input` itself does not exist, cannot be read, is not a
+// file or a folder, or holds no input file at all (naming what it looked for
+// and the extensions it found).
 InputList list_inputs(const std::filesystem::path& input, const InputSelection& selection);
 
 // A deterministic slice of a sorted list: every count-th item starting at index.
@@ -64,12 +68,25 @@ std::vector<T> shard(const std::vector<T>& all, int index, int count) {
 bool shard_from_slurm(int& index, int& count);
 
 // Output folder of each input: its path below the input root without extension;
-// two inputs that would share one keep their extension ("a_ply", "a_obj").
+// inputs that would share one keep their extension ("a_ply", "a_obj"), as does a
+// file beside a folder of its own name ("a.obj" and "a/b.obj" give "a_obj" and
+// "a/b"). Throws std::invalid_argument, naming both, for two inputs that still
+// share a folder.
 std::vector<std::filesystem::path> output_folders(const std::filesystem::path& input_root,
                                                   const std::vector<std::filesystem::path>& inputs,
                                                   const std::filesystem::path& output_root);
 
+// Throws std::invalid_argument when `output` is the folder `input` or inside it.
+void check_output_outside_input(const std::filesystem::path& input, const std::filesystem::path& output);
+
+// Runs every input in the list. The output folder is locked for the run (for a
+// shard: that shard of it); a second run on it fails at once, naming the first.
 RunSummary run_folder(const Pipeline& pipeline, const RunOptions& options);
+
+// SIGINT and SIGTERM ask a run to stop: it finishes the inputs in flight, marks
+// the others "not run" and writes its report; a second signal ends the process.
+void install_stop_handlers();
+bool stop_requested();
 
 // One unit of work that is not (only) an input file: a synthetic sample, say.
 struct Job {

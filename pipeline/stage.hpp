@@ -35,7 +35,9 @@ class Stage {
   virtual void run(Packet& packet) = 0;
   // Several packets at once (the runner's --batch). The default runs them one by
   // one. An override either finishes every packet, or throws BatchError saying
-  // which failed (the others finished), or throws anything else for all of them.
+  // which failed (the others finished), or throws anything else having changed
+  // no packet: the pipeline then runs each of them alone, so that only the
+  // packet at fault fails.
   virtual void run(std::vector<Packet>& batch);
 
   const std::string& name() const { return name_; }  // the registered name

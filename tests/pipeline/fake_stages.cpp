@@ -4,6 +4,7 @@
 #include "garment/atomic_file.hpp"
 #include "pipeline/registry.hpp"
 
+#include <csignal>
 #include <fstream>
 #include <sstream>
 
@@ -23,11 +24,13 @@ class ReadText : public Stage {
     // A first file, then the failure: the staging folder must vanish with it.
     write_file_atomic(packet.output_dir / "first.txt", "written before the failure\n");
     if (text.str().find("bad") != std::string::npos) throw StageError(packet.source.string() + ": marked bad");
+    if (text.str().find("interrupt") != std::string::npos) std::raise(SIGINT);  // as Ctrl-C during this input
+    if (text.str().find("poison") != std::string::npos) packet.metadata["poison"] = "1";
     write_file_atomic(packet.output_dir / output_, text.str());
     packet.mesh = Mesh{};
   }
 };
-NT_REGISTER_STAGE(ReadText, "test.read_text", "Copy the input text to the output (fails on 'bad')")
+NT_REGISTER_STAGE(ReadText, "test.read_text", "Copy the input text to the output (fails on 'bad', raises SIGINT on 'interrupt')")
 
 std::atomic<int> largest_batch{0};
 
@@ -42,6 +45,22 @@ class BatchSizes : public Stage {
   }
 };
 NT_REGISTER_STAGE(BatchSizes, "test.batch_sizes", "Record the size of the batches it is given")
+
+// Like a network that cannot stack its batch: one poisoned packet makes the
+// batched call throw for every packet; alone, only the poisoned one fails.
+class BatchFailsWhole : public Stage {
+  Needs needs() const override { return Data::Mesh; }
+  void run(Packet& packet) override {
+    if (packet.metadata.count("poison")) throw StageError("cannot take this packet");
+    packet.metadata["whole"] = "alone";
+  }
+  void run(std::vector<Packet>& batch) override {
+    for (const auto& p : batch)
+      if (p.metadata.count("poison")) throw StageError("the batch cannot be stacked");
+    for (auto& p : batch) p.metadata["whole"] = "batched";
+  }
+};
+NT_REGISTER_STAGE(BatchFailsWhole, "test.batch_fails_whole", "Fail a whole batch for one poisoned packet")
 
 class Model : public Stage {
   std::filesystem::path model_;

@@ -7,6 +7,12 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <csignal>
 #include <fstream>
 #include <set>
 
@@ -132,6 +138,25 @@ TEST_F(RunnerTest, BatchesGoThroughTheStagesTogetherAndFailAlone) {
   for (const char* name : {"1", "3", "4", "5"}) EXPECT_TRUE(fs::exists(out / name / "copy.txt")) << name;
 }
 
+TEST_F(RunnerTest, ABatchThatFailsWholeIsRetriedOneByOne) {
+  test::write_text(dir / "w.yaml",
+                   "inputs: {include: ['*.txt']}\npipeline:\n  - stage: test.read_text\n  - stage: test.batch_fails_whole\n");
+  const Pipeline whole = Pipeline::load(dir / "w.yaml");
+  for (const char* name : {"1", "3", "4"}) test::write_text(in / (std::string(name) + ".txt"), "good");
+  test::write_text(in / "2.txt", "poison");
+  RunOptions o;
+  o.input = in;
+  o.output = out;
+  o.batch = 4;
+  o.progress = RunOptions::Progress::Quiet;
+  const RunSummary s = run_folder(whole, o);
+  EXPECT_EQ(s.ok, 3);
+  EXPECT_EQ(s.failed, 1);
+  EXPECT_EQ(s.results[1].error, "test.batch_fails_whole: cannot take this packet");  // its own error, not the batch's
+  EXPECT_EQ(s.results[0].metadata.at("whole"), "alone");
+  EXPECT_EQ(s.results[3].metadata.at("whole"), "alone");
+}
+
 TEST_F(RunnerTest, ReportsAnUnreadableEntryAndGoesOn) {
   test::write_text(in / "a.txt", "a");
   fs::create_symlink("loop.txt", in / "loop.txt");  // a link to itself cannot be read, even by root
@@ -187,6 +212,162 @@ TEST_F(RunnerTest, ShardFromSlurm) {
 TEST_F(RunnerTest, OutputFoldersKeepExtensionsOnlyWhenNeeded) {
   const auto folders = output_folders(in, {in / "a.ply", in / "a.obj", in / "s" / "b.ply"}, out);
   EXPECT_EQ(folders, (std::vector<fs::path>{out / "a_ply", out / "a_obj", out / "s" / "b"}));
+}
+
+TEST_F(RunnerTest, AFileBesideAFolderOfItsNameKeepsItsExtension) {
+  const auto folders = output_folders(in, {in / "a.obj", in / "a" / "b.obj"}, out);
+  EXPECT_EQ(folders, (std::vector<fs::path>{out / "a_obj", out / "a" / "b"}));
+  // And the run publishes both: before, "a" held a.obj's results and a/b.obj was "skipped".
+  test::write_text(in / "a.obj", "one");
+  test::write_text(in / "a" / "b.obj", "two");
+  test::write_text(dir / "objs.yaml", "inputs: {include: ['*.obj']}\npipeline:\n  - stage: test.read_text\n");
+  pipeline = Pipeline::load(dir / "objs.yaml");
+  EXPECT_EQ(run().ok, 2);
+  EXPECT_EQ(read(out / "a_obj" / "copy.txt"), "one");
+  EXPECT_EQ(read(out / "a" / "b" / "copy.txt"), "two");
+}
+
+TEST_F(RunnerTest, InputsThatStillShareAFolderAreRefusedBeforeAnythingRuns) {
+  try {
+    output_folders(in, {in / "x.obj", in / "x.ply", in / "x_ply.obj"}, out);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "inputs " + (in / "x.ply").string() + " and " + (in / "x_ply.obj").string() +
+                                         " would both write to " + (out / "x_ply").string() + ": rename one of them");
+  }
+}
+
+TEST_F(RunnerTest, NamesMatchWhateverTheirCase) {
+  test::write_text(in / "A.TXT", "upper");
+  test::write_text(in / "b.txt", "lower");
+  const InputList l = list_inputs(in, InputSelection{});
+  EXPECT_EQ(l.files, (std::vector<fs::path>{in / "A.TXT", in / "b.txt"}));
+}
+
+TEST_F(RunnerTest, AFolderWithoutInputsSaysWhatItLookedForAndFound) {
+  test::write_text(in / "notes.md", "n");
+  test::write_text(in / "sub" / "more.md", "n");
+  test::write_text(in / "scan.stl", "s");
+  try {
+    list_inputs(in, InputSelection{{"*.ply", "*.obj"}, {}});
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "no input files in " + in.string() + ": looked for *.ply, *.obj; found .md (2), .stl (1)");
+  }
+}
+
+TEST_F(RunnerTest, ANameThatIsNotUtf8StillGetsItsReport) {
+  test::write_text(in / "caf\xe9.txt", "latin-1 name");
+  test::write_text(in / "b.txt", "b");
+  RunSummary s = run();
+  EXPECT_EQ(s.ok, 2);
+  EXPECT_EQ(read(out / "caf\xe9" / "copy.txt"), "latin-1 name");
+  const auto report = nlohmann::json::parse(read(out / "run_report.json"));
+  EXPECT_EQ(report["inputs"][1]["input"], (in / "caf\xef\xbf\xbd.txt").string());
+  EXPECT_EQ(report["counts"]["ok"], 2);
+}
+
+TEST_F(RunnerTest, FifosAreRefusedNotRead) {
+  test::write_text(in / "a.txt", "a");
+  ASSERT_EQ(::mkfifo((in / "pipe.txt").c_str(), 0644), 0);
+  RunSummary s = run();  // reading it would wait forever
+  EXPECT_EQ(s.ok, 1);
+  EXPECT_EQ(s.failed, 1);
+  const auto report = nlohmann::json::parse(read(out / "run_report.json"));
+  EXPECT_EQ(report["inputs"][0]["error"], (in / "pipe.txt").string() + " is a FIFO, not a file");
+  try {
+    list_inputs(in / "pipe.txt", InputSelection{});
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_EQ(std::string(e.what()), "input " + (in / "pipe.txt").string() + " is a FIFO, not a file or a folder");
+  }
+}
+
+TEST_F(RunnerTest, AnOutputInsideTheInputIsRefused) {
+  test::write_text(in / "a.txt", "a");
+  out = in / "results";
+  EXPECT_THROW(run(), std::invalid_argument);
+  EXPECT_FALSE(fs::exists(out));
+  try {
+    check_output_outside_input(in / ".", in);
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "the output " + in.string() +
+                                         " is the input folder: a later run would take the results for inputs. "
+                                         "Choose an output folder outside it");
+  }
+  EXPECT_NO_THROW(check_output_outside_input(in, dir / "in_results"));  // a sibling whose name starts alike
+  EXPECT_NO_THROW(check_output_outside_input(in / "a.txt", in));        // one file: its outputs are no inputs
+}
+
+// Holds the lock file of an output folder as another process's run would.
+struct HeldLock {
+  int fd;
+  HeldLock(const fs::path& file, int how) : fd(::open(file.c_str(), O_RDWR | O_CREAT, 0644)) {
+    EXPECT_EQ(::flock(fd, how | LOCK_NB), 0);
+    EXPECT_EQ(::write(fd, "4242\n", 5), 5);
+  }
+  ~HeldLock() { ::close(fd); }
+};
+
+TEST_F(RunnerTest, ASecondRunOnTheSameOutputFailsAtOnceNamingTheFirst) {
+  test::write_text(in / "a.txt", "a");
+  fs::create_directories(out);
+  {
+    const HeldLock other(out / ".lock", LOCK_EX);
+    try {
+      run();
+      FAIL() << "no error";
+    } catch (const std::runtime_error& e) {
+      EXPECT_EQ(std::string(e.what()), "the output folder " + out.string() +
+                                           " is in use by another run (process 4242): wait for it to finish, or "
+                                           "choose another --output");
+    }
+    EXPECT_FALSE(fs::exists(out / "a"));
+  }
+  EXPECT_EQ(run().ok, 1);  // the lock goes with its holder
+}
+
+TEST_F(RunnerTest, ShardsShareTheOutputButNotAShard) {
+  for (const char* n : {"a.txt", "b.txt"}) test::write_text(in / n, n);
+  fs::create_directories(out);
+  {
+    const HeldLock shard_one(out / ".lock.shard-1-of-2", LOCK_EX), folder(out / ".lock", LOCK_SH);
+    EXPECT_EQ(run(false, 0, 2).ok, 1);  // another shard running beside it is fine
+    EXPECT_THROW(run(false, 1, 2), std::runtime_error);
+  }
+  const HeldLock whole(out / ".lock", LOCK_EX);  // an unsharded run excludes every shard
+  EXPECT_THROW(run(false, 1, 2), std::runtime_error);
+}
+
+TEST_F(RunnerTest, AStopSignalFinishesTheInputInFlightAndReportsTheRest) {
+  test::write_text(in / "1.txt", "one");
+  test::write_text(in / "2.txt", "interrupt");  // SIGINT while this input runs
+  test::write_text(in / "3.txt", "three");
+  test::write_text(in / "4.txt", "four");
+  install_stop_handlers();
+  RunSummary s = run();
+  EXPECT_TRUE(stop_requested());
+  EXPECT_EQ(s.ok, 2);
+  EXPECT_EQ(s.not_run, 2);
+  EXPECT_EQ(s.failed, 0);
+  const auto report = nlohmann::json::parse(read(out / "run_report.json"));
+  EXPECT_EQ(report["inputs"][2]["status"], "not run");
+  EXPECT_EQ(report["counts"]["not_run"], 2);
+  EXPECT_EQ(report["interrupted"], true);
+  EXPECT_FALSE(fs::exists(out / "3"));
+  // The handler was for one signal only; the next run, with a new one, does the rest.
+  struct sigaction now {};
+  ::sigaction(SIGINT, nullptr, &now);
+  EXPECT_EQ(now.sa_handler, SIG_DFL);
+  install_stop_handlers();
+  test::write_text(in / "2.txt", "two");
+  s = run();
+  EXPECT_EQ(s.ok, 2);
+  EXPECT_EQ(s.skipped, 2);
+  EXPECT_EQ(read(out / "4" / "copy.txt"), "four");
+  ::signal(SIGINT, SIG_DFL);
+  ::signal(SIGTERM, SIG_DFL);
 }
 
 }  // namespace
