@@ -11,11 +11,11 @@ train:
   points: 500
   architecture: neuraltailor
   sizes: small
-  epochs: 250
+  epochs: 450
   batch: 16
-  max_lr: 0.002
+  max_lr: 0.001
   patience: 50
-  max_hours: 1.0
+  max_hours: 1.5
   seed: 1
   threads: 1
   stitch_epochs: 40
