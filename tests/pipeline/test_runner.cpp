@@ -40,6 +40,16 @@ struct RunnerTest : ::testing::Test {
     o.progress = RunOptions::Progress::Quiet;
     return run_folder(pipeline, o);
   }
+  // The message of the Error that f throws, or "no error".
+  template <class Error, class F>
+  static std::string message_of(F&& f) {
+    try {
+      f();
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "no error";
+  }
   static std::string read(const fs::path& f) {
     std::ifstream s(f);
     return std::string(std::istreambuf_iterator<char>(s), {});
@@ -168,12 +178,8 @@ TEST_F(RunnerTest, ReportsAnUnreadableEntryAndGoesOn) {
 }
 
 TEST_F(RunnerTest, MissingInputIsAnError) {
-  try {
-    list_inputs(dir / "nowhere", InputSelection{});
-    FAIL() << "no error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "input " + (dir / "nowhere").string() + " does not exist");
-  }
+  EXPECT_EQ(message_of<std::runtime_error>([&] { list_inputs(dir / "nowhere", InputSelection{}); }),
+            "input " + (dir / "nowhere").string() + " does not exist");
 }
 
 TEST_F(RunnerTest, ShardsAreCompleteAndDisjoint) {
@@ -228,13 +234,9 @@ TEST_F(RunnerTest, AFileBesideAFolderOfItsNameKeepsItsExtension) {
 }
 
 TEST_F(RunnerTest, InputsThatStillShareAFolderAreRefusedBeforeAnythingRuns) {
-  try {
-    output_folders(in, {in / "x.obj", in / "x.ply", in / "x_ply.obj"}, out);
-    FAIL() << "no error";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), "inputs " + (in / "x.ply").string() + " and " + (in / "x_ply.obj").string() +
+  EXPECT_EQ(message_of<std::invalid_argument>([&] { output_folders(in, {in / "x.obj", in / "x.ply", in / "x_ply.obj"}, out); }),
+            "inputs " + (in / "x.ply").string() + " and " + (in / "x_ply.obj").string() +
                                          " would both write to " + (out / "x_ply").string() + ": rename one of them");
-  }
 }
 
 TEST_F(RunnerTest, NamesMatchWhateverTheirCase) {
@@ -248,12 +250,8 @@ TEST_F(RunnerTest, AFolderWithoutInputsSaysWhatItLookedForAndFound) {
   test::write_text(in / "notes.md", "n");
   test::write_text(in / "sub" / "more.md", "n");
   test::write_text(in / "scan.stl", "s");
-  try {
-    list_inputs(in, InputSelection{{"*.ply", "*.obj"}, {}});
-    FAIL() << "no error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "no input files in " + in.string() + ": looked for *.ply, *.obj; found .md (2), .stl (1)");
-  }
+  EXPECT_EQ(message_of<std::runtime_error>([&] { list_inputs(in, InputSelection{{"*.ply", "*.obj"}, {}}); }),
+            "no input files in " + in.string() + ": looked for *.ply, *.obj; found .md (2), .stl (1)");
 }
 
 TEST_F(RunnerTest, ANameThatIsNotUtf8StillGetsItsReport) {
@@ -275,12 +273,8 @@ TEST_F(RunnerTest, FifosAreRefusedNotRead) {
   EXPECT_EQ(s.failed, 1);
   const auto report = nlohmann::json::parse(read(out / "run_report.json"));
   EXPECT_EQ(report["inputs"][0]["error"], (in / "pipe.txt").string() + " is a FIFO, not a file");
-  try {
-    list_inputs(in / "pipe.txt", InputSelection{});
-    FAIL() << "no error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_EQ(std::string(e.what()), "input " + (in / "pipe.txt").string() + " is a FIFO, not a file or a folder");
-  }
+  EXPECT_EQ(message_of<std::runtime_error>([&] { list_inputs(in / "pipe.txt", InputSelection{}); }),
+            "input " + (in / "pipe.txt").string() + " is a FIFO, not a file or a folder");
 }
 
 TEST_F(RunnerTest, AnOutputInsideTheInputIsRefused) {
@@ -288,14 +282,10 @@ TEST_F(RunnerTest, AnOutputInsideTheInputIsRefused) {
   out = in / "results";
   EXPECT_THROW(run(), std::invalid_argument);
   EXPECT_FALSE(fs::exists(out));
-  try {
-    check_output_outside_input(in / ".", in);
-    FAIL() << "no error";
-  } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), "the output " + in.string() +
+  EXPECT_EQ(message_of<std::invalid_argument>([&] { check_output_outside_input(in / ".", in); }),
+            "the output " + in.string() +
                                          " is the input folder: a later run would take the results for inputs. "
                                          "Choose an output folder outside it");
-  }
   EXPECT_NO_THROW(check_output_outside_input(in, dir / "in_results"));  // a sibling whose name starts alike
   EXPECT_NO_THROW(check_output_outside_input(in / "a.txt", in));        // one file: its outputs are no inputs
 }
@@ -315,14 +305,9 @@ TEST_F(RunnerTest, ASecondRunOnTheSameOutputFailsAtOnceNamingTheFirst) {
   fs::create_directories(out);
   {
     const HeldLock other(out / ".lock", LOCK_EX);
-    try {
-      run();
-      FAIL() << "no error";
-    } catch (const std::runtime_error& e) {
-      EXPECT_EQ(std::string(e.what()), "the output folder " + out.string() +
-                                           " is in use by another run (process 4242): wait for it to finish, or "
-                                           "choose another --output");
-    }
+    EXPECT_EQ(message_of<std::runtime_error>([&] { run(); }),
+              "the output folder " + out.string() +
+                  " is in use by another run (process 4242): wait for it to finish, or choose another --output");
     EXPECT_FALSE(fs::exists(out / "a"));
   }
   EXPECT_EQ(run().ok, 1);  // the lock goes with its holder
