@@ -29,15 +29,20 @@ struct RunnerTest : ::testing::Test {
     return Pipeline::load(dir / "c.yaml");
   }();
 
-  RunSummary run(bool overwrite = false, int index = 0, int count = 1, int threads = 1) {
+  RunOptions options(int batch = 1) const {
     RunOptions o;
     o.input = in;
     o.output = out;
+    o.batch = batch;
+    o.progress = RunOptions::Progress::Quiet;
+    return o;
+  }
+  RunSummary run(bool overwrite = false, int index = 0, int count = 1, int threads = 1) {
+    RunOptions o = options();
     o.overwrite = overwrite;
     o.shard_index = index;
     o.shard_count = count;
     o.threads = threads;
-    o.progress = RunOptions::Progress::Quiet;
     return run_folder(pipeline, o);
   }
   // The message of the Error that f throws, or "no error".
@@ -129,13 +134,8 @@ TEST_F(RunnerTest, BatchesGoThroughTheStagesTogetherAndFailAlone) {
   const Pipeline batched = Pipeline::load(dir / "b.yaml");
   for (const char* name : {"1", "2", "3", "4", "5"}) test::write_text(in / (std::string(name) + ".txt"), "good");
   test::write_text(in / "2.txt", "bad");
-  RunOptions o;
-  o.input = in;
-  o.output = out;
-  o.batch = 3;
-  o.progress = RunOptions::Progress::Quiet;
   test::largest_batch = 0;
-  const RunSummary s = run_folder(batched, o);
+  const RunSummary s = run_folder(batched, options(3));
   EXPECT_EQ(s.ok, 4);
   EXPECT_EQ(s.failed, 1);
   // Inputs 1-3 form a batch, of which 2 fails in the first stage: the second
@@ -154,12 +154,7 @@ TEST_F(RunnerTest, ABatchThatFailsWholeIsRetriedOneByOne) {
   const Pipeline whole = Pipeline::load(dir / "w.yaml");
   for (const char* name : {"1", "3", "4"}) test::write_text(in / (std::string(name) + ".txt"), "good");
   test::write_text(in / "2.txt", "poison");
-  RunOptions o;
-  o.input = in;
-  o.output = out;
-  o.batch = 4;
-  o.progress = RunOptions::Progress::Quiet;
-  const RunSummary s = run_folder(whole, o);
+  const RunSummary s = run_folder(whole, options(4));
   EXPECT_EQ(s.ok, 3);
   EXPECT_EQ(s.failed, 1);
   EXPECT_EQ(s.results[1].error, "test.batch_fails_whole: cannot take this packet");  // its own error, not the batch's
