@@ -7,6 +7,7 @@
 #include <fcntl.h>
 #include <fnmatch.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -62,17 +63,25 @@ extern "C" void on_stop_signal(int) {
 
 // One run at a time on an output folder (or on one shard of it): a second run
 // would take the first one's staging folders for leftovers and delete them.
-// The lock is an flock() on a hidden file; the kernel releases it when the
-// process ends, however it ends.
+// The lock is an flock() on a hidden file, which holds the holder's process id
+// for the message of the run it turns away. The kernel releases the lock when
+// the process ends, however it ends; a run that ends normally also removes the
+// file, so that the outputs of two runs are the same files.
 class OutputLock {
-  // Members, so that a lock already taken is released when the next one fails.
-  struct Fd {
+  // One locked file. A member, so that a lock already taken is released when
+  // the next one fails.
+  struct Held {
     int fd = -1;
-    Fd() = default;
-    Fd(const Fd&) = delete;
-    Fd& operator=(const Fd&) = delete;
-    ~Fd() {
-      if (fd >= 0) ::close(fd);
+    fs::path file;
+    Held() = default;
+    Held(const Held&) = delete;
+    Held& operator=(const Held&) = delete;
+    ~Held() {
+      if (fd < 0) return;
+      // Removed only while no one else holds it (a shard's shared lock may
+      // still be held by the other shards).
+      if (::flock(fd, LOCK_EX | LOCK_NB) == 0) ::unlink(file.c_str());
+      ::close(fd);
     }
   };
 
@@ -81,11 +90,11 @@ class OutputLock {
     // Shards of one run share the folder (a shared lock on `.lock`) but never a
     // shard (an exclusive lock on its own file); an unsharded run has it alone.
     if (shard_count > 1) {
-      shared_.fd = take(output / ".lock", LOCK_SH, output);
-      own_.fd = take(output / (".lock.shard-" + std::to_string(shard_index) + "-of-" + std::to_string(shard_count)),
-                     LOCK_EX, output);
+      take(shared_, output / ".lock", LOCK_SH, output);
+      take(own_, output / (".lock.shard-" + std::to_string(shard_index) + "-of-" + std::to_string(shard_count)),
+           LOCK_EX, output);
     } else {
-      own_.fd = take(output / ".lock", LOCK_EX, output);
+      take(own_, output / ".lock", LOCK_EX, output);
     }
     const std::string pid = std::to_string(::getpid()) + "\n";
     if (::ftruncate(own_.fd, 0) == 0) {
@@ -94,27 +103,38 @@ class OutputLock {
   }
 
  private:
-  static int take(const fs::path& file, int how, const fs::path& output) {
-    const int fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd < 0)
-      throw std::runtime_error("cannot lock the output folder " + output.string() + " (" + file.string() +
-                               "): " + std::strerror(errno));
-    if (::flock(fd, how | LOCK_NB) != 0) {
-      const int err = errno;
-      char pid[32] = {0};
-      [[maybe_unused]] const ssize_t n = ::pread(fd, pid, sizeof pid - 1, 0);
+  static void take(Held& held, const fs::path& file, int how, const fs::path& output) {
+    for (;;) {
+      const int fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+      if (fd < 0)
+        throw std::runtime_error("cannot lock the output folder " + output.string() + " (" + file.string() +
+                                 "): " + std::strerror(errno));
+      if (::flock(fd, how | LOCK_NB) != 0) {
+        const int err = errno;
+        char pid[32] = {0};
+        [[maybe_unused]] const ssize_t n = ::pread(fd, pid, sizeof pid - 1, 0);
+        ::close(fd);
+        std::string holder(pid);
+        while (!holder.empty() && (holder.back() == '\n' || holder.back() == ' ')) holder.pop_back();
+        if (err == EWOULDBLOCK)
+          throw std::runtime_error("the output folder " + output.string() + " is in use by another run" +
+                                   (holder.empty() ? "" : " (process " + holder + ")") +
+                                   ": wait for it to finish, or choose another --output");
+        throw std::runtime_error("cannot lock the output folder " + output.string() + ": " + std::strerror(err));
+      }
+      // The file may have been removed by the run that held it between our
+      // open and our lock: then the lock is on a file no one else will open.
+      struct stat mine {}, now {};
+      if (::fstat(fd, &mine) == 0 && ::stat(file.c_str(), &now) == 0 && mine.st_ino == now.st_ino &&
+          mine.st_dev == now.st_dev) {
+        held.fd = fd;
+        held.file = file;
+        return;
+      }
       ::close(fd);
-      std::string holder(pid);
-      while (!holder.empty() && (holder.back() == '\n' || holder.back() == ' ')) holder.pop_back();
-      if (err == EWOULDBLOCK)
-        throw std::runtime_error("the output folder " + output.string() + " is in use by another run" +
-                                 (holder.empty() ? "" : " (process " + holder + ")") +
-                                 ": wait for it to finish, or choose another --output");
-      throw std::runtime_error("cannot lock the output folder " + output.string() + ": " + std::strerror(err));
     }
-    return fd;
   }
-  Fd shared_, own_;
+  Held shared_, own_;
 };
 
 // Staging and retired folders sit beside the final one and start with a dot, so

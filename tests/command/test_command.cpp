@@ -123,8 +123,7 @@ TEST(Command, BadInputsAreReportedAndTheRestGoesOn) {
   std::vector<std::string> left;
   for (const auto& e : fs::directory_iterator(out)) left.push_back(e.path().filename().string());
   std::sort(left.begin(), left.end());
-  // Nothing of the failures; the run's lock file stays (hidden, unlocked, the last holder's pid).
-  EXPECT_EQ(left, (std::vector<std::string>{".lock", "good", "run_report.json"}));
+  EXPECT_EQ(left, (std::vector<std::string>{"good", "run_report.json"}));  // nothing of the failures, nor the lock
   const auto report = nlohmann::json::parse(read(out / "run_report.json"));
   std::map<std::string, std::string> error;
   for (const auto& i : report["inputs"]) error[fs::path(i["input"].get<std::string>()).filename().string()] = i.value("error", "");

@@ -306,6 +306,7 @@ TEST_F(RunnerTest, ASecondRunOnTheSameOutputFailsAtOnceNamingTheFirst) {
     EXPECT_FALSE(fs::exists(out / "a"));
   }
   EXPECT_EQ(run().ok, 1);  // the lock goes with its holder
+  EXPECT_FALSE(fs::exists(out / ".lock"));  // and a run that ends removes its file: two runs, the same files
 }
 
 TEST_F(RunnerTest, ShardsShareTheOutputButNotAShard) {
@@ -314,6 +315,8 @@ TEST_F(RunnerTest, ShardsShareTheOutputButNotAShard) {
   {
     const HeldLock shard_one(out / ".lock.shard-1-of-2", LOCK_EX), folder(out / ".lock", LOCK_SH);
     EXPECT_EQ(run(false, 0, 2).ok, 1);  // another shard running beside it is fine
+    EXPECT_FALSE(fs::exists(out / ".lock.shard-0-of-2"));
+    EXPECT_TRUE(fs::exists(out / ".lock"));  // still held by the other shard
     EXPECT_THROW(run(false, 1, 2), std::runtime_error);
   }
   const HeldLock whole(out / ".lock", LOCK_EX);  // an unsharded run excludes every shard
