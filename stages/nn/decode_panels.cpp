@@ -4,6 +4,7 @@
 #include "stages/nn/model_option.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace nt {
 
@@ -71,6 +72,13 @@ class DecodePanels : public Stage {
               nn::pattern_from_prediction(nn::garment_output(p, int64_t(k)), m.shape_info.stats, m.shape_info.classes,
                                           m.shape_info.presence_groups, reading_);
           predicted.pattern.name = packet.source.stem().string();
+          if (predicted.pattern.panels.empty()) {
+            char threshold[32];
+            std::snprintf(threshold, sizeof threshold, "%g", reading_.presence_threshold);
+            throw StageError(packet.source.string() + ": the model is sure of no panel (no panel group's presence "
+                             "probability is above presence_threshold " + threshold +
+                             "); is this a garment of a type it was trained on?");
+          }
           validate(predicted.pattern, packet.source.string() + " (predicted)");
           for (const auto& panel : predicted.open_loops)
             packet.warnings.push_back("panel " + panel + " did not close; an edge was added");

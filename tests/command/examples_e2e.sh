@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The shipped model on the shipped examples, through the default pipeline:
-# the panel count is right on at least 6 of the 8 (the model card: 91 % on
-# seen types, 16 % on unseen ones; two of the examples are unseen types); a scan turned to Z-up, in
+# the panel count is right on at least 6 of the 8 (the model card: 94 % on
+# seen types, 14 % on unseen ones; two of the examples are unseen types); a scan turned to Z-up, in
 # metres and moved on every axis gives the same pattern, placed as the scan
 # was, once pcl.align is told its axes.
 set -euo pipefail

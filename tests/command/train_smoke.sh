@@ -76,13 +76,19 @@ pipeline:
   - stage: nn.encode
     with: {model: $work/model}
   - stage: nn.decode_panels
-    with: {model: $work/model}
+    with: {model: $work/model, presence_threshold: 0.02}
   - stage: nn.classify_stitches
     with: {model: $work/model}
   - stage: io.write_pattern
     with: {source: prediction}
 YAML
 "$nt" run "$work/run.yaml" --input "$data/$sample" --output "$work/run" --quiet
+# Read as sure as the default asks, the tiny model finds no panel: a clear error, not an empty pattern.
+sed "s|presence_threshold: 0.02|presence_threshold: 0.999|" "$work/run.yaml" > "$work/sure_run.yaml"
+if "$nt" run "$work/sure_run.yaml" --input "$data/$sample" --output "$work/sure" --quiet 2> /dev/null; then
+  echo "a prediction without panels was written"; exit 1
+fi
+grep -q "the model is sure of no panel" "$work/sure/run_report.json" || { cat "$work/sure/run_report.json"; exit 1; }
 spec=$(find "$work/run" -name specification.json | head -1)
 [ -s "$spec" ] && [ -s "$(dirname "$spec")/pattern.svg" ] || { echo "the pipeline wrote no pattern"; exit 1; }
 # A model folder that is not one is refused before any input is read.
