@@ -91,6 +91,67 @@ void check_finite(const fs::path& file, const pcl::PointCloud<pcl::PointXYZ>& cl
   }
 }
 
+// A PLY header declares how many elements follow; PCL allocates for them before
+// it finds that the file is too short. The least room each element can take
+// (binary: its fixed-size properties, the count of a list; ASCII: one digit and
+// a separator per value) times the declared counts must fit in the file, or it
+// is refused before anything is allocated.
+void check_ply_counts(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string line, format;
+  std::vector<std::pair<std::string, unsigned long long>> elements;  // name, count
+  std::vector<unsigned long long> least_bytes;                        // per element
+  auto type_size = [](const std::string& t) -> unsigned long long {
+    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
+    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
+    if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32") return 4;
+    if (t == "double" || t == "float64") return 8;
+    return 1;
+  };
+  std::size_t header_bytes = 0;
+  bool ended = false;
+  while (header_bytes < (1u << 16) && std::getline(in, line)) {
+    header_bytes += line.size() + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key == "end_header") {
+      ended = true;
+      break;
+    }
+    if (key == "format") words >> format;
+    if (key == "element") {
+      std::string name, count;
+      words >> name >> count;
+      if (count.empty() || count.find_first_not_of("0123456789") != std::string::npos || count.size() > 19)
+        fail(file, "the PLY header's line \"" + line + "\" does not give a count");
+      elements.emplace_back(name, std::stoull(count));
+      least_bytes.push_back(0);
+    }
+    if (key == "property" && !least_bytes.empty()) {
+      std::string type;
+      words >> type;
+      if (type == "list") words >> type;  // the count's type: the least a list takes
+      least_bytes.back() += format == "ascii" ? 2 : type_size(type);
+    }
+  }
+  if (!ended) return;  // not a header we can read: PCL says what is wrong
+  std::error_code ec;
+  const unsigned long long size = fs::file_size(file, ec);
+  if (ec) return;
+  long double needed = 0;
+  std::string declared;
+  for (std::size_t i = 0; i < elements.size(); ++i) {
+    needed += static_cast<long double>(elements[i].second) * static_cast<long double>(least_bytes[i]);
+    declared += (declared.empty() ? "" : ", ") + elements[i].first + " " + std::to_string(elements[i].second);
+  }
+  if (needed + header_bytes > static_cast<long double>(size))
+    fail(file, "its header declares " + declared + ": at least " +
+                   std::to_string(static_cast<unsigned long long>(needed)) + " bytes, but the file has " +
+                   std::to_string(size) + " (truncated, or a damaged header)");
+}
+
 Mesh to_mesh(const fs::path& file, const pcl::PointCloud<pcl::PointXYZ>& vertices,
              const std::vector<pcl::Vertices>& polygons) {
   Mesh mesh;
@@ -134,6 +195,7 @@ Scan read_scan(const fs::path& file, double to_cm) {
   pcl::PointCloud<pcl::PointXYZ> points;
   std::vector<pcl::Vertices> polygons;
   if (ext == ".ply" || ext == ".obj") {
+    if (ext == ".ply") check_ply_counts(file);
     pcl::PolygonMesh poly;
     const int rc = ext == ".ply" ? pcl::io::loadPLYFile(file.string(), poly) : pcl::io::loadOBJFile(file.string(), poly);
     if (rc < 0) fail(file, "PCL could not read the file (malformed or truncated " + ext.substr(1) + ")");
@@ -148,7 +210,18 @@ Scan read_scan(const fs::path& file, double to_cm) {
   }
   if (points.empty()) fail(file, "holds no points");
   check_finite(file, points);
-  for (auto& p : points) {
+  // No garment reaches 100 km from its scanner (1e7 of the file's units when
+  // they are not given): such a point is damage, and would overflow later.
+  constexpr double kFarthest = 1e7;
+  for (size_t i = 0; i < points.size(); ++i) {
+    auto& p = points[i];
+    const double far = std::max({std::abs(double(p.x)), std::abs(double(p.y)), std::abs(double(p.z))});
+    if (far * std::max(to_cm, 1.0) > kFarthest) {
+      std::ostringstream s;
+      s << "point " << i << " lies at (" << p.x << ", " << p.y << ", " << p.z
+        << "), too far from the origin for a garment in any unit: a damaged file?";
+      fail(file, s.str());
+    }
     p.x = float(p.x * to_cm);
     p.y = float(p.y * to_cm);
     p.z = float(p.z * to_cm);

@@ -1,4 +1,5 @@
 // Reading scans: every format, and every kind of bad file with its message.
+#include "../pipeline/fake_stages.hpp"
 #include "stages/io/scan_io.hpp"
 
 #include <pcl/point_cloud.h>
@@ -58,6 +59,30 @@ TEST(ScanIO, BadFilesSayWhatIsWrong) {
   const std::string truncated = error_of(bad / "truncated.ply");
   EXPECT_EQ(truncated.substr(0, (bad / "truncated.ply").string().size() + 2), (bad / "truncated.ply").string() + ": ");
   EXPECT_TRUE(truncated.find("truncated") != std::string::npos) << truncated;
+}
+
+TEST(ScanIO, APlyHeaderDeclaringMoreThanTheFileHoldsIsRefusedBeforeReading) {
+  // 400 million vertices in a file of a few hundred bytes: PCL took 23 s and
+  // 5 GB to find it malformed.
+  const fs::path dir = test::temp_dir("ply_counts");
+  const std::string header =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 400000000\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  const fs::path file = test::write_text(dir / "huge.ply", header + std::string(40, '\0'));
+  EXPECT_EQ(error_of(file), file.string() + ": its header declares vertex 400000000, face 1: at least 4800000001 bytes, "
+                                            "but the file has " + std::to_string(fs::file_size(file)) +
+                                            " (truncated, or a damaged header)");
+  const fs::path ascii = test::write_text(
+      dir / "ascii.ply", "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\nproperty float y\nproperty float z\n"
+                         "end_header\n0 0 0\n1 0 0\n");
+  EXPECT_NE(error_of(ascii).find("declares vertex 5: at least 30 bytes"), std::string::npos) << error_of(ascii);
+}
+
+TEST(ScanIO, APointTooFarForAGarmentIsRefused) {
+  const fs::path dir = test::temp_dir("far_point");
+  const fs::path file = test::write_text(dir / "far.xyz", "0 0 0\n1 2 3\n1e38 0 0\n");
+  EXPECT_EQ(error_of(file), file.string() + ": point 2 lies at (1e+38, 0, 0), too far from the origin for a garment in "
+                                            "any unit: a damaged file?");
 }
 
 TEST(ScanIO, AFacelessObjIsACloud) {
