@@ -16,6 +16,7 @@
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
@@ -62,6 +63,12 @@ Alignment estimate_alignment(const Eigen::MatrixX3d& points, const AlignOptions&
   Alignment a;
   const Eigen::Vector3d lo = points.colwise().minCoeff(), hi = points.colwise().maxCoeff();
   a.scale = unit_scale(o.units, (hi - lo).norm(), a.notes);
+  if (a.scale * (hi - lo).norm() < 1) {  // a garment spans tens of cm
+    char span[64];
+    std::snprintf(span, sizeof span, "%g", a.scale * (hi - lo).norm());
+    throw std::invalid_argument(std::string("the points span ") + span +
+                                " cm (bounding box diagonal): they lie at one place, which is no garment");
+  }
 
   // Front: a garment is flattest front to back, so "auto" takes the principal
   // axis of least spread. Up: "auto" takes, of the two coordinate axes across the

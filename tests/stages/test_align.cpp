@@ -110,6 +110,25 @@ TEST(Align, RejectsParallelAxesAndTooFewPoints) {
   EXPECT_THROW(axis_direction("up"), std::invalid_argument);
 }
 
+TEST(Align, PointsAllAtOnePlaceAreNoGarment) {
+  const Eigen::MatrixX3d same = Eigen::MatrixX3d::Constant(50, 3, 12.5);
+  try {
+    estimate_alignment(same, AlignOptions{});
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(std::string(e.what()), "the points span 0 cm (bounding box diagonal): they lie at one place, which is no garment");
+  }
+  Eigen::MatrixX3d tiny = same;
+  tiny(0, 0) += 0.5;  // half a cm (the unit guessed as cm: too small for mm)
+  AlignOptions cm;
+  cm.units = "cm";
+  cm.up = "+y";
+  cm.front = "+z";
+  EXPECT_THROW(estimate_alignment(tiny, cm), std::invalid_argument);
+  tiny(0, 0) += 1.0;
+  EXPECT_NO_THROW(estimate_alignment(tiny, cm));
+}
+
 TEST(Align, StageMovesTheMeshAndRecordsTheTransform) {
   link_builtin_stages();
   const Pipeline p = Pipeline::from_config(
