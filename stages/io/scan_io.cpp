@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <mutex>
 #include <sstream>
@@ -37,20 +38,39 @@ void quiet_pcl() {
   std::call_once(once, [] { pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS); });
 }
 
-// Columns of the first data line of an ASCII cloud.
+// The columns of an ASCII cloud, from its first line; every line must hold
+// that many numbers. PCL's reader would drop a shorter line without a word,
+// and take a blank or comment line for a point.
 size_t ascii_columns(const fs::path& file) {
   std::ifstream in(file);
   std::string line;
+  size_t columns = 0, number = 0;
   while (std::getline(in, line)) {
-    std::replace(line.begin(), line.end(), ',', ' ');
-    std::istringstream tokens(line);
+    ++number;
+    std::string values = line;
+    std::replace(values.begin(), values.end(), ',', ' ');
+    const size_t first = values.find_first_not_of(" \t\r");
+    if (first == std::string::npos || values[first] == '#')
+      fail(file, "line " + std::to_string(number) + " is " + (first == std::string::npos ? "blank" : "a comment") +
+                     ": an ASCII cloud holds one point per line and nothing else (remove it)");
+    std::istringstream tokens(values);
     std::string t;
     size_t n = 0;
-    while (tokens >> t) ++n;
-    if (n > 0 && line.find_first_not_of(" \t\r") != std::string::npos && line[line.find_first_not_of(" \t")] != '#')
-      return n;
+    bool numbers = true;
+    while (tokens >> t) {
+      ++n;
+      char* end = nullptr;
+      std::strtod(t.c_str(), &end);
+      numbers = numbers && end != t.c_str() && *end == '\0';
+    }
+    if (columns == 0) columns = n;
+    if (!numbers || n != columns) {
+      if (line.size() > 60) line = line.substr(0, 57) + "...";
+      fail(file, "line " + std::to_string(number) + ": expected " + std::to_string(columns) +
+                     " numbers, as on the first data line, found \"" + line + "\"");
+    }
   }
-  return 0;
+  return columns;
 }
 
 pcl::PointCloud<pcl::PointXYZ> read_ascii(const fs::path& file) {

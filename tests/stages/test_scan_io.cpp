@@ -85,6 +85,22 @@ TEST(ScanIO, APointTooFarForAGarmentIsRefused) {
                                             "any unit: a damaged file?");
 }
 
+TEST(ScanIO, XyzLinesThatAreNotPointsAreRefusedWithTheirNumber) {
+  const fs::path dir = test::temp_dir("xyz_lines");
+  const fs::path text = test::write_text(dir / "text.xyz", "0 0 0\n1 2 3\nsee above\n4 5 6\n");
+  EXPECT_EQ(error_of(text), text.string() + ": line 3: expected 3 numbers, as on the first data line, found \"see above\"");
+  // PCL would read these as points.
+  const fs::path blank = test::write_text(dir / "blank.xyz", "0 0 0\n1 2 3\n\n");
+  EXPECT_EQ(error_of(blank), blank.string() + ": line 3 is blank: an ASCII cloud holds one point per line and "
+                                              "nothing else (remove it)");
+  const fs::path comment = test::write_text(dir / "comment.xyz", "# x y z\n0 0 0\n");
+  EXPECT_NE(error_of(comment).find("line 1 is a comment"), std::string::npos) << error_of(comment);
+  const fs::path two = test::write_text(dir / "two.xyz", "0 0 0\n1 2\n");
+  EXPECT_EQ(error_of(two), two.string() + ": line 2: expected 3 numbers, as on the first data line, found \"1 2\"");
+  const fs::path good = test::write_text(dir / "good.xyz", "0,0,0\n1 2 3\n4\t5\t6\n");
+  EXPECT_EQ(read_scan(good).cloud->size(), 3u);
+}
+
 TEST(ScanIO, AFacelessObjIsACloud) {
   const Scan s = read_scan(data / "bad/no_faces.obj");
   EXPECT_FALSE(s.mesh);
