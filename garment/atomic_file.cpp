@@ -81,4 +81,25 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& con
   sync_folder(path.parent_path());
 }
 
+void commit_file_atomic(const std::filesystem::path& temporary, const std::filesystem::path& path) {
+  std::string step = "flushing " + temporary.string();
+  int error = 0;
+  const int fd = ::open(temporary.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
+    error = errno;
+  } else {
+    if (::fsync(fd) != 0) error = errno;
+    if (::close(fd) != 0 && error == 0) error = errno;
+  }
+  if (error == 0 && std::rename(temporary.c_str(), path.c_str()) != 0) {
+    error = errno;
+    step = "renaming " + temporary.string() + " over it";
+  }
+  if (error != 0) {
+    ::unlink(temporary.c_str());
+    fail(path, step, error);
+  }
+  sync_folder(path.parent_path());
+}
+
 }  // namespace nt

@@ -14,4 +14,10 @@ namespace nt {
 // failure the temporary file is removed and `path` is left as it was.
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 
+// For a file another library wrote (PCL's PLY writer, say) to `temporary` in
+// the same folder, after the caller checked it is complete: flushes it to disk
+// and renames it over `path`. Throws nt::FileError naming `path`; on failure the
+// temporary is removed and `path` is left as it was.
+void commit_file_atomic(const std::filesystem::path& temporary, const std::filesystem::path& path);
+
 }  // namespace nt

@@ -13,7 +13,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
 #include <cmath>
+#include <csignal>
 
 namespace fs = std::filesystem;
 
@@ -138,6 +141,34 @@ TEST(Stages, WriteCloudWritesAReadablePly) {
   EXPECT_TRUE(cloud_points(*back.cloud).isApprox(cloud_points(*packet.cloud)));
   for (const auto& e : fs::directory_iterator(packet.output_dir))  // no temporary file left behind
     EXPECT_EQ(e.path().filename(), "points.ply");
+}
+
+TEST(Stages, WriteCloudNoticesAWriteCutShortAndLeavesNothing) {
+  const Pipeline p = pipeline(
+      "pipeline:\n  - stage: io.load_scan\n  - stage: pcl.resample\n    with: {points: 2000}\n"
+      "  - stage: io.write_cloud\n    with: {binary: false}\n");
+  Packet packet = packet_for(data / "scans/tube_mesh.ply");
+  // A file size limit of 20 blocks (10 KiB), as `ulimit -f 20`; the cloud needs
+  // about 40 KiB. Once PCL's writer reported such a cut file as written.
+  struct rlimit before {};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &before), 0);
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);
+  struct rlimit small = before;
+  small.rlim_cur = 20 * 512;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  std::string error = "no error";
+  try {
+    p.run(packet);
+  } catch (const std::exception& e) {
+    error = e.what();
+  }
+  ::setrlimit(RLIMIT_FSIZE, &before);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_NE(error.find("io.write_cloud: cannot write " + (packet.output_dir / "points.ply").string() +
+                       ": the file came out incomplete"),
+            std::string::npos)
+      << error;
+  EXPECT_TRUE(fs::is_empty(packet.output_dir));  // neither the file nor its temporary
 }
 
 TEST(Stages, LoadPatternNamesClassesThroughAliases) {
