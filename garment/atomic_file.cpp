@@ -62,23 +62,15 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& con
 
   std::string step = "writing " + temporary.string();
   int error = write_all(fd, content);
-  if (error == 0 && ::fsync(fd) != 0) {
-    error = errno;
-    step = "flushing " + temporary.string();
-  }
   if (::close(fd) != 0 && error == 0) {
     error = errno;
     step = "closing " + temporary.string();
-  }
-  if (error == 0 && std::rename(temporary.c_str(), path.c_str()) != 0) {
-    error = errno;
-    step = "renaming " + temporary.string() + " over it";
   }
   if (error != 0) {
     ::unlink(temporary.c_str());
     fail(path, step, error);
   }
-  sync_folder(path.parent_path());
+  commit_file_atomic(temporary, path);  // flushed to disk, then renamed
 }
 
 void commit_file_atomic(const std::filesystem::path& temporary, const std::filesystem::path& path) {
