@@ -61,6 +61,11 @@ extern "C" void on_stop_signal(int) {
   [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, message, sizeof message - 1);
 }
 
+// "shard-2-of-4": the part of a shard's own file names (report, lock).
+std::string shard_name(int index, int count) {
+  return "shard-" + std::to_string(index) + "-of-" + std::to_string(count);
+}
+
 // One run at a time on an output folder (or on one shard of it): a second run
 // would take the first one's staging folders for leftovers and delete them.
 // The lock is an flock() on a hidden file, which holds the holder's process id
@@ -91,8 +96,7 @@ class OutputLock {
     // shard (an exclusive lock on its own file); an unsharded run has it alone.
     if (shard_count > 1) {
       take(shared_, output / ".lock", LOCK_SH, output);
-      take(own_, output / (".lock.shard-" + std::to_string(shard_index) + "-of-" + std::to_string(shard_count)),
-           LOCK_EX, output);
+      take(own_, output / (".lock." + shard_name(shard_index, shard_count)), LOCK_EX, output);
     } else {
       take(own_, output / ".lock", LOCK_EX, output);
     }
@@ -347,6 +351,11 @@ RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, cons
   summary.results = std::move(earlier);
   const size_t first = summary.results.size();
   summary.results.resize(first + mine.size());
+  for (size_t i = 0; i < mine.size(); ++i) {
+    InputResult& r = summary.results[first + i];
+    r.input = mine[i].source.empty() ? fs::path(mine[i].id) : mine[i].source;
+    r.output = mine[i].output;
+  }
   auto mode = Progress::Mode::Lines;
   switch (options.progress) {
     case RunOptions::Progress::Auto: mode = Progress::detect(); break;
@@ -363,12 +372,7 @@ RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, cons
   auto work = [&] {
     for (size_t begin = next.fetch_add(batch); begin < mine.size(); begin = next.fetch_add(batch)) {
       if (stop_requested()) {  // what is not started stays for the next run
-        for (size_t i = begin; i < std::min(mine.size(), begin + batch); ++i) {
-          InputResult& r = summary.results[first + i];
-          r.input = mine[i].source.empty() ? fs::path(mine[i].id) : mine[i].source;
-          r.output = mine[i].output;
-          r.status = "not run";
-        }
+        for (size_t i = begin; i < std::min(mine.size(), begin + batch); ++i) summary.results[first + i].status = "not run";
         continue;
       }
       const size_t end = std::min(mine.size(), begin + batch);
@@ -378,8 +382,6 @@ RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, cons
       for (size_t i = begin; i < end; ++i) {
         InputResult& r = summary.results[first + i];
         const Job& job = mine[i];
-        r.input = job.source.empty() ? fs::path(job.id) : job.source;
-        r.output = job.output;
         std::error_code ec;
         if (!options.overwrite && fs::is_directory(r.output, ec)) {
           r.status = "skipped";
@@ -463,9 +465,9 @@ RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, cons
     report["interrupted"] = true;
   }
   report["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const std::string name = options.shard_count > 1 ? "run_report.shard-" + std::to_string(options.shard_index) +
-                                                         "-of-" + std::to_string(options.shard_count) + ".json"
-                                                   : "run_report.json";
+  const std::string name = options.shard_count > 1
+                               ? "run_report." + shard_name(options.shard_index, options.shard_count) + ".json"
+                               : "run_report.json";
   summary.report = options.output / name;
   // File names are bytes, JSON strings UTF-8: a name that is not valid UTF-8
   // is written with U+FFFD in place of its bad bytes rather than losing the report.

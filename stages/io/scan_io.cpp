@@ -100,17 +100,6 @@ pcl::PointCloud<pcl::PointXYZ> read_ascii(const fs::path& file) {
   return cloud;
 }
 
-void check_finite(const fs::path& file, const pcl::PointCloud<pcl::PointXYZ>& cloud) {
-  for (size_t i = 0; i < cloud.size(); ++i) {
-    const auto& p = cloud[i];
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-      std::ostringstream s;
-      s << "point " << i << " has a non-finite coordinate (" << p.x << ", " << p.y << ", " << p.z << ")";
-      fail(file, s.str());
-    }
-  }
-}
-
 // A PLY header declares how many elements follow; PCL allocates for them before
 // it finds that the file is too short. The least room each element can take
 // (binary: its fixed-size properties, the count of a list; ASCII: one digit and
@@ -229,12 +218,16 @@ Scan read_scan(const fs::path& file, double to_cm) {
     points = read_ascii(file);
   }
   if (points.empty()) fail(file, "holds no points");
-  check_finite(file, points);
   // No garment reaches 100 km from its scanner (1e7 of the file's units when
   // they are not given): such a point is damage, and would overflow later.
   constexpr double kFarthest = 1e7;
   for (size_t i = 0; i < points.size(); ++i) {
     auto& p = points[i];
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+      std::ostringstream s;
+      s << "point " << i << " has a non-finite coordinate (" << p.x << ", " << p.y << ", " << p.z << ")";
+      fail(file, s.str());
+    }
     const double far = std::max({std::abs(double(p.x)), std::abs(double(p.y)), std::abs(double(p.z))});
     if (far * std::max(to_cm, 1.0) > kFarthest) {
       std::ostringstream s;
