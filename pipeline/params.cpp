@@ -1,5 +1,6 @@
 #include "pipeline/params.hpp"
 
+#include "garment/file_status.hpp"
 #include "pipeline/suggest.hpp"
 
 #include <charconv>
@@ -125,6 +126,7 @@ Option& Option::max(double upper) { max_ = upper; return *this; }
 Option& Option::choices(std::vector<std::string> allowed) { choices_ = std::move(allowed); return *this; }
 Option& Option::must_exist() { must_exist_ = true; return *this; }
 Option& Option::length(size_t exact) { length_ = exact; return *this; }
+Option& Option::agree(std::string key) { agreement_key_ = std::move(key); return *this; }
 
 std::string Option::type_name() const {
   const bool choice = !choices_.empty();
@@ -141,8 +143,10 @@ std::string Option::type_name() const {
   }, target_);
 }
 
-void Option::record_default() {
-  default_text_ = std::visit(Overloaded{
+void Option::record_default() { default_text_ = value_text(); }
+
+std::string Option::value_text() const {
+  return std::visit(Overloaded{
       [](bool* b) -> std::string { return *b ? "true" : "false"; },
       [](int* i) -> std::string { return std::to_string(*i); },
       [](double* d) -> std::string { return format_number(*d); },
@@ -155,6 +159,15 @@ void Option::record_default() {
         return list_text(*v, [](const std::filesystem::path& p) -> std::string { return quote_text(p.string()); });
       },
   }, target_);
+}
+
+std::string Option::agreement_value() const {
+  if (auto* const* p = std::get_if<std::filesystem::path*>(&target_)) {
+    std::error_code ec;
+    const std::filesystem::path canonical = std::filesystem::weakly_canonical(**p, ec);
+    return quote_text((ec ? (*p)->lexically_normal() : canonical).string());
+  }
+  return value_text();
 }
 
 std::string Option::default_text() const { return default_text_; }
@@ -183,10 +196,9 @@ void Option::assign(const ConfigValue& value, const std::string& stage) {
   };
   auto check_path = [&](const ConfigValue& v, const std::filesystem::path& p) {
     if (!must_exist_) return;
-    std::error_code ec;
     if (p.empty()) fail(v, stage, name_, "a path is required");
-    if (!std::filesystem::exists(p, ec))
-      fail(v, stage, name_, "path " + quote_text(p.string()) + " does not exist");
+    if (const std::string why = missing_reason(p); !why.empty())
+      fail(v, stage, name_, "path " + quote_text(p.string()) + " " + why);
   };
   auto check_length = [&](const ConfigValue& v, size_t n) {
     if (length_ && n != *length_)

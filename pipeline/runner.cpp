@@ -1,6 +1,7 @@
 #include "pipeline/runner.hpp"
 
 #include "garment/atomic_file.hpp"
+#include "garment/file_status.hpp"
 #include "pipeline/progress.hpp"
 #include "pipeline/version.hpp"
 
@@ -217,9 +218,10 @@ void walk(const fs::path& folder, const InputSelection& selection, InputList& ou
 }  // namespace
 
 InputList list_inputs(const fs::path& input, const InputSelection& selection) {
+  if (const std::string why = missing_reason(input); !why.empty())
+    throw std::runtime_error("input " + input.string() + " " + why);
   std::error_code ec;
   const auto status = fs::status(input, ec);
-  if (ec || !fs::exists(status)) throw std::runtime_error("input " + input.string() + " does not exist");
   InputList out;
   if (fs::is_regular_file(status)) {
     out.files.push_back(input);

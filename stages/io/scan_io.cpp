@@ -1,5 +1,7 @@
 #include "stages/io/scan_io.hpp"
 
+#include "garment/file_status.hpp"
+
 #include <pcl/PolygonMesh.h>
 #include <pcl/common/io.h>
 #include <pcl/conversions.h>
@@ -38,6 +40,17 @@ void quiet_pcl() {
   std::call_once(once, [] { pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS); });
 }
 
+bool is_number(const std::string& token) {
+  char* end = nullptr;
+  std::strtod(token.c_str(), &end);
+  return end != token.c_str() && *end == '\0';
+}
+
+std::string shortened(std::string line) {
+  if (line.size() > 60) line = line.substr(0, 57) + "...";
+  return line;
+}
+
 // The columns of an ASCII cloud, from its first line; every line must hold
 // that many numbers. PCL's reader would drop a shorter line without a word,
 // and take a blank or comment line for a point.
@@ -59,15 +72,12 @@ size_t ascii_columns(const fs::path& file) {
     bool numbers = true;
     while (tokens >> t) {
       ++n;
-      char* end = nullptr;
-      std::strtod(t.c_str(), &end);
-      numbers = numbers && end != t.c_str() && *end == '\0';
+      numbers = numbers && is_number(t);
     }
     if (columns == 0) columns = n;
     if (!numbers || n != columns) {
-      if (line.size() > 60) line = line.substr(0, 57) + "...";
       fail(file, "line " + std::to_string(number) + ": expected " + std::to_string(columns) +
-                     " numbers, as on the first data line, found \"" + line + "\"");
+                     " numbers, as on the first data line, found \"" + shortened(line) + "\"");
     }
   }
   return columns;
@@ -100,16 +110,19 @@ pcl::PointCloud<pcl::PointXYZ> read_ascii(const fs::path& file) {
   return cloud;
 }
 
-// A PLY header declares how many elements follow; PCL allocates for them before
-// it finds that the file is too short. The least room each element can take
-// (binary: its fixed-size properties, the count of a list; ASCII: one digit and
-// a separator per value) times the declared counts must fit in the file, or it
-// is refused before anything is allocated.
-void check_ply_counts(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::string line, format;
-  std::vector<std::pair<std::string, unsigned long long>> elements;  // name, count
-  std::vector<unsigned long long> least_bytes;                        // per element
+struct PlyHeader {
+  std::string format;
+  struct Element {
+    std::string name;
+    unsigned long long count = 0;
+    unsigned long long least_bytes = 0;  // binary: its fixed-size properties; ASCII: 2 per value
+  };
+  std::vector<Element> elements;
+  std::size_t lines = 0, bytes = 0;
+  bool ended = false;  // an end_header line was found
+};
+
+PlyHeader read_ply_header(const fs::path& file, std::istream& in) {
   auto type_size = [](const std::string& t) -> unsigned long long {
     if (t == "char" || t == "uchar" || t == "int8" || t == "uint8") return 1;
     if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
@@ -117,63 +130,124 @@ void check_ply_counts(const fs::path& file) {
     if (t == "double" || t == "float64") return 8;
     return 1;
   };
-  std::size_t header_bytes = 0;
-  bool ended = false;
-  while (header_bytes < (1u << 16) && std::getline(in, line)) {
-    header_bytes += line.size() + 1;
+  PlyHeader h;
+  std::string line;
+  while (h.bytes < (1u << 16) && std::getline(in, line)) {
+    h.bytes += line.size() + 1;
+    ++h.lines;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     std::istringstream words(line);
     std::string key;
     words >> key;
     if (key == "end_header") {
-      ended = true;
+      h.ended = true;
       break;
     }
-    if (key == "format") words >> format;
+    if (key == "format") words >> h.format;
     if (key == "element") {
       std::string name, count;
       words >> name >> count;
       if (count.empty() || count.find_first_not_of("0123456789") != std::string::npos || count.size() > 19)
         fail(file, "the PLY header's line \"" + line + "\" does not give a count");
-      elements.emplace_back(name, std::stoull(count));
-      least_bytes.push_back(0);
+      h.elements.push_back({name, std::stoull(count), 0});
     }
-    if (key == "property" && !least_bytes.empty()) {
+    if (key == "property" && !h.elements.empty()) {
       std::string type;
       words >> type;
       if (type == "list") words >> type;  // the count's type: the least a list takes
-      least_bytes.back() += format == "ascii" ? 2 : type_size(type);
+      h.elements.back().least_bytes += h.format == "ascii" ? 2 : type_size(type);
     }
   }
-  if (!ended) return;  // not a header we can read: PCL says what is wrong
+  return h;
+}
+
+std::string declared_counts(const PlyHeader& h) {
+  std::string declared;
+  for (const auto& e : h.elements) declared += (declared.empty() ? "" : ", ") + e.name + " " + std::to_string(e.count);
+  return declared;
+}
+
+// An ASCII PLY holds one element per line, in the header's order: every value
+// must be a number (PCL reads a word as NaN), and nothing may follow the
+// declared elements (PCL stops there without a word).
+void check_ascii_ply_data(const fs::path& file, std::istream& in, const PlyHeader& h) {
+  std::string line, token;
+  std::size_t number = h.lines;
+  auto next_data_line = [&] {
+    while (std::getline(in, line)) {
+      ++number;
+      if (line.find_first_not_of(" \t\r") != std::string::npos) return true;
+    }
+    return false;
+  };
+  for (const auto& e : h.elements)
+    for (unsigned long long k = 0; k < e.count; ++k) {
+      if (!next_data_line()) return;  // fewer lines than declared: PCL's read fails and says so
+      std::istringstream tokens(line);
+      while (tokens >> token)
+        if (!is_number(token))
+          fail(file, "line " + std::to_string(number) + " (" + e.name + " " + std::to_string(k) + "): \"" +
+                         shortened(token) + "\" is not a number");
+    }
+  if (next_data_line())
+    fail(file, "line " + std::to_string(number) + ": more data than its header declares (" + declared_counts(h) +
+                   "); fix the element counts in the header");
+}
+
+// A PLY header declares how many elements follow; PCL allocates for them before
+// it finds that the file is too short. The least room each element can take
+// (binary: its fixed-size properties, the count of a list; ASCII: one digit and
+// a separator per value) times the declared counts must fit in the file, or it
+// is refused before anything is allocated. An ASCII file's data is checked
+// line by line as well.
+void check_ply(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  const PlyHeader h = read_ply_header(file, in);
+  if (!h.ended) return;  // not a header we can read: PCL says what is wrong
   std::error_code ec;
   const unsigned long long size = fs::file_size(file, ec);
   if (ec) return;
   long double needed = 0;
-  std::string declared;
-  for (std::size_t i = 0; i < elements.size(); ++i) {
-    needed += static_cast<long double>(elements[i].second) * static_cast<long double>(least_bytes[i]);
-    declared += (declared.empty() ? "" : ", ") + elements[i].first + " " + std::to_string(elements[i].second);
-  }
-  if (needed + header_bytes > static_cast<long double>(size))
-    fail(file, "its header declares " + declared + ": at least " +
+  for (const auto& e : h.elements) needed += static_cast<long double>(e.count) * static_cast<long double>(e.least_bytes);
+  if (needed + h.bytes > static_cast<long double>(size))
+    fail(file, "its header declares " + declared_counts(h) + ": at least " +
                    std::to_string(static_cast<unsigned long long>(needed)) + " bytes, but the file has " +
                    std::to_string(size) + " (truncated, or a damaged header)");
+  if (h.format == "ascii") check_ascii_ply_data(file, in, h);
 }
 
+// The line of an OBJ file that holds its face `face` (0-based), for messages.
+std::size_t obj_face_line(const fs::path& file, std::size_t face) {
+  std::ifstream in(file);
+  std::string line;
+  std::size_t number = 0, faces = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const std::size_t first = line.find_first_not_of(" \t");
+    if (first != std::string::npos && line.compare(first, 2, "f ") == 0 && faces++ == face) return number;
+  }
+  return 0;
+}
+
+// Faces are checked against the vertices; messages count as the file does
+// (OBJ: 1-based vertex indices, with the face's line; PLY: 0-based).
 Mesh to_mesh(const fs::path& file, const pcl::PointCloud<pcl::PointXYZ>& vertices,
-             const std::vector<pcl::Vertices>& polygons) {
+             const std::vector<pcl::Vertices>& polygons, bool obj) {
   Mesh mesh;
   mesh.vertices.resize(Eigen::Index(vertices.size()), 3);
   for (size_t i = 0; i < vertices.size(); ++i) mesh.vertices.row(Eigen::Index(i)) << vertices[i].x, vertices[i].y, vertices[i].z;
+  auto face_fail = [&](size_t f, const std::string& why) {
+    if (obj) fail(file, "line " + std::to_string(obj_face_line(file, f)) + ": face " + std::to_string(f + 1) + " " + why);
+    fail(file, "face " + std::to_string(f) + " " + why);
+  };
   std::vector<Eigen::Vector3i> triangles;
   for (size_t f = 0; f < polygons.size(); ++f) {
     const auto& idx = polygons[f].vertices;
-    if (idx.size() < 3) fail(file, "face " + std::to_string(f) + " has " + std::to_string(idx.size()) + " vertices");
+    if (idx.size() < 3) face_fail(f, "has " + std::to_string(idx.size()) + " vertices, a face needs at least 3");
     for (auto v : idx)
       if (static_cast<long long>(v) < 0 || static_cast<size_t>(v) >= vertices.size())
-        fail(file, "face " + std::to_string(f) + " references vertex " + std::to_string(v) + " of " +
-                       std::to_string(vertices.size()));
+        face_fail(f, "references vertex " + std::to_string(static_cast<long long>(v) + (obj ? 1 : 0)) + ", but the file has " +
+                         std::to_string(vertices.size()) + " vertices" + (obj ? " (numbered from 1)" : " (numbered from 0)"));
     for (size_t k = 1; k + 1 < idx.size(); ++k)  // a fan splits polygons into triangles
       triangles.emplace_back(int(idx[0]), int(idx[k]), int(idx[k + 1]));
   }
@@ -192,7 +266,7 @@ const std::vector<std::string>& scan_extensions() {
 Scan read_scan(const fs::path& file, double to_cm) {
   quiet_pcl();
   std::error_code ec;
-  if (!fs::exists(file, ec)) fail(file, "file not found");
+  if (const std::string why = missing_reason(file); !why.empty()) fail(file, why);
   if (fs::is_directory(file, ec)) fail(file, "is a folder, expected a scan file");
   const std::string ext = lower(file.extension().string());
   const auto& known = scan_extensions();
@@ -204,7 +278,7 @@ Scan read_scan(const fs::path& file, double to_cm) {
   pcl::PointCloud<pcl::PointXYZ> points;
   std::vector<pcl::Vertices> polygons;
   if (ext == ".ply" || ext == ".obj") {
-    if (ext == ".ply") check_ply_counts(file);
+    if (ext == ".ply") check_ply(file);
     pcl::PolygonMesh poly;
     const int rc = ext == ".ply" ? pcl::io::loadPLYFile(file.string(), poly) : pcl::io::loadOBJFile(file.string(), poly);
     if (rc < 0) fail(file, "PCL could not read the file (malformed or truncated " + ext.substr(1) + ")");
@@ -240,7 +314,7 @@ Scan read_scan(const fs::path& file, double to_cm) {
     p.z = float(p.z * to_cm);
   }
   Scan scan;
-  if (!polygons.empty()) scan.mesh = to_mesh(file, points, polygons);
+  if (!polygons.empty()) scan.mesh = to_mesh(file, points, polygons, ext == ".obj");
   else scan.cloud = std::make_shared<Cloud>(std::move(points));
   return scan;
 }

@@ -54,7 +54,7 @@ TEST(ScanIO, BadFilesSayWhatIsWrong) {
   EXPECT_EQ(error_of(bad / "nan.xyz"), (bad / "nan.xyz").string() + ": point 1 has a non-finite coordinate (4, nan, 6)");
   EXPECT_EQ(error_of(bad / "unknown.stl"),
             (bad / "unknown.stl").string() + ": unknown extension '.stl' (supported: .ply .obj .pcd .xyz .txt)");
-  EXPECT_EQ(error_of(bad / "missing.ply"), (bad / "missing.ply").string() + ": file not found");
+  EXPECT_EQ(error_of(bad / "missing.ply"), (bad / "missing.ply").string() + ": does not exist");
   EXPECT_EQ(error_of(bad), bad.string() + ": is a folder, expected a scan file");
   const std::string truncated = error_of(bad / "truncated.ply");
   EXPECT_EQ(truncated.substr(0, (bad / "truncated.ply").string().size() + 2), (bad / "truncated.ply").string() + ": ");
@@ -99,6 +99,38 @@ TEST(ScanIO, XyzLinesThatAreNotPointsAreRefusedWithTheirNumber) {
   EXPECT_EQ(error_of(two), two.string() + ": line 2: expected 3 numbers, as on the first data line, found \"1 2\"");
   const fs::path good = test::write_text(dir / "good.xyz", "0,0,0\n1 2 3\n4\t5\t6\n");
   EXPECT_EQ(read_scan(good).cloud->size(), 3u);
+}
+
+TEST(ScanIO, AnAsciiPlyHoldsNumbersAndNoMoreThanItsHeaderDeclares) {
+  const fs::path dir = test::temp_dir("ascii_ply");
+  const std::string header = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+                             "property float z\nend_header\n";
+  // PCL read the word as NaN, and the message said "non-finite".
+  const fs::path word = test::write_text(dir / "word.ply", header + "0 0 0\n1 two 3\n4 5 6\n");
+  EXPECT_EQ(error_of(word), word.string() + ": line 9 (vertex 1): \"two\" is not a number");
+  // PCL stopped after the declared three and dropped the fourth without a word.
+  const fs::path more = test::write_text(dir / "more.ply", header + "0 0 0\n1 2 3\n4 5 6\n7 8 9\n");
+  EXPECT_EQ(error_of(more), more.string() + ": line 11: more data than its header declares (vertex 3); fix the "
+                                            "element counts in the header");
+  const fs::path good = test::write_text(dir / "good.ply", header + "0 0 0\n1 2 3\n4 5 6\n\n");
+  EXPECT_EQ(read_scan(good).cloud->size(), 3u);
+}
+
+TEST(ScanIO, ObjFaceErrorsCountAsTheFileDoes) {
+  const fs::path dir = test::temp_dir("obj_faces");
+  // OBJ numbers vertices from 1: vertex 4 of 3 is on line 5.
+  const fs::path file = test::write_text(dir / "bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 4\n");
+  EXPECT_EQ(error_of(file), file.string() + ": line 5: face 2 references vertex 4, but the file has 3 vertices "
+                                            "(numbered from 1)");
+}
+
+TEST(ScanIO, ASymbolicLinkLoopIsNamedSo) {
+  const fs::path dir = test::temp_dir("link_loop");
+  fs::create_symlink(dir / "b.ply", dir / "a.ply");
+  fs::create_symlink(dir / "a.ply", dir / "b.ply");
+  EXPECT_EQ(error_of(dir / "a.ply"), (dir / "a.ply").string() + ": is a loop of symbolic links");
+  fs::create_symlink(dir / "gone.ply", dir / "dangling.ply");
+  EXPECT_EQ(error_of(dir / "dangling.ply"), (dir / "dangling.ply").string() + ": is a symbolic link to a missing path");
 }
 
 TEST(ScanIO, AFacelessObjIsACloud) {
