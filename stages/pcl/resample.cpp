@@ -12,7 +12,7 @@ class Resample : public Stage {
   std::string method_;
 
   void declare(Params& p) override {
-    p.add("points", &points_, 2000, "Number of points to produce, exactly").min(1);
+    p.add("points", &points_, 2000, "Number of points to produce, exactly").min(1).max(10000000);
     p.add_choice("method", &method_, "auto", {"auto", "area", "random", "fps"},
                  "area: uniform by area on the mesh surface; random / fps: a random or farthest-point subset of the "
                  "points; auto: area for meshes, random for clouds");

@@ -67,6 +67,17 @@ TEST(Stages, GaussianNoiseHasTheRequestedStatistics) {
   EXPECT_FALSE(run("b").isApprox(a));  // another input, other noise
 }
 
+TEST(Stages, ResampleRefusesMorePointsThanAnyScanNeeds) {
+  // 2,000,000,000 points validated and then took all memory.
+  try {
+    pipeline("pipeline:\n  - stage: io.load_scan\n  - stage: pcl.resample\n    with: {points: 2000000000}\n");
+    ADD_FAILURE() << "accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.message(), "value 2000000000 is out of range, expected [1, 10000000]");
+  }
+  EXPECT_NO_THROW(pipeline("pipeline:\n  - stage: io.load_scan\n  - stage: pcl.resample\n    with: {points: 10000000}\n"));
+}
+
 TEST(Stages, LoadScanReadsMeshLabelsAndTruth) {
   const Pipeline p = pipeline("pipeline:\n  - stage: io.load_scan\n  - stage: pcl.resample\n    with: {points: 300}\n");
   Packet packet = packet_for(data / "scans/skirt_sample/skirt_sample_sim.obj");
