@@ -20,7 +20,7 @@ option(NEURALTAILOR_BUILD_TESTS "Build the tests" ON)
 option(NEURALTAILOR_WITH_PCL "Build the PCL stages, the runner and the command (off: garment/ and nn/ only)" ON)
 
 include(GNUInstallDirs)
-set(NT_ABI_VERSION 1)
+set(NT_ABI_VERSION 2)
 # Installed libraries find each other relative to the executable.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 

@@ -33,6 +33,10 @@ class Option {
   Option& choices(std::vector<std::string> allowed);  // strings and string lists
   Option& must_exist();                               // paths: checked when assigned
   Option& length(size_t exact);                       // lists: exact element count
+  // Every stage of a pipeline with an option of this agreement key must give
+  // it the same value (paths: the same file or folder); `validate` refuses a
+  // pipeline where two differ. The nn stages share "model" this way.
+  Option& agree(std::string key);
 
   const std::string& name() const { return name_; }
   const std::string& help() const { return help_; }
@@ -40,6 +44,9 @@ class Option {
   std::string default_text() const;  // the default as YAML would write it
   std::string bounds_text() const;   // "[0, 10]", "one of: a, b", "" when unconstrained
   bool was_set() const { return set_; }
+  const std::string& agreement_key() const { return agreement_key_; }
+  std::string value_text() const;      // the current value as YAML would write it
+  std::string agreement_value() const; // what must be equal across stages (paths made canonical)
 
   // Convert `value` into the bound member; throws ConfigError naming `stage`.
   void assign(const ConfigValue& value, const std::string& stage);
@@ -54,6 +61,7 @@ class Option {
   bool must_exist_ = false;
   bool set_ = false;
   std::string default_text_;
+  std::string agreement_key_;
 };
 
 class Params {

@@ -4,6 +4,8 @@
 #include "pipeline/registry.hpp"
 #include "pipeline/suggest.hpp"
 
+#include <map>
+
 namespace nt {
 namespace {
 
@@ -175,6 +177,7 @@ Pipeline Pipeline::from_config(const ConfigValue& root, const std::vector<std::s
   }
 
   p.check_chain(given);
+  p.check_agreements();
   for (auto& s : p.stages_) {
     try {
       s.stage->prepare();
@@ -185,6 +188,25 @@ Pipeline Pipeline::from_config(const ConfigValue& root, const std::vector<std::s
     }
   }
   return p;
+}
+
+void Pipeline::check_agreements() const {
+  struct First {
+    const StageSlot* slot;
+    const Option* option;
+  };
+  std::map<std::string, First> first;  // per agreement key, the first stage that has it
+  for (const auto& s : stages_)
+    for (const Option& o : s.params->options()) {
+      if (o.agreement_key().empty()) continue;
+      const auto [it, inserted] = first.emplace(o.agreement_key(), First{&s, &o});
+      if (inserted || it->second.option->agreement_value() == o.agreement_value()) continue;
+      const First& f = it->second;
+      throw ConfigError(s.where, s.stage->name(), o.name(),
+                        o.value_text() + " differs from " + f.option->value_text() + " given to " + f.slot->label +
+                            " (line " + std::to_string(f.slot->where.line) + "): the stages of one pipeline must share " +
+                            "one '" + o.agreement_key() + "'");
+    }
 }
 
 void Pipeline::check_chain(Data given) const {

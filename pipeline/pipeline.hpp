@@ -62,6 +62,7 @@ class Pipeline {
  private:
   Pipeline() = default;
   void check_chain(Data given) const;
+  void check_agreements() const;  // options with one agreement key hold one value
   std::vector<StageSlot> stages_;
   InputSelection inputs_;
   std::string file_;

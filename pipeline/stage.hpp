@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#define NT_ABI_VERSION 1
+#define NT_ABI_VERSION 2
 
 namespace nt {
 

@@ -27,7 +27,9 @@ const LoadedModels& loaded_models(const std::filesystem::path& folder);
 struct ModelOption {
   std::filesystem::path folder;
   void declare(Params& p) {
-    p.add("model", &folder, std::filesystem::path(), "Trained model folder (with shape/ and stitch/)").must_exist();
+    p.add("model", &folder, std::filesystem::path(), "Trained model folder (with shape/ and stitch/)")
+        .must_exist()
+        .agree("model");
   }
   const LoadedModels& get() const;  // the pipeline names the stage in messages
 };

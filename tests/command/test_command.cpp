@@ -49,7 +49,7 @@ int ply_points(const fs::path& f) {
 TEST(Command, VersionAndHelp) {
   Result v = nt_command("--version");
   EXPECT_EQ(v.code, 0);
-  EXPECT_EQ(v.output, "neuraltailor " NT_VERSION_TEXT " (plugin ABI 1)\n");
+  EXPECT_EQ(v.output, "neuraltailor " NT_VERSION_TEXT " (plugin ABI 2)\n");
   Result h = nt_command("--help");
   EXPECT_EQ(h.code, 0);
   EXPECT_NE(h.output.find("neuraltailor run CONFIG --input DIR|FILE --output DIR"), std::string::npos);
@@ -87,6 +87,23 @@ TEST(Command, ValidateReportsTheFirstMistake) {
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.output.substr(0, (dir / "broken.yaml").string().size() + 25),
             (dir / "broken.yaml").string() + ":3:1: YAML syntax error: ");
+}
+
+TEST(Command, ValidateRefusesNnStagesOfTwoModels) {
+  const fs::path root = data.parent_path().parent_path();
+  const std::string config = (root / "configs/neuraltailor.yaml").string();
+  EXPECT_EQ(nt_command("validate " + config).code, 0);
+  // The panels of one model read from the codes of another validate and run
+  // "ok" with meaningless patterns: refused before anything runs.
+  const Result r = nt_command("validate " + config + " --set nn.decode_panels.model=" + (root / "models/lstm_baseline").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("stage 'nn.decode_panels', option 'model': \"" + (root / "models/lstm_baseline").string() +
+                          "\" differs from \""),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("given to pipeline[4] nn.encode (line 19): the stages of one pipeline must share one 'model'"),
+            std::string::npos)
+      << r.output;
 }
 
 TEST(Command, RunsTheFolderAndResumes) {

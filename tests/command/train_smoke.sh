@@ -98,14 +98,16 @@ grep -q "not a model folder" "$work/bad_run.log" || { cat "$work/bad_run.log"; e
 # A bad model folder is a clear error.
 if "$nt" eval "$work" --input "$data" 2> "$work/bad.log"; then echo "eval of a non-model folder succeeded"; exit 1; fi
 grep -q "model.json" "$work/bad.log" || { cat "$work/bad.log"; exit 1; }
-# Encoding with one model and decoding with another is refused with a clear error.
+# Encoding with one model and decoding with another is refused before
+# anything runs, naming both folders.
 if [ -d "$src/models/neuraltailor" ]; then
   python3 -c "import sys; t = open(sys.argv[1]).read(); open(sys.argv[2], 'w').write(t.replace('model: ' + sys.argv[3], 'model: ' + sys.argv[4], 1))" \
     "$work/run.yaml" "$work/mixed_run.yaml" "$work/model" "$src/models/neuraltailor"
-  if "$nt" run "$work/mixed_run.yaml" --input "$data/$sample" --output "$work/mixed" --quiet 2> "$work/mixed.log"; then
-    echo "a pipeline mixing two models ran"; exit 1
-  fi
-  grep -q "nn.encode and nn.decode_panels must use the same model" "$work/mixed/run_report.json" \
-    || { cat "$work/mixed/run_report.json"; exit 1; }
+  status=0
+  "$nt" run "$work/mixed_run.yaml" --input "$data/$sample" --output "$work/mixed" --quiet 2> "$work/mixed.log" || status=$?
+  [ "$status" = 2 ] || { echo "a pipeline mixing two models: exit $status, expected 2"; cat "$work/mixed.log"; exit 1; }
+  grep -q "differs from \"$src/models/neuraltailor\".*the stages of one pipeline must share one 'model'" "$work/mixed.log" \
+    || { cat "$work/mixed.log"; exit 1; }
+  [ ! -e "$work/mixed/run_report.json" ] || { echo "a refused pipeline wrote a run report"; exit 1; }
 fi
 echo "train smoke: ok"

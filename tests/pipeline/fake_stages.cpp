@@ -71,7 +71,7 @@ class Model : public Stage {
   bool flag_ = false;
   std::vector<std::string> tags_;
   void declare(Params& p) override {
-    p.add("model", &model_, std::filesystem::path(), "model folder").must_exist();
+    p.add("model", &model_, std::filesystem::path(), "model folder").must_exist().agree("model");
     p.add("scale", &scale_, 0.5, "a fraction").range(0, 1);
     p.add("count", &count_, 1, "how many").min(1);
     p.add_choice("mode", &mode_, "fast", {"fast", "exact"}, "how");

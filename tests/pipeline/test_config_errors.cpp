@@ -101,6 +101,23 @@ TEST(ConfigErrors, MissingModelPath) {
   EXPECT_EQ(e, ":4:19: stage 'test.model', option 'model': path \"" + dir + "/nowhere/model\" does not exist");
 }
 
+TEST(ConfigErrors, StagesThatShareAModelMustNameOneFolder) {
+  const auto dir = test::temp_dir("agree");
+  std::filesystem::create_directories(dir / "a");
+  std::filesystem::create_directories(dir / "b");
+  const std::string two_stages = "pipeline:\n  - stage: test.read_text\n  - stage: test.model\n    with: {model: " +
+                                 (dir / "a").string() + "}\n  - stage: test.model\n    id: second\n    with: {model: ";
+  EXPECT_EQ(error_of(two_stages + (dir / "b").string() + "}\n"),
+            ":5:12: stage 'test.model', option 'model': \"" + (dir / "b").string() + "\" differs from \"" +
+                (dir / "a").string() + "\" given to pipeline[2] test.model (line 3): the stages of one pipeline "
+                "must share one 'model'");
+  // The same folder spelled another way is the same model.
+  EXPECT_EQ(error_of(two_stages + (dir / "b" / ".." / "a" / "").string() + "}\n"), "no error");
+  // An override is checked as well.
+  EXPECT_NE(error_of(two_stages + (dir / "a").string() + "}\n", {"second.model=" + (dir / "b").string()}),
+            "no error");
+}
+
 TEST(ConfigErrors, ListLength) {
   EXPECT_EQ(error_of("pipeline:\n  - stage: test.read_text\n  - stage: test.model\n    with: {box: [1, 2]}\n"),
             ":4:17: stage 'test.model', option 'box': expected a list of 3 values, got 2");
