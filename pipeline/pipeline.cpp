@@ -229,12 +229,24 @@ void Pipeline::check_chain(Data given) const {
   }
 }
 
+namespace {
+
+// Every error names its stage and, unless the stage's message does already,
+// the input it was working on.
+std::string in_context(const Stage& stage, const Packet& packet, std::string message) {
+  const std::string source = packet.source.string();
+  if (!source.empty() && message.find(source) == std::string::npos) message = source + ": " + message;
+  return stage.name() + ": " + message;
+}
+
+}  // namespace
+
 void Pipeline::run(Packet& packet) const {
   for (const auto& s : stages_) {
     try {
       s.stage->run(packet);
     } catch (const std::exception& e) {
-      throw StageError(s.stage->name() + ": " + e.what());
+      throw StageError(in_context(*s.stage, packet, error_text(e)));
     }
   }
 }
@@ -258,7 +270,7 @@ std::vector<std::string> Pipeline::run(std::vector<Packet>& batch) const {
       failed.resize(group.size());
     } catch (const std::exception& e) {
       if (group.size() == 1) {
-        failed[0] = e.what();
+        failed[0] = error_text(e);
       } else {
         // The stage failed the batch as a whole (a network that cannot stack
         // one packet, say), leaving the packets as they were: one by one, only
@@ -267,14 +279,14 @@ std::vector<std::string> Pipeline::run(std::vector<Packet>& batch) const {
           try {
             s.stage->run(group[k]);
           } catch (const std::exception& alone) {
-            failed[k] = alone.what();
+            failed[k] = error_text(alone);
           }
         }
       }
     }
     for (size_t k = 0; k < alive.size(); ++k) {
       batch[alive[k]] = std::move(group[k]);
-      if (!failed[k].empty()) errors[alive[k]] = s.stage->name() + ": " + failed[k];
+      if (!failed[k].empty()) errors[alive[k]] = in_context(*s.stage, batch[alive[k]], failed[k]);
     }
   }
   return errors;

@@ -7,10 +7,15 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <new>
 #include <cstdlib>
 #include <sstream>
 
 namespace nt {
+
+std::string error_text(const std::exception& e) {
+  return dynamic_cast<const std::bad_alloc*>(&e) ? "ran out of memory" : e.what();
+}
 
 void Stage::run(std::vector<Packet>& batch) {
   std::vector<std::string> errors(batch.size());
@@ -19,7 +24,7 @@ void Stage::run(std::vector<Packet>& batch) {
     try {
       run(batch[i]);
     } catch (const std::exception& e) {
-      errors[i] = e.what();
+      errors[i] = error_text(e);
       failed = true;
     }
   }

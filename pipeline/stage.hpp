@@ -63,6 +63,10 @@ class BatchError : public std::runtime_error {
   std::vector<std::string> errors;
 };
 
+// What an exception says, in words for a user (std::bad_alloc's own text is
+// "std::bad_alloc"): what the framework reports for a stage's failure.
+std::string error_text(const std::exception& e);
+
 using StageFactory = std::function<std::unique_ptr<Stage>()>;
 
 struct StageRegistration {

@@ -6,6 +6,7 @@
 
 #include <csignal>
 #include <fstream>
+#include <new>
 #include <sstream>
 
 namespace nt::test {
@@ -25,12 +26,13 @@ class ReadText : public Stage {
     write_file_atomic(packet.output_dir / "first.txt", "written before the failure\n");
     if (text.str().find("bad") != std::string::npos) throw StageError(packet.source.string() + ": marked bad");
     if (text.str().find("interrupt") != std::string::npos) std::raise(SIGINT);  // as Ctrl-C during this input
+    if (text.str().find("huge") != std::string::npos) throw std::bad_alloc();
     if (text.str().find("poison") != std::string::npos) packet.metadata["poison"] = "1";
     write_file_atomic(packet.output_dir / output_, text.str());
     packet.mesh = Mesh{};
   }
 };
-NT_REGISTER_STAGE(ReadText, "test.read_text", "Copy the input text to the output (fails on 'bad', raises SIGINT on 'interrupt')")
+NT_REGISTER_STAGE(ReadText, "test.read_text", "Copy the input text to the output (fails on 'bad' and 'huge', raises SIGINT on 'interrupt')")
 
 std::atomic<int> largest_batch{0};
 

@@ -157,9 +157,25 @@ TEST_F(RunnerTest, ABatchThatFailsWholeIsRetriedOneByOne) {
   const RunSummary s = run_folder(whole, options(4));
   EXPECT_EQ(s.ok, 3);
   EXPECT_EQ(s.failed, 1);
-  EXPECT_EQ(s.results[1].error, "test.batch_fails_whole: cannot take this packet");  // its own error, not the batch's
+  // Its own error, not the batch's; the framework names the input the stage did not.
+  EXPECT_EQ(s.results[1].error, "test.batch_fails_whole: " + (in / "2.txt").string() + ": cannot take this packet");
   EXPECT_EQ(s.results[0].metadata.at("whole"), "alone");
   EXPECT_EQ(s.results[3].metadata.at("whole"), "alone");
+}
+
+TEST_F(RunnerTest, OutOfMemoryIsSaidInWordsWithTheInput) {
+  test::write_text(dir / "m.yaml", "inputs: {include: ['*.txt']}\npipeline:\n  - stage: test.read_text\n");
+  const Pipeline p = Pipeline::load(dir / "m.yaml");
+  test::write_text(in / "1.txt", "good");
+  test::write_text(in / "2.txt", "huge");
+  for (int batch : {1, 2}) {
+    RunOptions o = options(batch);
+    o.overwrite = true;
+    const RunSummary s = run_folder(p, o);
+    EXPECT_EQ(s.ok, 1);
+    ASSERT_EQ(s.results.size(), 2u);
+    EXPECT_EQ(s.results[1].error, "test.read_text: " + (in / "2.txt").string() + ": ran out of memory") << batch;
+  }
 }
 
 TEST_F(RunnerTest, ReportsAnUnreadableEntryAndGoesOn) {

@@ -175,7 +175,8 @@ TEST(Stages, WriteCloudNoticesAWriteCutShortAndLeavesNothing) {
   }
   ::setrlimit(RLIMIT_FSIZE, &before);
   std::signal(SIGXFSZ, old_handler);
-  EXPECT_NE(error.find("io.write_cloud: cannot write " + (packet.output_dir / "points.ply").string() +
+  EXPECT_NE(error.find("io.write_cloud: " + packet.source.string() + ": cannot write " +
+                       (packet.output_dir / "points.ply").string() +
                        ": the file came out incomplete"),
             std::string::npos)
       << error;
