@@ -215,6 +215,14 @@ void walk(const fs::path& folder, const InputSelection& selection, InputList& ou
   }
 }
 
+// A finished input's warnings on its progress line: "2 warnings: a; b".
+std::string warnings_line(const std::vector<std::string>& warnings) {
+  if (warnings.empty()) return "";
+  std::string line = std::to_string(warnings.size()) + (warnings.size() == 1 ? " warning: " : " warnings: ");
+  for (size_t i = 0; i < warnings.size(); ++i) line += (i ? "; " : "") + warnings[i];
+  return line;
+}
+
 }  // namespace
 
 InputList list_inputs(const fs::path& input, const InputSelection& selection) {
@@ -430,7 +438,8 @@ RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, cons
           r.error = errors[k];
         }
         r.seconds = seconds;
-        progress.done(mine[todo[k]].id, r.status, r.seconds, r.error);
+        r.metrics = packet.metrics;
+        progress.done(mine[todo[k]].id, r.status, r.seconds, r.error.empty() ? warnings_line(r.warnings) : r.error);
       }
     }
   };
@@ -459,6 +468,7 @@ RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, cons
                         {"seconds", r.seconds}};
     if (!r.error.empty()) j["error"] = r.error;
     if (!r.warnings.empty()) j["warnings"] = r.warnings;
+    if (!r.metrics.empty()) j["metrics"] = r.metrics;
     report["inputs"].push_back(j);
   }
   report["counts"] = {{"ok", summary.ok}, {"skipped", summary.skipped}, {"failed", summary.failed}};

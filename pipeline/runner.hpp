@@ -31,6 +31,7 @@ struct InputResult {
   std::string error;
   std::vector<std::string> warnings;
   std::map<std::string, std::string> metadata;  // the packet's, at the end
+  std::map<std::string, double> metrics;        // the packet's numbers (run_report.json "metrics")
 };
 
 struct RunSummary {
