@@ -32,7 +32,9 @@ foreach(part drape design)
 endforeach()
 
 if(NT_SYNTH_PARTS)
-  add_library(neuraltailor_synth SHARED)
+  # What needs both parts: a pattern meshed and draped.
+  add_library(neuraltailor_synth SHARED pattern_drape.cpp)
+  target_include_directories(neuraltailor_synth PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
   foreach(part ${NT_SYNTH_PARTS})
     target_sources(neuraltailor_synth PRIVATE $<TARGET_OBJECTS:${part}>)
   endforeach()

@@ -35,6 +35,9 @@ void check_cloth(const ClothMesh& cloth) {
       throw std::invalid_argument("cloth: stitch " + std::to_string(s) + " joins vertices " + std::to_string(a) +
                                   " and " + std::to_string(b) + " (of " + std::to_string(n) + ")");
   }
+  if (!cloth.stitch_labels.empty() && cloth.stitch_labels.size() != cloth.stitches.size())
+    throw std::invalid_argument("cloth: " + std::to_string(cloth.stitch_labels.size()) + " stitch labels for " +
+                                std::to_string(cloth.stitches.size()) + " stitches");
   if (!cloth.positions.allFinite() || !cloth.rest_positions.allFinite())
     throw std::invalid_argument("cloth: positions are not finite");
 }

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <string>
 #include <vector>
 
 namespace nt::synth {
@@ -16,6 +17,9 @@ struct ClothMesh {
   Vertices rest_positions;  // cm, the flat panel layout (z = 0) or any rest shape; same rows
   Triangles faces;
   std::vector<std::array<int, 2>> stitches;  // vertex pairs to sew; may start far apart
+  // Optional, one per stitch pair: the seam it belongs to, in words, for the
+  // drape's messages ("stitch 3: top_front edge 1 to top_back edge 7").
+  std::vector<std::string> stitch_labels;
 };
 
 // Throws std::invalid_argument naming the first inconsistency (sizes, indices,

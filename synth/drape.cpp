@@ -241,8 +241,10 @@ DrapeResult drape(const ClothMesh& cloth, const DistanceField& collider, const D
     if (collider.distance(x[i]) < -settings.penetration_depth_cm) ++deep;
   }
   result.penetrating_fraction = double(deep) / double(n);
-  for (const auto& [a, b] : cloth.stitches)
-    result.max_stitch_gap_cm = std::max(result.max_stitch_gap_cm, (x[a] - x[b]).norm());
+  for (std::size_t k = 0; k < cloth.stitches.size(); ++k) {
+    const double gap = (x[cloth.stitches[k][0]] - x[cloth.stitches[k][1]]).norm();
+    if (gap > result.max_stitch_gap_cm) result.max_stitch_gap_cm = gap, result.widest_stitch = static_cast<int>(k);
+  }
   for (const auto& e : constraints.stretch) {
     const double strain = (x[e.a] - x[e.b]).norm() / e.rest - 1;
     result.max_stretch = std::max(result.max_stretch, strain);
@@ -258,8 +260,12 @@ DrapeResult drape(const ClothMesh& cloth, const DistanceField& collider, const D
 
   std::ostringstream why;
   if (!result.finite) why << "positions are not finite; ";
-  if (result.max_stitch_gap_cm > settings.max_stitch_gap_cm)
-    why << "stitch gap " << result.max_stitch_gap_cm << " cm > " << settings.max_stitch_gap_cm << " cm; ";
+  if (result.max_stitch_gap_cm > settings.max_stitch_gap_cm) {
+    why << "stitch gap " << result.max_stitch_gap_cm << " cm > " << settings.max_stitch_gap_cm << " cm";
+    if (result.widest_stitch >= 0 && static_cast<std::size_t>(result.widest_stitch) < cloth.stitch_labels.size())
+      why << " (widest at " << cloth.stitch_labels[static_cast<std::size_t>(result.widest_stitch)] << ")";
+    why << "; ";
+  }
   if (result.penetrating_fraction > settings.max_penetrating_fraction)
     why << 100 * result.penetrating_fraction << " % of vertices more than " << settings.penetration_depth_cm
         << " cm inside the body > " << 100 * settings.max_penetrating_fraction << " %; ";

@@ -75,6 +75,7 @@ struct DrapeSettings {
 struct DrapeResult {
   Vertices positions;
   double max_stitch_gap_cm = 0;
+  int widest_stitch = -1;           // index into cloth.stitches of the pair with the largest gap
   double penetrating_fraction = 0;  // vertices deeper than penetration_depth_cm inside
   double top_sink_cm = 0;           // how far the highest vertex went down
   double max_speed_cm_s = 0;        // at the end: largest displacement over the last frame / frame_s

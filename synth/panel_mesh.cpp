@@ -161,12 +161,18 @@ GarmentMesh mesh_pattern(const Pattern& pattern, const PanelMeshOptions& options
       for (int id : ids) mesh.edge_vertices.back().back().push_back(id + offset);
     }
   }
-  for (const auto& s : pattern.stitches) {
+  for (std::size_t k = 0; k < pattern.stitches.size(); ++k) {
+    const Stitch& s = pattern.stitches[k];
     const auto& va = mesh.edge_vertices[index_of_panel(pattern, s.a.panel)][s.a.edge];
     const auto& vb = mesh.edge_vertices[index_of_panel(pattern, s.b.panel)][s.b.edge];
     const bool reversed = options.panels_face_outward || stitch_runs_reversed(pattern, s);
     const std::size_t n = va.size();
-    for (std::size_t i = 0; i < n; ++i) mesh.stitch_pairs.emplace_back(va[i], reversed ? vb[n - 1 - i] : vb[i]);
+    for (std::size_t i = 0; i < n; ++i) {
+      mesh.stitch_pairs.emplace_back(va[i], reversed ? vb[n - 1 - i] : vb[i]);
+      mesh.pair_stitch.push_back(static_cast<int>(k));
+    }
+    mesh.stitch_labels.push_back("stitch " + std::to_string(k) + ": " + s.a.panel + " edge " + std::to_string(s.a.edge) +
+                                 " to " + s.b.panel + " edge " + std::to_string(s.b.edge));
   }
   return mesh;
 }
@@ -183,6 +189,7 @@ ClothMesh cloth_mesh(const GarmentMesh& mesh) {
   cloth.faces.resize(Eigen::Index(mesh.triangles.size()), 3);
   for (size_t t = 0; t < mesh.triangles.size(); ++t) cloth.faces.row(Eigen::Index(t)) = mesh.triangles[t].transpose();
   for (const auto& [a, b] : mesh.stitch_pairs) cloth.stitches.push_back({a, b});
+  for (int k : mesh.pair_stitch) cloth.stitch_labels.push_back(mesh.stitch_labels.at(static_cast<std::size_t>(k)));
   return cloth;
 }
 

@@ -38,6 +38,8 @@ struct GarmentMesh {
   // [panel][edge]: the mesh vertices along the edge, from its start to its end.
   std::vector<std::vector<std::vector<int>>> edge_vertices;
   std::vector<std::pair<int, int>> stitch_pairs;  // sewn vertex pairs, per stitch, in order
+  std::vector<int> pair_stitch;                   // per sewn pair, the index of its stitch in the pattern
+  std::vector<std::string> stitch_labels;         // per stitch of the pattern, in words, for messages
 
   // One label per vertex: the name of its panel (the dataset's segmentation file).
   std::vector<std::string> segmentation() const;

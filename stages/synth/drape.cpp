@@ -1,7 +1,7 @@
 #include "pipeline/registry.hpp"
 #include "stages/synth/body_option.hpp"
-#include "synth/drape.hpp"
-#include "synth/panel_mesh.hpp"
+#include "stages/synth/draped_mesh.hpp"
+#include "synth/pattern_drape.hpp"
 
 #include <cstdio>
 
@@ -31,23 +31,16 @@ class Drape : public Stage {
   void run(Packet& packet) override {
     synth::PanelMeshOptions mesh_options;
     mesh_options.edge_cm = edge_cm_;
-    const synth::GarmentMesh garment = synth::mesh_pattern(*packet.truth, mesh_options);
-    const synth::ClothMesh cloth = synth::cloth_mesh(garment);
-    const Eigen::Index n = cloth.positions.rows();
-    const synth::DrapeResult result = synth::drape(cloth, body_.model().field, settings_);
+    const synth::PatternDrape d = synth::drape_pattern(*packet.truth, body_.model().field, settings_, mesh_options);
+    const synth::DrapeResult& result = d.result;
     char stats[200];
-    std::snprintf(stats, sizeof stats, "%d vertices, %d frames, %.2f s, stitch gap %.3f cm, inside %.2f %%", int(n),
-                  result.frames, result.seconds, result.max_stitch_gap_cm, 100 * result.penetrating_fraction);
+    std::snprintf(stats, sizeof stats, "%d vertices, %d frames, %.2f s, stitch gap %.3f cm, inside %.2f %%",
+                  int(d.garment.vertices.size()), result.frames, result.seconds, result.max_stitch_gap_cm,
+                  100 * result.penetrating_fraction);
     packet.metadata["drape"] = stats;
     packet.metadata["drape_seconds"] = std::to_string(result.seconds);
     if (!result.passed) throw StageError("draping failed its quality gates: " + result.failure + " (" + stats + ")");
-
-    Mesh mesh;
-    mesh.vertices = result.positions.cast<float>();
-    mesh.faces = cloth.faces;
-    mesh.label_names = garment.panel_names;
-    mesh.labels = garment.vertex_panel;
-    packet.mesh = std::move(mesh);
+    packet.mesh = draped_mesh(d);
   }
 };
 

@@ -120,6 +120,7 @@ void check_mesh(const std::string& type_name, const Pattern& pattern) {
     for (std::size_t i = 0; i < va.size(); ++i) {
       const auto [x, y] = mesh.stitch_pairs[pairs + i];
       EXPECT_EQ(x, va[i]);
+      EXPECT_EQ(mesh.pair_stitch[pairs + i], &s - pattern.stitches.data());  // each pair knows its stitch
       // Paired vertices sit at the same arc-length share, counted from the sewn-together ends.
       const std::size_t j = std::find(vb.begin(), vb.end(), y) - vb.begin();
       ASSERT_LT(j, vb.size());
@@ -128,6 +129,11 @@ void check_mesh(const std::string& type_name, const Pattern& pattern) {
     pairs += va.size();
   }
   EXPECT_EQ(pairs, mesh.stitch_pairs.size());
+  EXPECT_EQ(mesh.pair_stitch.size(), pairs);
+  ASSERT_EQ(mesh.stitch_labels.size(), pattern.stitches.size());
+  EXPECT_EQ(mesh.stitch_labels[0], "stitch 0: " + pattern.stitches[0].a.panel + " edge " +
+                                       std::to_string(pattern.stitches[0].a.edge) + " to " + pattern.stitches[0].b.panel +
+                                       " edge " + std::to_string(pattern.stitches[0].b.edge));
   // The initial layout keeps sewn vertices within reach of each other.
   double farthest = 0;
   for (const auto& [i, j] : mesh.stitch_pairs)

@@ -91,9 +91,22 @@ TEST(DrapeCloth, FailedGatesSayWhy) {
   DrapeSettings s;
   s.max_frames = 3;
   s.stitch_ramp_s = 10;
-  const DrapeResult r = drape(sewn_sheets(), table(), s);
+  ClothMesh cloth = sewn_sheets();
+  const DrapeResult r = drape(cloth, table(), s);
   EXPECT_FALSE(r.passed);
   EXPECT_NE(r.failure.find("stitch gap"), std::string::npos) << r.failure;
+  EXPECT_EQ(r.failure.find("widest at"), std::string::npos) << r.failure;  // no labels, no seam named
+  // With labels, the seam that stayed open is named.
+  for (std::size_t k = 0; k < cloth.stitches.size(); ++k) cloth.stitch_labels.push_back("seam " + std::to_string(k));
+  const DrapeResult labelled = drape(cloth, table(), s);
+  ASSERT_GE(labelled.widest_stitch, 0);
+  const double widest = (labelled.positions.row(cloth.stitches[size_t(labelled.widest_stitch)][0]) -
+                         labelled.positions.row(cloth.stitches[size_t(labelled.widest_stitch)][1])).norm();
+  EXPECT_DOUBLE_EQ(widest, labelled.max_stitch_gap_cm);
+  EXPECT_NE(labelled.failure.find("(widest at seam " + std::to_string(labelled.widest_stitch) + ")"), std::string::npos)
+      << labelled.failure;
+  cloth.stitch_labels.pop_back();
+  EXPECT_THROW(drape(cloth, table(), s), std::invalid_argument);
 }
 
 TEST(DrapeCloth, RejectsBrokenCloth) {
