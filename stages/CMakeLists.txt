@@ -19,7 +19,7 @@ target_compile_definitions(neuraltailor_stages PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(neuraltailor_stages PUBLIC neuraltailor_core PRIVATE ${PCL_LIBRARIES})
 if(TARGET neuraltailor_synth)
   target_sources(neuraltailor_stages PRIVATE
-    noise/scan_imitation.cpp synth/drape.cpp synth/sample_design.cpp synth/write_sample.cpp)
+    noise/scan_imitation.cpp post/refit.cpp synth/drape.cpp synth/sample_design.cpp synth/write_sample.cpp)
   target_link_libraries(neuraltailor_stages PRIVATE neuraltailor_synth)
 endif()
 set_target_properties(neuraltailor_stages PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${NT_ABI_VERSION})

@@ -52,6 +52,11 @@ nt_add_test(test_stages PCL SOURCES
   stages/test_stages.cpp)
 add_dependencies(test_stages neuraltailor_stage_crop_box)
 
+if(TARGET neuraltailor_synth)
+  # The stages over the cloth simulator: post.refit.
+  nt_add_test(test_refit PCL SOURCES stages/test_refit.cpp)
+endif()
+
 nt_add_test(test_command SOURCES command/test_command.cpp)
 add_dependencies(test_command neuraltailor neuraltailor_stage_crop_box)
 

@@ -1,11 +1,15 @@
 #include "stages/pcl/sampling.hpp"
 
+#include "stages/io/scan_io.hpp"
+
 #include <pcl/filters/farthest_point_sampling.h>
 #include <pcl/filters/random_sample.h>
+#include <pcl/kdtree/kdtree_flann.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace nt {
@@ -44,6 +48,31 @@ std::vector<int> sample_farthest(const Cloud& cloud, int n, std::uint64_t seed) 
   check_count(cloud, n, "farthest-point");
   pcl::FarthestPointSampling<pcl::PointXYZ> sampler;
   return run_sampler(sampler, cloud, n, seed);
+}
+
+namespace {
+
+double mean_nearest(const Eigen::MatrixX3f& from, const Cloud& to) {
+  pcl::KdTreeFLANN<pcl::PointXYZ> tree;
+  tree.setInputCloud(to.makeShared());
+  std::vector<int> index(1);
+  std::vector<float> distance2(1);
+  double sum = 0;
+  for (Eigen::Index i = 0; i < from.rows(); ++i) {
+    tree.nearestKSearch(pcl::PointXYZ(from(i, 0), from(i, 1), from(i, 2)), 1, index, distance2);
+    sum += std::sqrt(double(distance2[0]));
+  }
+  return sum / double(from.rows());
+}
+
+}  // namespace
+
+Chamfer chamfer_distance(const Eigen::MatrixX3f& a, const Eigen::MatrixX3f& b) {
+  if (a.rows() == 0 || b.rows() == 0) throw std::invalid_argument("chamfer_distance: an empty point set");
+  Chamfer c;
+  c.a_to_b = mean_nearest(a, *make_cloud(b));
+  c.b_to_a = mean_nearest(b, *make_cloud(a));
+  return c;
 }
 
 }  // namespace nt

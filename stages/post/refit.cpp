@@ -1,0 +1,85 @@
+// post.refit: the fit check. The predicted pattern is sewn and draped on the
+// body by the project's simulator (synth/pattern_drape.hpp), as
+// configs/drape_patterns.yaml would, and the draped garment is compared with
+// the input (symmetric Chamfer distance, cm). The pattern is not changed.
+#include "garment/mesh_sampling.hpp"
+#include "garment/placement.hpp"
+#include "pipeline/registry.hpp"
+#include "stages/pcl/align.hpp"
+#include "stages/pcl/sampling.hpp"
+#include "stages/io/scan_io.hpp"
+#include "stages/synth/body_option.hpp"
+#include "synth/pattern_drape.hpp"
+
+#include <chrono>
+#include <sstream>
+
+namespace nt {
+
+class Refit : public Stage {
+  double edge_cm_ = 1.75;
+  int samples_ = 5000;
+  bool must_sew_ = false;
+  synth::DrapeSettings settings_;
+  BodyOption body_;
+
+  void declare(Params& p) override {
+    p.add("edge_cm", &edge_cm_, 1.75, "Target triangle edge length of the panel meshes, cm").range(0.5, 10);
+    p.add("samples", &samples_, 5000, "Points sampled by area on each surface for the Chamfer distance").range(100, 1000000);
+    p.add("must_sew", &must_sew_, false, "Fail the input when its pattern cannot be sewn (else a warning)");
+    body_.declare(p);
+  }
+  void prepare() override { body_.model(); }
+  Needs needs() const override { return Data::Stitches; }
+
+  void run(Packet& packet) override {
+    const auto start = std::chrono::steady_clock::now();
+    // In the input's frame, in cm, as io.write_pattern writes it: a garment in
+    // the body's frame lands on the body again.
+    Pattern placed = *packet.pattern;
+    Eigen::Isometry3d to_input = Eigen::Isometry3d::Identity();
+    if (const auto alignment = recorded_alignment(packet)) to_input = input_motion_cm(*alignment);
+    move_pattern(placed, to_input.linear(), to_input.translation());
+
+    synth::PanelMeshOptions mesh_options;
+    mesh_options.edge_cm = edge_cm_;
+    const synth::PatternDrape drape = synth::drape_pattern(placed, body_.model().field, settings_, mesh_options);
+    const synth::DrapeResult& d = drape.result;
+    packet.metrics["refit.sewn"] = d.passed ? 1 : 0;
+    packet.metadata["refit.sewn"] = d.passed ? "yes" : "no: " + d.failure;
+    if (!d.passed) {
+      const std::string why = "refit: the pattern cannot be sewn: " + d.failure;
+      if (must_sew_) throw StageError(why);
+      packet.warnings.push_back(why);
+    }
+    if (d.finite) {
+      const Chamfer c = chamfer_to_input(packet, drape, to_input);
+      packet.metrics["refit.chamfer_cm"] = c.symmetric();
+      packet.metrics["refit.input_to_draped_cm"] = c.a_to_b;
+      packet.metrics["refit.draped_to_input_cm"] = c.b_to_a;
+    }
+    packet.metrics["refit.seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
+  // Area-sampled both ways where the input is a mesh; its points where it is a cloud.
+  Chamfer chamfer_to_input(const Packet& packet, const synth::PatternDrape& d, const Eigen::Isometry3d& to_input) const {
+    TriangleMesh draped;
+    draped.vertices = d.result.positions.cast<float>();
+    draped.faces = d.faces;
+    const std::uint64_t seed = std::hash<std::string>{}(packet.id);
+    const Eigen::MatrixX3f on_draped = sample_surface(draped, samples_, seed).points;
+    Eigen::MatrixX3f on_input;
+    if (packet.mesh && packet.mesh->faces.rows() > 0) on_input = sample_surface(*packet.mesh, samples_, seed + 1).points;
+    else if (packet.cloud) on_input = cloud_points(*packet.cloud);
+    else throw StageError("no input mesh or cloud to compare the draped pattern with");
+    const Eigen::Matrix3f linear = to_input.linear().cast<float>();
+    const Eigen::RowVector3f shift = to_input.translation().cast<float>().transpose();
+    on_input = ((on_input * linear.transpose()).rowwise() + shift).eval();
+    return chamfer_distance(on_input, on_draped);
+  }
+};
+
+NT_REGISTER_STAGE(Refit, "post.refit",
+                  "Fit check: sew and drape the predicted pattern on the body, and its Chamfer distance to the input");
+
+}  // namespace nt

@@ -1,0 +1,80 @@
+// post.refit, the fit check: a pattern that sews drapes close to the garment
+// it was made from; one that does not says why.
+#include "../pipeline/fake_stages.hpp"
+#include "garment/specification.hpp"
+#include "pipeline/config.hpp"
+#include "pipeline/pipeline.hpp"
+#include "stages/builtin.hpp"
+#include "stages/io/scan_io.hpp"
+
+#include <gtest/gtest.h>
+
+namespace fs = std::filesystem;
+
+namespace nt {
+namespace {
+
+const fs::path data = NT_TEST_DATA_DIR;
+const fs::path sample = data.parent_path().parent_path() / "examples/skirt_4_panels";  // a generated garment
+
+Pipeline refit(const std::string& with) {
+  link_builtin_stages();
+  const std::string cache = (fs::temp_directory_path() / "nt_test_body_cache").string();
+  return Pipeline::from_config(
+      parse_yaml("pipeline:\n  - stage: post.refit\n    with: {cache: " + cache + (with.empty() ? "" : ", " + with) + "}\n",
+                 "test.yaml", data.string()),
+      {}, Data::Mesh | Data::Panels | Data::Stitches);
+}
+
+// The skirt as a prediction of itself, with its scan imitation as the input.
+Packet skirt_packet() {
+  Packet p;
+  p.id = "skirt";
+  p.source = sample / "skirt_4_panels_scan.obj";
+  p.output_dir = test::temp_dir("refit");
+  p.pattern = read_specification(sample / "specification.json");
+  p.mesh = Mesh{};
+  const Scan scan = read_scan(p.source);
+  static_cast<TriangleMesh&>(*p.mesh) = *scan.mesh;
+  return p;
+}
+
+TEST(Refit, APatternDrapesCloseToTheGarmentItWasMadeFrom) {
+  Packet p = skirt_packet();
+  refit("").run(p);
+  EXPECT_EQ(p.metrics.at("refit.sewn"), 1);
+  EXPECT_EQ(p.metadata.at("refit.sewn"), "yes");
+  EXPECT_TRUE(p.warnings.empty());
+  // The same simulator on the same pattern; the scan sees the outside only.
+  EXPECT_LT(p.metrics.at("refit.input_to_draped_cm"), 1.0);
+  EXPECT_LT(p.metrics.at("refit.chamfer_cm"), 1.5);
+  EXPECT_EQ(p.pattern->stitches.size(), 8u);
+
+  // Moved 30 cm up, it no longer lies where the input does.
+  Packet lifted = skirt_packet();
+  for (auto& panel : lifted.pattern->panels) panel.translation.y() += 30;
+  refit("").run(lifted);
+  EXPECT_GT(lifted.metrics.at("refit.chamfer_cm"), 5.0);
+}
+
+TEST(Refit, APatternThatCannotBeSewnSaysWhy) {
+  // The front's hem (edge 0) sewn to the back's waist (edge 3): a wrong
+  // stitch that cannot close.
+  Packet p = skirt_packet();
+  p.pattern->stitches.push_back({{"skirt_front", 0}, {"skirt_back", 3}});
+  refit("").run(p);
+  EXPECT_EQ(p.metrics.at("refit.sewn"), 0);
+  EXPECT_EQ(p.pattern->stitches.size(), 9u);  // the pattern is left as it was
+  ASSERT_EQ(p.warnings.size(), 1u);
+  EXPECT_EQ(p.warnings[0].rfind("refit: the pattern cannot be sewn: stitch gap ", 0), 0u) << p.warnings[0];
+  EXPECT_NE(p.warnings[0].find("(widest at stitch "), std::string::npos) << p.warnings[0];
+  EXPECT_EQ(p.metadata.at("refit.sewn"), "no: " + p.warnings[0].substr(std::string("refit: the pattern cannot be sewn: ").size()));
+  EXPECT_GT(p.metrics.at("refit.chamfer_cm"), 2.0);  // crumpled
+  // must_sew makes it the input's failure.
+  Packet strict = skirt_packet();
+  strict.pattern->stitches.push_back({{"skirt_front", 0}, {"skirt_back", 3}});
+  EXPECT_THROW(refit("must_sew: true").run(strict), StageError);
+}
+
+}  // namespace
+}  // namespace nt
