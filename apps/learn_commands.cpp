@@ -31,6 +31,7 @@
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <set>
 #include <thread>
 
 namespace fs = std::filesystem;
@@ -594,6 +595,28 @@ int compare_command(const std::string& predicted, const std::string& truth) {
   if (m.stitch_precision) j["stitch_precision"] = *m.stitch_precision;
   if (m.stitch_recall) j["stitch_recall"] = *m.stitch_recall;
   std::printf("%s\n", j.dump(2).c_str());
+  return 0;
+}
+
+int seams_command(const std::string& model_dir, const std::string& dataset) {
+  const fs::path folder = fs::path(model_dir) / "stitch";
+  nn::LoadedStitchMlp stitch = nn::load_stitch_mlp(folder);
+  const fs::path split_file = fs::path(dataset) / "split.json";
+  const DatasetSplit split = read_split(split_file);
+  const std::set<std::string> unseen(split.unseen.begin(), split.unseen.end());
+  const PanelClasses classes = PanelClasses::defaults();
+  std::vector<Pattern> patterns;
+  for (const DatasetSample& s : list_dataset(dataset)) {
+    if (unseen.count(s.id)) continue;
+    Pattern p = read_specification(s.specification());
+    assign_panel_classes(p, classes);
+    patterns.push_back(std::move(p));
+  }
+  if (patterns.empty()) throw std::runtime_error(dataset + ": no seen-type garments (every sample is in \"unseen\")");
+  stitch.info.seams = nn::seam_kinds(patterns);
+  nn::save_model(folder, stitch.model, stitch.info);
+  std::fprintf(stderr, "%zu kinds of seam from %zu garments of %s written to %s\n", stitch.info.seams.size(),
+               patterns.size(), dataset.c_str(), (folder / "model.json").c_str());
   return 0;
 }
 

@@ -36,6 +36,12 @@ void configure_inference_threads();
 // specification.json against the true one, as JSON.
 int compare_command(const std::string& predicted, const std::string& truth);
 
+// Records in MODEL_DIR/stitch/model.json the kinds of seam (panel class, edge,
+// edge count on both sides) of the seen-type garments of `dataset` (every
+// split but "unseen"); nn.classify_stitches then stitches only such pairs.
+// `train` records them from its own training garments.
+int seams_command(const std::string& model_dir, const std::string& dataset);
+
 // `neuraltailor sweep CONFIG --input DATASET --output DIR`: the tables at each
 // noise level of the config's `sweep:` block, as CSV, Markdown and a plot.
 int sweep_command(const std::string& config, const std::string& dataset, const std::string& output, int threads);

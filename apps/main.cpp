@@ -70,6 +70,11 @@ usage:
       CONFIG and reports the share that sews and drapes again.
   neuraltailor compare PREDICTED TRUTH
       The metrics of one specification.json against the true one, as JSON.
+  neuraltailor seams MODEL_DIR --input DATASET
+      Record in MODEL_DIR/stitch/model.json the kinds of seam (panel class,
+      edge, edge count on both sides) of DATASET's seen-type garments:
+      nn.classify_stitches then stitches only pairs of those kinds. `train`
+      records them from its own training garments.
   neuraltailor sweep CONFIG --input DATASET --output DIR
       Table 1 and 2 at each noise level of the config's `sweep:` block
       (configs/robustness_sweep.yaml), through its pipeline: sweep.csv,
@@ -260,6 +265,10 @@ int main(int argc, char** argv) {
     if (command == "compare") {
       if (a.positional.size() != 2) throw UsageError("compare takes PREDICTED and TRUTH (specification.json files)");
       return nt::compare_command(a.positional[0], a.positional[1]);
+    }
+    if (command == "seams") {
+      if (a.positional.size() != 1 || a.input.empty()) throw UsageError("seams takes one MODEL_DIR and --input DATASET");
+      return nt::seams_command(a.positional[0], a.input);
     }
     if (command == "sweep") {
       if (a.positional.size() != 1 || a.input.empty() || a.output.empty())

@@ -214,6 +214,11 @@ void save_model(const fs::path& folder, StitchMlp& model, const StitchModelInfo&
             {"feature_range", info.feature_range},
             {"threshold", info.threshold},
             {"training", Json::parse(info.training_json)}};
+  if (!info.seams.empty()) {
+    d["seams"] = Json::array();
+    for (const SeamKind& k : info.seams)
+      d["seams"].push_back({k.class_a, k.edge_a, k.edges_a, k.class_b, k.edge_b, k.edges_b});
+  }
   write_folder(folder, *model, d);
 }
 
@@ -261,6 +266,21 @@ LoadedStitchMlp load_stitch_mlp(const fs::path& folder) {
   info.feature_range = r.get<std::vector<double>>("feature_range");
   info.threshold = j.contains("threshold") ? r.get<double>("threshold") : 0.5;
   info.training_json = r.at("training").json().dump();
+  if (j.contains("seams")) {
+    const std::string where = (folder / kDescription).string() + ": seams";
+    if (!j["seams"].is_array()) throw std::runtime_error(where + ": expected a list");
+    for (std::size_t i = 0; i < j["seams"].size(); ++i) {
+      const Json& e = j["seams"][i];
+      const bool ok = e.is_array() && e.size() == 6 && e[0].is_string() && e[3].is_string() &&
+                      e[1].is_number_integer() && e[2].is_number_integer() && e[4].is_number_integer() &&
+                      e[5].is_number_integer();
+      if (!ok)
+        throw std::runtime_error(where + "[" + std::to_string(i) +
+                                 "]: expected [class, edge, edges, class, edge, edges], got " + e.dump());
+      info.seams.insert({e[0].get<std::string>(), e[1].get<int>(), e[2].get<int>(), e[3].get<std::string>(),
+                         e[4].get<int>(), e[5].get<int>()});
+    }
+  }
   LoadedStitchMlp out{StitchMlp(o), info};
   read_weights(folder, *out.model);
   return out;

@@ -13,7 +13,9 @@
 #include "nn/standardization.hpp"
 
 #include <filesystem>
+#include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 namespace nt::nn {
@@ -32,10 +34,27 @@ struct ShapeModelInfo {
 
 // Min-max statistics of the 16 pair features of the stitch model, and the
 // probability above which a pair is stitched (tuned on validation patterns).
+// A kind of seam: the panel class, edge index and the panel's edge count on
+// each side (the smaller side first).
+struct SeamKind {
+  std::string class_a;
+  int edge_a = 0, edges_a = 0;
+  std::string class_b;
+  int edge_b = 0, edges_b = 0;
+  bool operator<(const SeamKind& o) const {
+    return std::tie(class_a, edge_a, edges_a, class_b, edge_b, edges_b) <
+           std::tie(o.class_a, o.edge_a, o.edges_a, o.class_b, o.edge_b, o.edges_b);
+  }
+  bool operator==(const SeamKind& o) const { return !(*this < o) && !(o < *this); }
+};
+
 struct StitchModelInfo {
   std::vector<double> feature_min = std::vector<double>(16, 0.0);
   std::vector<double> feature_range = std::vector<double>(16, 1.0);
   double threshold = 0.5;
+  // The kinds of seam the training garments have; when not empty, only edge
+  // pairs of these kinds are stitched (model.json "seams").
+  std::set<SeamKind> seams;
   std::string training_json = "{}";
 };
 

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <set>
+#include <stdexcept>
+#include <tuple>
 
 namespace nt::nn {
 
@@ -46,6 +48,24 @@ torch::Tensor pair_features(const Pattern& pattern, const std::vector<EdgePair>&
   return out.to(torch::kFloat32);
 }
 
+SeamKind seam_kind(const Pattern& pattern, const EdgeRef& a, const EdgeRef& b) {
+  auto side = [&](const EdgeRef& r) {
+    const Panel* p = pattern.find(r.panel);
+    if (!p) throw std::invalid_argument("seam_kind: no panel '" + r.panel + "'");
+    return std::make_tuple(p->panel_class.empty() ? p->name : p->panel_class, r.edge, static_cast<int>(p->edges.size()));
+  };
+  auto x = side(a), y = side(b);
+  if (y < x) std::swap(x, y);
+  return {std::get<0>(x), std::get<1>(x), std::get<2>(x), std::get<0>(y), std::get<1>(y), std::get<2>(y)};
+}
+
+std::set<SeamKind> seam_kinds(const std::vector<Pattern>& patterns) {
+  std::set<SeamKind> out;
+  for (const Pattern& p : patterns)
+    for (const Stitch& s : p.stitches) out.insert(seam_kind(p, s.a, s.b));
+  return out;
+}
+
 std::vector<Stitch> predict_stitches(StitchMlp& model, const StitchModelInfo& info, const Pattern& pattern,
                                      double threshold, std::vector<ScoredPair>* scores) {
   const std::vector<EdgePair> pairs = cross_panel_pairs(pattern);
@@ -62,6 +82,7 @@ std::vector<Stitch> predict_stitches(StitchMlp& model, const StitchModelInfo& in
   std::vector<Stitch> out;
   for (const auto& s : scored) {
     if (s.probability <= threshold) break;
+    if (!info.seams.empty() && !info.seams.count(seam_kind(pattern, s.pair.a, s.pair.b))) continue;
     const auto a = std::make_pair(s.pair.a.panel, s.pair.a.edge), b = std::make_pair(s.pair.b.panel, s.pair.b.edge);
     if (used.count(a) || used.count(b)) continue;  // an edge joins one stitch: the most probable
     used.insert(a);

@@ -1,13 +1,15 @@
 #pragma once
 // Stitches from the stitch MLP: every pair of edges of different panels is
 // scored; pairs above the threshold are taken most probable first, each edge
-// joining at most one stitch.
+// joining at most one stitch, and only pairs that make a kind of seam the
+// training garments have (when the model lists them).
 
 #include "garment/pattern.hpp"
 #include "nn/model_file.hpp"
 #include "nn/modules.hpp"
 
 #include <Eigen/Core>
+#include <set>
 #include <vector>
 
 namespace nt::nn {
@@ -32,7 +34,15 @@ struct ScoredPair {
   double probability = 0;
 };
 
-// The stitches of `pattern` by the model; `scores` (optional) receives every pair's probability.
+// The kind of seam the two edges would make (panel classes: Panel::panel_class,
+// or the name where it is empty).
+SeamKind seam_kind(const Pattern& pattern, const EdgeRef& a, const EdgeRef& b);
+// Every kind of seam the patterns' stitches make.
+std::set<SeamKind> seam_kinds(const std::vector<Pattern>& patterns);
+
+// The stitches of `pattern` by the model; `scores` (optional) receives every
+// pair's probability. Where info.seams is not empty, pairs of other kinds are
+// never stitched.
 std::vector<Stitch> predict_stitches(StitchMlp& model, const StitchModelInfo& info, const Pattern& pattern,
                                      double threshold = 0.5, std::vector<ScoredPair>* scores = nullptr);
 

@@ -144,6 +144,10 @@ StitchTrainingResult train_stitch_model(const StitchTrainingOptions& o, const st
   torch::manual_seed(o.seed);
   StitchModelInfo info = fit_feature_range(train);
   info.training_json = o.recipe_json;
+  // The kinds of seam the training garments have, on the predicted panels.
+  for (const StitchExample& ex : train)
+    for (const auto& [a, b] : ex.stitched)
+      info.seams.insert(seam_kind(ex.predicted, {a.first, a.second}, {b.first, b.second}));
   StitchMlp model{StitchMlpOptions{}};
   torch::optim::Adam optimizer(model->parameters(), torch::optim::AdamOptions(o.max_lr));
   const long batches_per_epoch = long((train.size() + size_t(o.patterns_per_batch) - 1) / size_t(o.patterns_per_batch));

@@ -72,10 +72,24 @@ TEST(ModelFile, BaselineAndStitchModelsReload) {
   StitchModelInfo info;
   info.feature_min[3] = -40;
   info.threshold = 0.35;
+  info.seams = {{"top_back", 3, 6, "top_front", 1, 6}, {"sleeve_lf", 0, 4, "top_front", 5, 6}};
   save_model(dir.path() / "s", stitch, info);
   LoadedStitchMlp s = load_stitch_mlp(dir.path() / "s");
   EXPECT_EQ(s.info.feature_min, info.feature_min);
   EXPECT_EQ(s.info.threshold, 0.35);
+  ASSERT_EQ(s.info.seams.size(), 2u);
+  EXPECT_EQ(s.info.seams.begin()->class_a, "sleeve_lf");
+  EXPECT_EQ(s.info.seams.rbegin()->edges_b, 6);
+  // A malformed entry is refused naming the file and the entry.
+  edit_description(dir.path() / "s", "\"top_back\",", "\"top_back\", \"x\",");
+  try {
+    load_stitch_mlp(dir.path() / "s");
+    ADD_FAILURE() << "accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("model.json: seams[1]: expected [class, edge, edges, class, edge, edges]"),
+              std::string::npos)
+        << e.what();
+  }
   const torch::Tensor pairs = torch::randn({5, 16});
   EXPECT_TRUE(torch::equal(stitch->forward(pairs), s.model->forward(pairs)));
 }

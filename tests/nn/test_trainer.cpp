@@ -13,6 +13,7 @@
 
 #include <fstream>
 #include <map>
+#include <set>
 
 namespace fs = std::filesystem;
 
@@ -96,6 +97,30 @@ TEST(StitchInference, EachEdgeJoinsAtMostOneStitch) {
   EXPECT_TRUE(g.segment<3>(0).isApprox(f.segment<3>(3)));
   EXPECT_DOUBLE_EQ(g[6], 1 - f[6]);
   EXPECT_DOUBLE_EQ(g[7], -f[7]);
+}
+
+TEST(StitchInference, OnlyKindsOfSeamTheTrainingGarmentsHaveAreStitched) {
+  const Pattern p = with_classes(test::three_panel_pattern());
+  StitchMlp model{StitchMlpOptions{}};
+  {
+    torch::NoGradGuard g;
+    for (auto& param : model->named_parameters()) param.value().fill_(param.key().find("bias") != std::string::npos ? 3.0 : 0.0);
+  }
+  // The truth's own seams: their kinds, smaller side first.
+  const std::set<SeamKind> kinds = seam_kinds({p});
+  ASSERT_EQ(kinds.size(), p.stitches.size());
+  const SeamKind k = seam_kind(p, p.stitches[0].a, p.stitches[0].b);
+  EXPECT_EQ(seam_kind(p, p.stitches[0].b, p.stitches[0].a).class_a, k.class_a);  // either order, one kind
+  EXPECT_FALSE(k.class_b < k.class_a);
+  StitchModelInfo info;
+  info.seams = kinds;
+  // Every pair is equally likely: without the kinds, 5 stitches of any edges
+  // (the test above); with them, exactly the truth's.
+  const auto stitches = predict_stitches(model, info, p, 0.5);
+  std::set<SeamKind> got;
+  for (const auto& s : stitches) got.insert(seam_kind(p, s.a, s.b));
+  EXPECT_EQ(stitches.size(), p.stitches.size());
+  EXPECT_EQ(got, kinds);
 }
 
 // A dataset of 2 types x 4 samples on disk: the three-panel pattern, scaled, and a flat mesh of its panels.
