@@ -38,7 +38,8 @@ int compare_command(const std::string& predicted, const std::string& truth);
 
 // Records in MODEL_DIR/stitch/model.json the kinds of seam (panel class, edge,
 // edge count on both sides) of the seen-type garments of `dataset` (every
-// split but "unseen"); nn.classify_stitches then stitches only such pairs.
+// split but "unseen"); nn.classify_stitches then sews two panel shapes those
+// garments sew together only as they do.
 // `train` records them from its own training garments.
 int seams_command(const std::string& model_dir, const std::string& dataset);
 

@@ -72,9 +72,9 @@ usage:
       The metrics of one specification.json against the true one, as JSON.
   neuraltailor seams MODEL_DIR --input DATASET
       Record in MODEL_DIR/stitch/model.json the kinds of seam (panel class,
-      edge, edge count on both sides) of DATASET's seen-type garments:
-      nn.classify_stitches then stitches only pairs of those kinds. `train`
-      records them from its own training garments.
+      edge, edge count on both sides) of DATASET's seen-type garments: two
+      panels of shapes those garments sew together are then stitched only as
+      there. `train` records them from its own training garments.
   neuraltailor sweep CONFIG --input DATASET --output DIR
       Table 1 and 2 at each noise level of the config's `sweep:` block
       (configs/robustness_sweep.yaml), through its pipeline: sweep.csv,

@@ -52,8 +52,8 @@ struct StitchModelInfo {
   std::vector<double> feature_min = std::vector<double>(16, 0.0);
   std::vector<double> feature_range = std::vector<double>(16, 1.0);
   double threshold = 0.5;
-  // The kinds of seam the training garments have; when not empty, only edge
-  // pairs of these kinds are stitched (model.json "seams").
+  // The kinds of seam the training garments have (model.json "seams"); two
+  // panel shapes they sew together are sewn only by these (stitch_model.hpp).
   std::set<SeamKind> seams;
   std::string training_json = "{}";
 };

@@ -78,11 +78,27 @@ std::vector<Stitch> predict_stitches(StitchMlp& model, const StitchModelInfo& in
   for (size_t k = 0; k < pairs.size(); ++k) scored.push_back({pairs[k], acc[long(k)]});
   if (scores) *scores = scored;
   std::stable_sort(scored.begin(), scored.end(), [](const ScoredPair& x, const ScoredPair& y) { return x.probability > y.probability; });
+  // Two panel shapes the training garments sew together are sewn only as they
+  // are there; two panels of classes they never sew together not at all; two
+  // of those classes in shapes they never show together are left to the model.
+  using Shape = std::pair<std::string, int>;  // panel class, edge count
+  std::set<std::pair<Shape, Shape>> shapes;
+  std::set<std::pair<std::string, std::string>> classes;
+  for (const SeamKind& k : info.seams) {
+    shapes.insert({{k.class_a, k.edges_a}, {k.class_b, k.edges_b}});
+    classes.insert({k.class_a, k.class_b});
+  }
+  auto refused = [&](const EdgePair& pair) {
+    if (info.seams.empty()) return false;
+    const SeamKind k = seam_kind(pattern, pair.a, pair.b);
+    if (shapes.count({{k.class_a, k.edges_a}, {k.class_b, k.edges_b}})) return !info.seams.count(k);
+    return !classes.count({k.class_a, k.class_b});
+  };
   std::set<std::pair<std::string, int>> used;
   std::vector<Stitch> out;
   for (const auto& s : scored) {
     if (s.probability <= threshold) break;
-    if (!info.seams.empty() && !info.seams.count(seam_kind(pattern, s.pair.a, s.pair.b))) continue;
+    if (refused(s.pair)) continue;
     const auto a = std::make_pair(s.pair.a.panel, s.pair.a.edge), b = std::make_pair(s.pair.b.panel, s.pair.b.edge);
     if (used.count(a) || used.count(b)) continue;  // an edge joins one stitch: the most probable
     used.insert(a);

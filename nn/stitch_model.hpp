@@ -1,8 +1,8 @@
 #pragma once
 // Stitches from the stitch MLP: every pair of edges of different panels is
 // scored; pairs above the threshold are taken most probable first, each edge
-// joining at most one stitch, and only pairs that make a kind of seam the
-// training garments have (when the model lists them).
+// joining at most one stitch, and (when the model lists the kinds of seam of
+// its training garments) only where those garments would have a seam.
 
 #include "garment/pattern.hpp"
 #include "nn/model_file.hpp"
@@ -41,8 +41,10 @@ SeamKind seam_kind(const Pattern& pattern, const EdgeRef& a, const EdgeRef& b);
 std::set<SeamKind> seam_kinds(const std::vector<Pattern>& patterns);
 
 // The stitches of `pattern` by the model; `scores` (optional) receives every
-// pair's probability. Where info.seams is not empty, pairs of other kinds are
-// never stitched.
+// pair's probability. Where info.seams lists how two panel shapes (class and
+// edge count) are sewn together, those two are sewn in no other way; two
+// panels of classes it never sews together are not sewn; and two of classes
+// it sews together, in shapes it never shows together, are left to the model.
 std::vector<Stitch> predict_stitches(StitchMlp& model, const StitchModelInfo& info, const Pattern& pattern,
                                      double threshold = 0.5, std::vector<ScoredPair>* scores = nullptr);
 

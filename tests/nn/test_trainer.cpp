@@ -121,6 +121,18 @@ TEST(StitchInference, OnlyKindsOfSeamTheTrainingGarmentsHaveAreStitched) {
   for (const auto& s : stitches) got.insert(seam_kind(p, s.a, s.b));
   EXPECT_EQ(stitches.size(), p.stitches.size());
   EXPECT_EQ(got, kinds);
+  // Panels of classes the kinds sew together, in shapes they never show
+  // together (here: every kind names other edge counts), are left to the
+  // model; classes they never sew together (the sleeve and the back) are not
+  // sewn: the front's 5 edges each get a partner, none is sleeve to back.
+  StitchModelInfo other;
+  for (SeamKind k : kinds) {
+    k.edges_a += 1, k.edges_b += 1;
+    other.seams.insert(k);
+  }
+  const auto free = predict_stitches(model, other, p, 0.5);
+  EXPECT_EQ(free.size(), 5u);
+  for (const auto& s : free) EXPECT_TRUE(s.a.panel == "top_front" || s.b.panel == "top_front") << s.a.panel << " " << s.b.panel;
 }
 
 // A dataset of 2 types x 4 samples on disk: the three-panel pattern, scaled, and a flat mesh of its panels.
