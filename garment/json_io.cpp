@@ -77,6 +77,12 @@ Json parse(const std::string& text, const std::string& source, Raise raise) {
     raise(source + ":" + std::to_string(line) + ":" + std::to_string(column) + ": JSON syntax error (byte " +
           std::to_string(offset) + "): " + why);
     throw std::logic_error("json_io::parse: raise returned");
+  } catch (const Json::out_of_range& e) {
+    // A number too large for a double (nlohmann: "number overflow parsing '1e999'").
+    std::string why = e.what();
+    const std::size_t at = why.find("] ");
+    raise(source + ": " + (at == std::string::npos ? why : why.substr(at + 2)) + " (a number out of range)");
+    throw std::logic_error("json_io::parse: raise returned");
   }
 }
 
@@ -99,7 +105,7 @@ void merge_object_text(Json& object, const std::string& text, const std::string&
   Json extra;
   try {
     extra = Json::parse(text);
-  } catch (const Json::parse_error& e) {
+  } catch (const Json::exception& e) {
     raise(what + ": not valid JSON: " + e.what());
   }
   if (!extra.is_object()) raise(what + ": must hold a JSON object, holds " + extra.type_name());

@@ -139,7 +139,12 @@ void convert_to_model_conventions(Pattern& pattern, const FileConventions& file)
         if (e.curved)
           e.curvature = relative_curvature(panel.vertices[e.start], panel.vertices[e.end], e.curvature);
   }
-  if (!file.normalized_edge_loops) normalize_edge_loops(pattern);
+  // A file may say its loops are normalized when one is not (a curve bulging
+  // so far that the loop turns the other way): what it says is checked.
+  const bool normalized = file.normalized_edge_loops &&
+                          std::all_of(pattern.panels.begin(), pattern.panels.end(),
+                                      [](const Panel& p) { return edge_loop_is_normalized(p); });
+  if (!normalized) normalize_edge_loops(pattern);
 }
 
 Json vector_json(const Eigen::VectorXd& v) {

@@ -18,6 +18,9 @@
 #include <cstdlib>
 #include <fstream>
 #include <mutex>
+#include <vector>
+#include <set>
+#include <map>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -128,9 +131,14 @@ PlyHeader read_ply_header(const fs::path& file, std::istream& in) {
     if (t == "short" || t == "ushort" || t == "int16" || t == "uint16") return 2;
     if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" || t == "float32") return 4;
     if (t == "double" || t == "float64") return 8;
-    return 1;
+    return 0;  // not a PLY type
   };
+  // PCL's parser trusts the header: a misspelt keyword or a list property on
+  // the vertices made it abort (found by fuzz/fuzz_scan).
   PlyHeader h;
+  auto header_fail = [&](const std::string& line, const std::string& why) {
+    fail(file, "line " + std::to_string(h.lines) + " of the PLY header, \"" + shortened(line) + "\", " + why);
+  };
   std::string line;
   while (h.bytes < (1u << 16) && std::getline(in, line)) {
     h.bytes += line.size() + 1;
@@ -139,10 +147,16 @@ PlyHeader read_ply_header(const fs::path& file, std::istream& in) {
     std::istringstream words(line);
     std::string key;
     words >> key;
+    if (h.lines == 1) {
+      if (key != "ply") header_fail(line, "is not \"ply\": not a PLY file");
+      continue;
+    }
     if (key == "end_header") {
       h.ended = true;
       break;
     }
+    if (key != "format" && key != "comment" && key != "obj_info" && key != "element" && key != "property")
+      header_fail(line, "is not a header line (format, comment, obj_info, element, property or end_header)");
     if (key == "format") words >> h.format;
     if (key == "element") {
       std::string name, count;
@@ -151,10 +165,17 @@ PlyHeader read_ply_header(const fs::path& file, std::istream& in) {
         fail(file, "the PLY header's line \"" + line + "\" does not give a count");
       h.elements.push_back({name, std::stoull(count), 0});
     }
-    if (key == "property" && !h.elements.empty()) {
-      std::string type;
+    if (key == "property") {
+      if (h.elements.empty()) header_fail(line, "comes before any element");
+      std::string type, item, name;
       words >> type;
-      if (type == "list") words >> type;  // the count's type: the least a list takes
+      const bool list = type == "list";
+      if (list) words >> type >> item;  // the count's type: the least a list takes
+      words >> name;
+      if (!type_size(type) || (list && !type_size(item)) || name.empty())
+        header_fail(line, list ? "is not \"property list COUNT_TYPE ITEM_TYPE NAME\" with PLY types"
+                               : "is not \"property TYPE NAME\" with a PLY type");
+      if (list && h.elements.back().name == "vertex") header_fail(line, "gives the vertices a list property");
       h.elements.back().least_bytes += h.format == "ascii" ? 2 : type_size(type);
     }
   }
@@ -229,6 +250,109 @@ std::size_t obj_face_line(const fs::path& file, std::size_t face) {
   return 0;
 }
 
+// PCL's OBJ reader takes the values of "v", "vn" and "vt" lines by position
+// without counting them: a vertex line with two numbers crashed it (found by
+// fuzz/fuzz_scan). Each such line must hold numbers, as many as the format
+// allows; a face, vertex references.
+void check_obj(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::string line, key, token;
+  std::size_t number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    std::istringstream words(line);
+    if (!(words >> key) || key[0] == '#') continue;
+    std::size_t least = 0, most = 0;
+    if (key == "v") least = 3, most = 7;  // x y z [w], or x y z r g b [a]
+    else if (key == "vn") least = most = 3;
+    else if (key == "vt") least = 1, most = 3;
+    else if (key != "f") continue;  // o, g, s, usemtl, mtllib, l, ...: not read
+    std::size_t n = 0;
+    while (words >> token) {
+      ++n;
+      const bool ok = key == "f" ? (token.find_first_of("0123456789") == (token[0] == '-' ? 1u : 0u))
+                                 : is_number(token);
+      if (!ok)
+        fail(file, "line " + std::to_string(number) + ": \"" + shortened(token) + "\" is not " +
+                       (key == "f" ? "a vertex reference" : "a number"));
+    }
+    if (key == "f" ? n < 3 : (n < least || n > most))
+      fail(file, "line " + std::to_string(number) + ": \"" + key + "\" with " + std::to_string(n) + " values, expected " +
+                     (key == "f" ? std::string("at least 3") : least == most ? std::to_string(least)
+                                                                            : std::to_string(least) + " to " + std::to_string(most)));
+  }
+}
+
+// A PCD header says how its points are laid out; PCL's reader trusts it
+// (a file of one NUL byte crashed it). Checked here: the keys it needs, one
+// SIZE, TYPE (and COUNT) per field, x, y and z among the fields, and points
+// that fit in the file.
+void check_pcd(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::map<std::string, std::vector<std::string>> header;
+  std::string line;
+  std::size_t bytes = 0;
+  while (bytes < (1u << 16) && std::getline(in, line)) {
+    bytes += line.size() + 1;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream words(line);
+    std::string key, word;
+    words >> key;
+    static const std::set<std::string> known{"VERSION", "FIELDS", "SIZE", "TYPE", "COUNT",
+                                             "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+    if (!known.count(key)) fail(file, "not a PCD header: \"" + shortened(line) + "\"");
+    while (words >> word) header[key].push_back(word);
+    if (key == "DATA") break;
+  }
+  for (const char* key : {"FIELDS", "SIZE", "TYPE", "WIDTH", "HEIGHT", "DATA"})
+    if (header[key].empty()) fail(file, std::string("the PCD header has no ") + key + " line");
+  const auto& fields = header["FIELDS"];
+  auto same_count = [&](const char* key) {
+    if (!header[key].empty() && header[key].size() != fields.size())
+      fail(file, "the PCD header's " + std::string(key) + " has " + std::to_string(header[key].size()) +
+                     " entries for " + std::to_string(fields.size()) + " fields");
+  };
+  for (const char* key : {"SIZE", "TYPE", "COUNT"}) same_count(key);
+  auto whole = [&](const std::string& word, const std::string& what, unsigned long long most) {
+    if (word.empty() || word.size() > 12 || word.find_first_not_of("0123456789") != std::string::npos ||
+        std::stoull(word) > most)
+      fail(file, "the PCD header's " + what + " \"" + shortened(word) + "\" is not a whole number up to " +
+                     std::to_string(most));
+    return std::stoull(word);
+  };
+  unsigned long long point_bytes = 0, values = 0;
+  for (std::size_t f = 0; f < fields.size(); ++f) {
+    const unsigned long long size = whole(header["SIZE"][f], "SIZE", 8);
+    const unsigned long long count = header["COUNT"].empty() ? 1 : whole(header["COUNT"][f], "COUNT", 1u << 20);
+    const std::string& type = header["TYPE"][f];
+    if (type != "F" && type != "I" && type != "U") fail(file, "the PCD header's TYPE \"" + shortened(type) + "\" is not F, I or U");
+    if (size != 1 && size != 2 && size != 4 && size != 8) fail(file, "the PCD header's SIZE " + std::to_string(size) + " is not 1, 2, 4 or 8");
+    point_bytes += size * count;
+    values += count;
+  }
+  for (const char* axis : {"x", "y", "z"})
+    if (std::find(fields.begin(), fields.end(), axis) == fields.end())
+      fail(file, std::string("the PCD file has no ") + axis + " field (FIELDS " + shortened(fields.front()) + " ...)");
+  const unsigned long long points = whole(header["WIDTH"][0], "WIDTH", 1000000000ULL) *
+                                    whole(header["HEIGHT"][0], "HEIGHT", 1000000000ULL);
+  if (!header["POINTS"].empty() && whole(header["POINTS"][0], "POINTS", 1000000000000000000ULL) != points)
+    fail(file, "the PCD header's POINTS " + header["POINTS"][0] + " is not WIDTH x HEIGHT (" + std::to_string(points) + ")");
+  const std::string& data = header["DATA"][0];
+  std::error_code ec;
+  const unsigned long long size = fs::file_size(file, ec);
+  const long double left = ec ? 0.0L : static_cast<long double>(size) - static_cast<long double>(bytes);
+  long double needed = 0;
+  if (data == "ascii") needed = static_cast<long double>(points) * static_cast<long double>(values) * 2;
+  else if (data == "binary") needed = static_cast<long double>(points) * static_cast<long double>(point_bytes);
+  else if (data == "binary_compressed") needed = 8;
+  else fail(file, "the PCD header's DATA \"" + shortened(data) + "\" is not ascii, binary or binary_compressed");
+  if (!ec && needed > left)
+    fail(file, "its header declares " + std::to_string(points) + " points (" + data + "): at least " +
+                   std::to_string(static_cast<unsigned long long>(needed)) + " bytes after the header, but the file has " +
+                   std::to_string(static_cast<unsigned long long>(std::max(left, 0.0L))) + " (truncated, or a damaged header)");
+}
+
 // Faces are checked against the vertices; messages count as the file does
 // (OBJ: 1-based vertex indices, with the face's line; PLY: 0-based).
 Mesh to_mesh(const fs::path& file, const pcl::PointCloud<pcl::PointXYZ>& vertices,
@@ -279,6 +403,7 @@ Scan read_scan(const fs::path& file, double to_cm) {
   std::vector<pcl::Vertices> polygons;
   if (ext == ".ply" || ext == ".obj") {
     if (ext == ".ply") check_ply(file);
+    else check_obj(file);
     pcl::PolygonMesh poly;
     const int rc = ext == ".ply" ? pcl::io::loadPLYFile(file.string(), poly) : pcl::io::loadOBJFile(file.string(), poly);
     if (rc < 0) fail(file, "PCL could not read the file (malformed or truncated " + ext.substr(1) + ")");
@@ -287,6 +412,7 @@ Scan read_scan(const fs::path& file, double to_cm) {
     pcl::fromPCLPointCloud2(poly.cloud, points);
     polygons = std::move(poly.polygons);
   } else if (ext == ".pcd") {
+    check_pcd(file);
     if (pcl::io::loadPCDFile(file.string(), points) < 0) fail(file, "PCL could not read the file (malformed or truncated pcd)");
   } else {
     points = read_ascii(file);

@@ -1,3 +1,4 @@
+#include "garment/edge_loops.hpp"
 #include "garment/specification.hpp"
 
 #include "garment/errors.hpp"
@@ -97,6 +98,25 @@ TEST(Specification, UnnormalizedLoopsAreDeclaredSoAndFixedOnRead) {
   EXPECT_EQ(parse_specification(text, "t").panels[0], test::rectangle("r", 4, 2));
 }
 
+TEST(Specification, ALoopSaidToBeNormalizedIsCheckedAndFixed) {
+  // Found by fuzz/fuzz_specification: "normalized_edge_loops": true over a
+  // loop that a far-bulging curve turns clockwise; it was read as it stood,
+  // written as not normalized, and read back as another pattern.
+  const std::string text =
+      R"({"pattern": {"panels": {"p": {"translation": [0, 0, 0], "rotation": [0, 0, 0],
+          "vertices": [[0, 0], [50, 0], [50, 25], [0, 25]],
+          "edges": [{"endpoints": [0, 1], "curvature": [0.5, 4.1]}, {"endpoints": [1, 2]},
+                    {"endpoints": [2, 3]}, {"endpoints": [3, 0]}]}}, "stitches": []},
+          "properties": {"curvature_coords": "relative", "units_in_meter": 100, "normalized_edge_loops": true}})";
+  const Pattern read = parse_specification(text, "claims.json");
+  EXPECT_TRUE(edge_loop_is_normalized(read.panels[0]));
+  const std::string written = format_specification(read);
+  EXPECT_EQ(nlohmann::json::parse(written).at("properties").at("normalized_edge_loops"), true);
+  Pattern again = parse_specification(written, "again.json");
+  again.name = read.name;
+  EXPECT_EQ(again, read);
+}
+
 TEST(Specification, MetresAreConvertedToCentimetres) {
   const Pattern pattern = read_specification(spec_file("units_in_meter_1.json"));
   const Panel& p = pattern.panels.at(0);
@@ -129,6 +149,14 @@ TEST(Specification, SyntaxErrorNamesFileAndLine) {
       message_of<PatternError>([] { read_specification(spec_file("syntax_error.json")); });
   EXPECT_NE(message.find("syntax_error.json:4:"), std::string::npos) << message;
   EXPECT_NE(message.find("JSON syntax error"), std::string::npos) << message;
+}
+
+TEST(Specification, ANumberTooLargeForADoubleIsAPatternError) {
+  // Found by fuzz/fuzz_specification: nlohmann's out_of_range escaped as a
+  // bare std::exception ("[json.exception.out_of_range.406] ...").
+  const std::string message = message_of<PatternError>(
+      [] { parse_specification(R"({"pattern": {"panels": {}, "stitches": []}, "x": 35.6e148375})", "big.json"); });
+  EXPECT_EQ(message, "big.json: number overflow parsing '35.6e148375' (a number out of range)");
 }
 
 TEST(Specification, BadVertexIndexNamesTheLocation) {

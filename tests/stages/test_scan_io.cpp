@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 namespace fs = std::filesystem;
 
 namespace nt {
@@ -124,6 +126,20 @@ TEST(ScanIO, ObjFaceErrorsCountAsTheFileDoes) {
                                             "(numbered from 1)");
 }
 
+TEST(ScanIO, ObjLinesPclWouldMisreadAreRefusedWithTheirLine) {
+  // Found by fuzz/fuzz_scan: a vertex line of two numbers crashed PCL's reader.
+  const fs::path dir = test::temp_dir("obj_lines");
+  const fs::path two = test::write_text(dir / "two.obj", "v 0 0 0\nv 25 600\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_EQ(error_of(two), two.string() + ": line 2: \"v\" with 2 values, expected 3 to 7");
+  const fs::path word = test::write_text(dir / "word.obj", "# a comment\nv 0 0 0\nv 1 zero 0\n");
+  EXPECT_EQ(error_of(word), word.string() + ": line 3: \"zero\" is not a number");
+  const fs::path face = test::write_text(dir / "face.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n");
+  EXPECT_EQ(error_of(face), face.string() + ": line 4: \"f\" with 2 values, expected at least 3");
+  const fs::path good = test::write_text(dir / "good.obj", "o x\nv 0 0 0 1 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvt 0 0\n"
+                                                           "usemtl m\nf 1/1/1 2//1 -1\n");
+  EXPECT_EQ(read_scan(good).mesh->faces.rows(), 1);
+}
+
 TEST(ScanIO, ASymbolicLinkLoopIsNamedSo) {
   const fs::path dir = test::temp_dir("link_loop");
   fs::create_symlink(dir / "b.ply", dir / "a.ply");
@@ -131,6 +147,43 @@ TEST(ScanIO, ASymbolicLinkLoopIsNamedSo) {
   EXPECT_EQ(error_of(dir / "a.ply"), (dir / "a.ply").string() + ": is a loop of symbolic links");
   fs::create_symlink(dir / "gone.ply", dir / "dangling.ply");
   EXPECT_EQ(error_of(dir / "dangling.ply"), (dir / "dangling.ply").string() + ": is a symbolic link to a missing path");
+}
+
+TEST(ScanIO, APlyHeaderLineItDoesNotKnowIsRefused) {
+  // Found by fuzz/fuzz_scan: with "element face" misspelt, the face list
+  // became a property of the vertices and PCL's reader aborted the process.
+  const fs::path dir = test::temp_dir("ply_header");
+  const std::string start = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+  const fs::path misspelt = test::write_text(dir / "misspelt.ply", start + "eliment face 1\nproperty list uchar int "
+                                                                           "vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(error_of(misspelt), misspelt.string() + ": line 7 of the PLY header, \"eliment face 1\", is not a header "
+                                                    "line (format, comment, obj_info, element, property or end_header)");
+  const fs::path typo = test::write_text(dir / "typo.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty flot x\nend_header\n0\n");
+  EXPECT_EQ(error_of(typo), typo.string() + ": line 4 of the PLY header, \"property flot x\", is not \"property TYPE "
+                                            "NAME\" with a PLY type");
+  const fs::path not_ply = test::write_text(dir / "not.ply", "solid cube\n");
+  EXPECT_EQ(error_of(not_ply), not_ply.string() + ": line 1 of the PLY header, \"solid cube\", is not \"ply\": not a PLY file");
+}
+
+TEST(ScanIO, APcdHeaderIsCheckedBeforePclReadsIt) {
+  const fs::path dir = test::temp_dir("pcd");
+  // One NUL byte crashed PCL's PCD reader (found by fuzz/fuzz_scan).
+  const fs::path nul = dir / "nul.pcd";
+  std::ofstream(nul, std::ios::binary).write("\0", 1);
+  EXPECT_NE(error_of(nul).find("nul.pcd: not a PCD header"), std::string::npos) << error_of(nul);
+  const std::string head = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n";
+  const fs::path many = test::write_text(dir / "many.pcd", head + "WIDTH 1000000\nHEIGHT 1\nPOINTS 1000000\nDATA binary\n" +
+                                                               std::string(24, '\0'));
+  EXPECT_EQ(error_of(many), many.string() + ": its header declares 1000000 points (binary): at least 12000000 bytes "
+                                            "after the header, but the file has 24 (truncated, or a damaged header)");
+  const fs::path no_z = test::write_text(dir / "no_z.pcd", "VERSION 0.7\nFIELDS x y\nSIZE 4 4\nTYPE F F\nWIDTH 1\n"
+                                                           "HEIGHT 1\nDATA ascii\n1 2\n");
+  EXPECT_EQ(error_of(no_z), no_z.string() + ": the PCD file has no z field (FIELDS x ...)");
+  const fs::path sizes = test::write_text(dir / "sizes.pcd", "VERSION 0.7\nFIELDS x y z\nSIZE 4 4\nTYPE F F F\n"
+                                                             "WIDTH 1\nHEIGHT 1\nDATA ascii\n1 2 3\n");
+  EXPECT_EQ(error_of(sizes), sizes.string() + ": the PCD header's SIZE has 2 entries for 3 fields");
+  const fs::path good = test::write_text(dir / "good.pcd", head + "WIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n1 2 3\n4 5 6\n");
+  EXPECT_EQ(read_scan(good).cloud->size(), 2u);
 }
 
 TEST(ScanIO, AFacelessObjIsACloud) {
