@@ -9,6 +9,7 @@ packages=(
   libpcl-dev libflann-dev libeigen3-dev
   libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev
   libassimp-dev assimp-testmodels libcgal-dev libembree-dev libpng-dev librsvg2-bin
+  clang libclang-rt-14-dev
 )
 
 missing=()

@@ -43,6 +43,17 @@ void quiet_pcl() {
   std::call_once(once, [] { pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS); });
 }
 
+// A PCL reader's result; what it throws (std::out_of_range from a line it
+// cut wrong, say: found by fuzz/fuzz_scan) becomes a message naming the file.
+template <class Read>
+int pcl_read(const fs::path& file, Read read) {
+  try {
+    return read();
+  } catch (const std::exception& e) {
+    fail(file, std::string("PCL could not read the file (") + e.what() + ")");
+  }
+}
+
 bool is_number(const std::string& token) {
   char* end = nullptr;
   std::strtod(token.c_str(), &end);
@@ -106,7 +117,7 @@ pcl::PointCloud<pcl::PointXYZ> read_ascii(const fs::path& file) {
   Eigen::Vector4f origin;
   Eigen::Quaternionf orientation;
   int version = 0;
-  if (reader.read(file.string(), blob, origin, orientation, version) < 0)
+  if (pcl_read(file, [&] { return reader.read(file.string(), blob, origin, orientation, version); }) < 0)
     fail(file, "PCL could not read the points (malformed ASCII cloud)");
   pcl::PointCloud<pcl::PointXYZ> cloud;
   pcl::fromPCLPointCloud2(blob, cloud);
@@ -405,7 +416,9 @@ Scan read_scan(const fs::path& file, double to_cm) {
     if (ext == ".ply") check_ply(file);
     else check_obj(file);
     pcl::PolygonMesh poly;
-    const int rc = ext == ".ply" ? pcl::io::loadPLYFile(file.string(), poly) : pcl::io::loadOBJFile(file.string(), poly);
+    const int rc = pcl_read(file, [&] {
+      return ext == ".ply" ? pcl::io::loadPLYFile(file.string(), poly) : pcl::io::loadOBJFile(file.string(), poly);
+    });
     if (rc < 0) fail(file, "PCL could not read the file (malformed or truncated " + ext.substr(1) + ")");
     if (poly.cloud.data.size() < size_t(poly.cloud.width) * poly.cloud.height * poly.cloud.point_step)
       fail(file, "the file is truncated: fewer vertex data than its header declares");
@@ -413,7 +426,8 @@ Scan read_scan(const fs::path& file, double to_cm) {
     polygons = std::move(poly.polygons);
   } else if (ext == ".pcd") {
     check_pcd(file);
-    if (pcl::io::loadPCDFile(file.string(), points) < 0) fail(file, "PCL could not read the file (malformed or truncated pcd)");
+    if (pcl_read(file, [&] { return pcl::io::loadPCDFile(file.string(), points); }) < 0)
+      fail(file, "PCL could not read the file (malformed or truncated pcd)");
   } else {
     points = read_ascii(file);
   }

@@ -140,6 +140,18 @@ TEST(ScanIO, ObjLinesPclWouldMisreadAreRefusedWithTheirLine) {
   EXPECT_EQ(read_scan(good).mesh->faces.rows(), 1);
 }
 
+TEST(ScanIO, WhatPclThrowsNamesTheFile) {
+  // Found by fuzz/fuzz_scan: PCL's OBJ header reader threw std::out_of_range
+  // on a broken mtllib line; the message was libstdc++'s alone.
+  const fs::path dir = test::temp_dir("pcl_throws");
+  std::ifstream kept(data.parent_path().parent_path() / "fuzz/regressions/fuzz_scan/obj_mtllib_throws", std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(kept)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 1u);
+  const fs::path file = dir / "mtllib.obj";
+  std::ofstream(file, std::ios::binary) << bytes.substr(1);  // the first byte picked the format
+  EXPECT_EQ(error_of(file).rfind(file.string() + ": PCL could not read the file (", 0), 0u) << error_of(file);
+}
+
 TEST(ScanIO, ASymbolicLinkLoopIsNamedSo) {
   const fs::path dir = test::temp_dir("link_loop");
   fs::create_symlink(dir / "b.ply", dir / "a.ply");
