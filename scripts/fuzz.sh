@@ -5,8 +5,10 @@
 # own files. Inputs that once crashed a reader (fuzz/regressions/<target>/)
 # are run first. A crash leaves its input in build-fuzz/artifacts/ and fails.
 #
-#   bash scripts/fuzz.sh          # 30 s each (what CI runs)
+#   bash scripts/fuzz.sh          # 30 s each
 #   bash scripts/fuzz.sh 600      # 10 minutes each
+#   FUZZ_RUNS=50000 bash scripts/fuzz.sh   # a fixed count of inputs from seed 1,
+#                                          # the same every time (what CI runs)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-30}
@@ -47,8 +49,14 @@ for t in "${targets[@]}"; do
     "$build/fuzz/$t" "$regressions"/* > "$build/$t.regressions.log" 2>&1 \
       || { echo "fuzz: $t crashes again on a kept input (log: $build/$t.regressions.log)"; status=1; }
   fi
-  echo "fuzz: $t for $seconds s"
-  if ! "$build/fuzz/$t" "$corpus/$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+  if [ -n "${FUZZ_RUNS:-}" ]; then
+    limit=(-runs="$FUZZ_RUNS" -seed=1)
+    echo "fuzz: $t, $FUZZ_RUNS inputs from seed 1"
+  else
+    limit=(-max_total_time="$seconds")
+    echo "fuzz: $t for $seconds s"
+  fi
+  if ! "$build/fuzz/$t" "$corpus/$t" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
         -artifact_prefix="$artifacts/$t-" -print_final_stats=1 > "$build/$t.log" 2>&1; then
     echo "fuzz: $t found a crash (log: $build/$t.log; input: $(ls "$artifacts"/$t-* 2>/dev/null | head -1))"
     status=1

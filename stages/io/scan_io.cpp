@@ -236,6 +236,9 @@ void check_ply(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   const PlyHeader h = read_ply_header(file, in);
   if (!h.ended) return;  // not a header we can read: PCL says what is wrong
+  if (std::none_of(h.elements.begin(), h.elements.end(), [](const PlyHeader::Element& e) { return e.name == "vertex"; }))
+    fail(file, "its PLY header declares no vertex element (elements: " +
+                   (h.elements.empty() ? std::string("none") : declared_counts(h)) + ")");
   std::error_code ec;
   const unsigned long long size = fs::file_size(file, ec);
   if (ec) return;

@@ -173,6 +173,11 @@ TEST(ScanIO, APlyHeaderLineItDoesNotKnowIsRefused) {
   const fs::path typo = test::write_text(dir / "typo.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty flot x\nend_header\n0\n");
   EXPECT_EQ(error_of(typo), typo.string() + ": line 4 of the PLY header, \"property flot x\", is not \"property TYPE "
                                             "NAME\" with a PLY type");
+  // Found by fuzz/fuzz_scan: no element named "vertex" (UBSan: a reference to
+  // the first of no points).
+  const fs::path no_vertex = test::write_text(dir / "no_vertex.ply", "ply\nformat ascii 1.0\nelement uint8vertex 1\n"
+                                                                     "property float x\nend_header\n0\n");
+  EXPECT_EQ(error_of(no_vertex), no_vertex.string() + ": its PLY header declares no vertex element (elements: uint8vertex 1)");
   const fs::path not_ply = test::write_text(dir / "not.ply", "solid cube\n");
   EXPECT_EQ(error_of(not_ply), not_ply.string() + ": line 1 of the PLY header, \"solid cube\", is not \"ply\": not a PLY file");
 }
