@@ -2,7 +2,11 @@
 # Installs, builds, and runs every test.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+root=$PWD
 bash scripts/build.sh
 build=${BUILD_DIR:-build}
 cd "$build"
 ctest --output-on-failure -j "${JOBS:-2}"
+# The readers' fuzzers, a fixed seeded run each, and the inputs that once crashed them.
+cd "$root"
+FUZZ_RUNS=${FUZZ_RUNS:-50000} bash scripts/fuzz.sh
