@@ -17,8 +17,6 @@ if(CCACHE_PROGRAM)
 endif()
 
 option(NEURALTAILOR_BUILD_TESTS "Build the tests" ON)
-# Sanitizers for every target: "address,undefined" (scripts/sanitize.sh).
-set(NEURALTAILOR_SANITIZE "" CACHE STRING "Sanitizers to build every target with, e.g. address,undefined")
 # libFuzzer targets under fuzz/ (clang only; scripts/fuzz.sh).
 option(NEURALTAILOR_FUZZ "Build the libFuzzer targets (clang)" OFF)
 if(NEURALTAILOR_FUZZ)
@@ -27,9 +25,6 @@ if(NEURALTAILOR_FUZZ)
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -g)
   add_link_options(-fsanitize=address,undefined)
-elseif(NEURALTAILOR_SANITIZE)
-  add_compile_options(-fsanitize=${NEURALTAILOR_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
-  add_link_options(-fsanitize=${NEURALTAILOR_SANITIZE})
 endif()
 option(NEURALTAILOR_WITH_PCL "Build the PCL stages, the runner and the command (off: garment/ and nn/ only)" ON)
 
