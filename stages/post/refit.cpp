@@ -9,7 +9,7 @@
 #include "stages/pcl/sampling.hpp"
 #include "stages/io/scan_io.hpp"
 #include "stages/synth/body_option.hpp"
-#include "synth/pattern_drape.hpp"
+#include "stages/synth/draped_mesh.hpp"
 
 #include <chrono>
 #include <sstream>
@@ -63,9 +63,7 @@ class Refit : public Stage {
 
   // Area-sampled both ways where the input is a mesh; its points where it is a cloud.
   Chamfer chamfer_to_input(const Packet& packet, const synth::PatternDrape& d, const Eigen::Isometry3d& to_input) const {
-    TriangleMesh draped;
-    draped.vertices = d.result.positions.cast<float>();
-    draped.faces = d.faces;
+    const Mesh draped = draped_mesh(d);
     const std::uint64_t seed = std::hash<std::string>{}(packet.id);
     const Eigen::MatrixX3f on_draped = sample_surface(draped, samples_, seed).points;
     Eigen::MatrixX3f on_input;
