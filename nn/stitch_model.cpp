@@ -3,6 +3,8 @@
 #include "garment/placement.hpp"
 
 #include <algorithm>
+#include <functional>
+#include <map>
 #include <set>
 #include <stdexcept>
 #include <tuple>
@@ -95,16 +97,37 @@ std::vector<Stitch> predict_stitches(StitchMlp& model, const StitchModelInfo& in
     return !classes.count({k.class_a, k.class_b});
   };
   std::set<std::pair<std::string, int>> used;
+  std::map<std::string, std::string> piece;  // panel -> a panel of the same sewn piece (union-find)
+  for (const Panel& panel : pattern.panels) piece[panel.name] = panel.name;
+  std::function<std::string(const std::string&)> root = [&](const std::string& n) {
+    return piece[n] == n ? n : piece[n] = root(piece[n]);
+  };
   std::vector<Stitch> out;
-  for (const auto& s : scored) {
-    if (s.probability <= threshold) break;
-    if (refused(s.pair)) continue;
-    const auto a = std::make_pair(s.pair.a.panel, s.pair.a.edge), b = std::make_pair(s.pair.b.panel, s.pair.b.edge);
-    if (used.count(a) || used.count(b)) continue;  // an edge joins one stitch: the most probable
+  auto take = [&](const EdgePair& pair) {
+    const auto a = std::make_pair(pair.a.panel, pair.a.edge), b = std::make_pair(pair.b.panel, pair.b.edge);
+    if (used.count(a) || used.count(b)) return false;  // an edge joins one stitch: the most probable
     used.insert(a);
     used.insert(b);
-    out.push_back({s.pair.a, s.pair.b});
+    piece[root(pair.a.panel)] = root(pair.b.panel);
+    out.push_back({pair.a, pair.b});
+    return true;
+  };
+  for (const auto& s : scored) {
+    if (s.probability <= threshold) break;
+    if (!refused(s.pair)) take(s.pair);
   }
+  // A garment is one piece: while some panels are sewn to none of the others,
+  // join them by the most probable free pair of edges between two pieces,
+  // one the kinds of seam allow where there is one.
+  for (bool allowed_only : {true, false})
+    for (bool joined = true; joined;) {
+      joined = false;
+      for (const auto& s : scored)
+        if (root(s.pair.a.panel) != root(s.pair.b.panel) && !(allowed_only && refused(s.pair)) && take(s.pair)) {
+          joined = true;
+          break;
+        }
+    }
   return out;
 }
 

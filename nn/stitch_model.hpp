@@ -2,7 +2,8 @@
 // Stitches from the stitch MLP: every pair of edges of different panels is
 // scored; pairs above the threshold are taken most probable first, each edge
 // joining at most one stitch, and (when the model lists the kinds of seam of
-// its training garments) only where those garments would have a seam.
+// its training garments) only where those garments would have a seam; then
+// panels left apart are joined, so that the garment is one piece.
 
 #include "garment/pattern.hpp"
 #include "nn/model_file.hpp"
@@ -45,6 +46,8 @@ std::set<SeamKind> seam_kinds(const std::vector<Pattern>& patterns);
 // edge count) are sewn together, those two are sewn in no other way; two
 // panels of classes it never sews together are not sewn; and two of classes
 // it sews together, in shapes it never shows together, are left to the model.
+// A garment is one piece: panels the pairs above the threshold leave apart
+// are joined by the most probable free pairs below it (allowed ones first).
 std::vector<Stitch> predict_stitches(StitchMlp& model, const StitchModelInfo& info, const Pattern& pattern,
                                      double threshold = 0.5, std::vector<ScoredPair>* scores = nullptr);
 

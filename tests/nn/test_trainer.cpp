@@ -135,6 +135,33 @@ TEST(StitchInference, OnlyKindsOfSeamTheTrainingGarmentsHaveAreStitched) {
   for (const auto& s : free) EXPECT_TRUE(s.a.panel == "top_front" || s.b.panel == "top_front") << s.a.panel << " " << s.b.panel;
 }
 
+TEST(StitchInference, PanelsLeftApartAreJoinedIntoOnePiece) {
+  const Pattern p = with_classes(test::three_panel_pattern());
+  StitchMlp model{StitchMlpOptions{}};
+  {
+    torch::NoGradGuard g;
+    // Every pair equally unlikely (p = sigmoid(-3), below the threshold).
+    for (auto& param : model->named_parameters()) param.value().fill_(param.key().find("bias") != std::string::npos ? -3.0 : 0.0);
+  }
+  // Without the kinds: the fewest stitches that make one piece, 3 panels by 2.
+  const auto any = predict_stitches(model, StitchModelInfo{}, p, 0.5);
+  ASSERT_EQ(any.size(), 2u);
+  std::set<std::string> sewn;
+  for (const auto& s : any) sewn.insert(s.a.panel), sewn.insert(s.b.panel);
+  EXPECT_EQ(sewn.size(), 3u);
+  // With the truth's kinds, the joining stitches are kinds of the truth's
+  // (the sleeve only to the front, as the truth sews it).
+  StitchModelInfo info;
+  info.seams = seam_kinds({p});
+  const auto kinds = predict_stitches(model, info, p, 0.5);
+  ASSERT_EQ(kinds.size(), 2u);
+  for (const auto& s : kinds) EXPECT_TRUE(info.seams.count(seam_kind(p, s.a, s.b))) << s.a.panel << " " << s.b.panel;
+  // Kinds that allow no pair at all: the panels are still joined.
+  StitchModelInfo none;
+  none.seams.insert(SeamKind{"nothing", 0, 1, "nothing_else", 0, 1});
+  EXPECT_EQ(predict_stitches(model, none, p, 0.5).size(), 2u);
+}
+
 // A dataset of 2 types x 4 samples on disk: the three-panel pattern, scaled, and a flat mesh of its panels.
 fs::path tiny_dataset() {
   const fs::path root = fs::temp_directory_path() / ("nt_tiny_dataset_" + std::to_string(::getpid()));
