@@ -32,7 +32,7 @@ struct StageSlot {
 
 // Which files of an input folder are inputs (shell globs on the file name).
 struct InputSelection {
-  std::vector<std::string> include{"*.ply", "*.obj", "*.pcd", "*.xyz", "*.txt"};
+  std::vector<std::string> include{"*.ply", "*.obj", "*.stl", "*.pcd", "*.xyz", "*.txt"};
   std::vector<std::string> exclude{"*_segmentation.txt"};
 };
 

@@ -23,15 +23,15 @@ corpus=$build/corpus
 artifacts=$build/artifacts
 rm -rf "$corpus" "$artifacts" && mkdir -p "$artifacts"
 # Seeds: every file of the kind the target reads. fuzz_scan's first byte picks
-# the format (ply obj pcd xyz txt), so its seeds carry it.
+# the format (ply obj stl pcd xyz txt), so its seeds carry it.
 python3 - "$corpus" <<'PY'
 import glob, os, sys
 root = sys.argv[1]
 def put(target, name, data):
     os.makedirs(os.path.join(root, target), exist_ok=True)
     open(os.path.join(root, target, name), "wb").write(data)
-formats = [".ply", ".obj", ".pcd", ".xyz", ".txt"]
-scans = glob.glob("tests/data/scans/**/*.*", recursive=True) + glob.glob("tests/data/bad/*.*")
+formats = [".ply", ".obj", ".stl", ".pcd", ".xyz", ".txt"]
+scans = glob.glob("tests/data/scans/**/*.*", recursive=True) + glob.glob("tests/data/stl/*.*") + glob.glob("tests/data/bad/*.*")
 for i, f in enumerate(sorted(scans)):
     ext = os.path.splitext(f)[1].lower()
     if ext in formats and os.path.getsize(f) < 200000:

@@ -10,12 +10,20 @@
 #include <pcl/io/obj_io.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
+#include <pcl/io/vtk_lib_io.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <vtkObject.h>
+
+#include <unistd.h>
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <mutex>
 #include <vector>
@@ -40,7 +48,10 @@ std::string lower(std::string s) {
 void quiet_pcl() {
   // PCL prints its own complaints and carries on; we check its results and say what is wrong.
   static std::once_flag once;
-  std::call_once(once, [] { pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS); });
+  std::call_once(once, [] {
+    pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);
+    vtkObject::GlobalWarningDisplayOff();  // VTK's STL reader, likewise
+  });
 }
 
 // A PCL reader's result; what it throws (std::out_of_range from a line it
@@ -267,15 +278,18 @@ std::size_t obj_face_line(const fs::path& file, std::size_t face) {
 // PCL's OBJ reader takes the values of "v", "vn" and "vt" lines by position
 // without counting them: a vertex line with two numbers crashed it (found by
 // fuzz/fuzz_scan). Each such line must hold numbers, as many as the format
-// allows; a face, vertex references.
-void check_obj(const fs::path& file) {
+// allows; a face, vertex references. Returns whether the file names material
+// libraries ("mtllib" lines), which PCL would go and read.
+bool check_obj(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::string line, key, token;
   std::size_t number = 0;
+  bool materials = false;
   while (std::getline(in, line)) {
     ++number;
     std::istringstream words(line);
     if (!(words >> key) || key[0] == '#') continue;
+    if (key.compare(0, 6, "mtllib") == 0) materials = true;
     std::size_t least = 0, most = 0;
     if (key == "v") least = 3, most = 7;  // x y z [w], or x y z r g b [a]
     else if (key == "vn") least = most = 3;
@@ -295,6 +309,94 @@ void check_obj(const fs::path& file) {
                      (key == "f" ? std::string("at least 3") : least == most ? std::to_string(least)
                                                                             : std::to_string(least) + " to " + std::to_string(most)));
   }
+  return materials;
+}
+
+// A copy of an OBJ with its "mtllib" lines made comments (same line numbers),
+// removed when it goes: the geometry needs no materials, and PCL's material
+// reader hung on a named file it could not make sense of (found by
+// fuzz/fuzz_scan).
+class ObjWithoutMaterials {
+ public:
+  explicit ObjWithoutMaterials(const fs::path& file) {
+    static std::atomic<unsigned> serial{0};
+    path_ = fs::temp_directory_path() /
+            ("neuraltailor_obj_" + std::to_string(::getpid()) + "_" + std::to_string(serial++) + ".obj");
+    std::ifstream in(file, std::ios::binary);
+    std::ofstream out(path_, std::ios::binary | std::ios::trunc);
+    std::string line;
+    while (std::getline(in, line)) {
+      const auto start = line.find_first_not_of(" \t");
+      if (start != std::string::npos && line.compare(start, 6, "mtllib") == 0) line = "#";
+      out << line << '\n';
+    }
+    if (!out.flush()) fail(file, "could not copy it without its material lines to " + path_.string());
+  }
+  ~ObjWithoutMaterials() {
+    std::error_code ec;
+    fs::remove(path_, ec);
+  }
+  ObjWithoutMaterials(const ObjWithoutMaterials&) = delete;
+  ObjWithoutMaterials& operator=(const ObjWithoutMaterials&) = delete;
+  const fs::path& path() const { return path_; }
+
+ private:
+  fs::path path_;
+};
+
+// STL comes binary (an 80-byte header, a triangle count, 50 bytes per
+// triangle) or ASCII ("solid", then facets of three "vertex x y z" lines).
+// VTK's reader (through PCL) says little when a file is neither: checked here
+// that a binary file's size matches its count, and that every ASCII vertex
+// line holds three numbers, in whole facets.
+void check_stl(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  const std::uintmax_t size = fs::file_size(file);
+  char head[84] = {};
+  in.read(head, sizeof head);
+  std::uint32_t count = 0;
+  if (size >= 84) std::memcpy(&count, head + 80, 4);  // little-endian, as STL is written
+  if (size >= 84 && size == 84 + 50 * std::uintmax_t(count)) {
+    if (count == 0) fail(file, "binary STL with no triangles");
+    return;
+  }
+  std::string first(head, std::size_t(in.gcount()));
+  const auto word = first.find_first_not_of(" \t\r\n");
+  // Binary files may begin with "solid" too; text has no control bytes.
+  const bool text = std::none_of(first.begin(), first.end(), [](char c) {
+    return (unsigned char)c < 32 && c != '\t' && c != '\n' && c != '\r';
+  });
+  if (!text || word == std::string::npos || lower(first.substr(word, 5)) != "solid") {
+    if (size < 84) fail(file, "neither ASCII STL (it does not start with \"solid\") nor binary STL (" + std::to_string(size) +
+                                  " bytes, shorter than the 84-byte header)");
+    fail(file, std::string(text ? "neither ASCII STL (it does not start with \"solid\") nor binary STL" : "binary STL") +
+                   " (its header declares " +
+                   std::to_string(count) + " triangles, " + std::to_string(84 + 50 * std::uintmax_t(count)) +
+                   " bytes, but the file has " + std::to_string(size) + ": truncated, or a damaged header)");
+  }
+  in.clear();
+  in.seekg(0);
+  std::string line, key, token;
+  std::size_t number = 0, vertices = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    std::istringstream words(line);
+    if (!(words >> key)) continue;
+    key = lower(key);
+    if (key == "endloop" && vertices % 3 != 0)
+      fail(file, "line " + std::to_string(number) + ": a facet ends after " + std::to_string(vertices % 3) +
+                     " vertices, a triangle needs 3");
+    if (key != "vertex") continue;
+    std::size_t n = 0;
+    while (words >> token) {
+      if (!is_number(token)) fail(file, "line " + std::to_string(number) + ": \"" + shortened(token) + "\" is not a number");
+      ++n;
+    }
+    if (n != 3) fail(file, "line " + std::to_string(number) + ": \"vertex\" with " + std::to_string(n) + " values, expected 3");
+    ++vertices;
+  }
+  if (vertices == 0) fail(file, "ASCII STL with no triangles (no \"vertex\" lines)");
+  if (vertices % 3 != 0) fail(file, "ASCII STL with " + std::to_string(vertices) + " vertices, not whole triangles");
 }
 
 // A PCD header says how its points are laid out; PCL's reader trusts it
@@ -397,7 +499,7 @@ Mesh to_mesh(const fs::path& file, const pcl::PointCloud<pcl::PointXYZ>& vertice
 }  // namespace
 
 const std::vector<std::string>& scan_extensions() {
-  static const std::vector<std::string> ext{".ply", ".obj", ".pcd", ".xyz", ".txt"};
+  static const std::vector<std::string> ext{".ply", ".obj", ".stl", ".pcd", ".xyz", ".txt"};
   return ext;
 }
 
@@ -409,22 +511,35 @@ Scan read_scan(const fs::path& file, double to_cm) {
   const std::string ext = lower(file.extension().string());
   const auto& known = scan_extensions();
   if (std::find(known.begin(), known.end(), ext) == known.end())
-    fail(file, "unknown extension '" + ext + "' (supported: .ply .obj .pcd .xyz .txt)");
+  {
+    std::string names;
+    for (const auto& e : known) names += (names.empty() ? "" : " ") + e;
+    fail(file, "unknown extension '" + ext + "' (supported: " + names + ")");
+  }
   if (fs::file_size(file, ec) == 0) fail(file, "file is empty");
   if (!std::ifstream(file).good()) fail(file, "cannot open the file for reading");
 
   pcl::PointCloud<pcl::PointXYZ> points;
   std::vector<pcl::Vertices> polygons;
   if (ext == ".ply" || ext == ".obj") {
+    std::optional<ObjWithoutMaterials> copy;
     if (ext == ".ply") check_ply(file);
-    else check_obj(file);
+    else if (check_obj(file)) copy.emplace(file);
     pcl::PolygonMesh poly;
     const int rc = pcl_read(file, [&] {
-      return ext == ".ply" ? pcl::io::loadPLYFile(file.string(), poly) : pcl::io::loadOBJFile(file.string(), poly);
+      return ext == ".ply" ? pcl::io::loadPLYFile(file.string(), poly)
+                           : pcl::io::loadOBJFile((copy ? copy->path() : file).string(), poly);
     });
     if (rc < 0) fail(file, "PCL could not read the file (malformed or truncated " + ext.substr(1) + ")");
     if (poly.cloud.data.size() < size_t(poly.cloud.width) * poly.cloud.height * poly.cloud.point_step)
       fail(file, "the file is truncated: fewer vertex data than its header declares");
+    pcl::fromPCLPointCloud2(poly.cloud, points);
+    polygons = std::move(poly.polygons);
+  } else if (ext == ".stl") {
+    check_stl(file);
+    pcl::PolygonMesh poly;
+    if (pcl_read(file, [&] { return pcl::io::loadPolygonFileSTL(file.string(), poly); }) <= 0 || poly.polygons.empty())
+      fail(file, "VTK could not read the STL file (malformed or truncated)");
     pcl::fromPCLPointCloud2(poly.cloud, points);
     polygons = std::move(poly.polygons);
   } else if (ext == ".pcd") {

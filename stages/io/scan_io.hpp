@@ -22,7 +22,7 @@ struct Scan {
 // Extensions read_scan accepts, lower case with the dot.
 const std::vector<std::string>& scan_extensions();
 
-// Reads PLY, OBJ, PCD, XYZ or TXT; scales coordinates by `to_cm`. Throws
+// Reads PLY, OBJ, STL (ASCII or binary), PCD, XYZ or TXT; scales coordinates by `to_cm`. Throws
 // std::runtime_error naming the file and what is wrong with it: missing, empty,
 // unknown extension, unreadable or truncated, no points, non-finite coordinates,
 // faces that reference missing vertices.

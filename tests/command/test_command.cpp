@@ -53,6 +53,16 @@ TEST(Command, VersionAndHelp) {
   Result h = nt_command("--help");
   EXPECT_EQ(h.code, 0);
   EXPECT_NE(h.output.find("neuraltailor run CONFIG --input DIR|FILE --output DIR"), std::string::npos);
+  // --help after a command: that command's part of the usage, nothing else.
+  Result run = nt_command("run configs/neuraltailor.yaml --help");
+  EXPECT_EQ(run.code, 0);
+  EXPECT_EQ(run.output.rfind("usage:\n  neuraltailor run CONFIG --input DIR|FILE --output DIR [options]\n", 0), 0u) << run.output;
+  EXPECT_NE(run.output.find("--shard I/N"), std::string::npos);
+  EXPECT_EQ(run.output.find("neuraltailor validate"), std::string::npos) << run.output;
+  Result stages = nt_command("stages -h");
+  EXPECT_EQ(stages.output.rfind("usage:\n  neuraltailor stages [--verbose]\n", 0), 0u) << stages.output;
+  EXPECT_EQ(stages.output.find("neuraltailor synth"), std::string::npos) << stages.output;
+  EXPECT_EQ(nt_command("frobnicate --help").code, 2);
   Result bad = nt_command("frobnicate");
   EXPECT_EQ(bad.code, 2);
   EXPECT_EQ(bad.output, "neuraltailor: unknown command \"frobnicate\"\n(neuraltailor --help for usage)\n");
@@ -181,10 +191,10 @@ TEST(Command, UnreadableFolderIsReportedAndTheRestGoesOn) {
 
 TEST(Command, UnknownExtensionGivenAsAFile) {
   const auto out = nt::test::temp_dir("cmd") / "out";
-  Result r = nt_command("run " + (data / "configs/points.yaml").string() + " --input " + (data / "bad/unknown.stl").string() +
+  Result r = nt_command("run " + (data / "configs/points.yaml").string() + " --input " + (data / "bad/unknown.fbx").string() +
                         " --output " + out.string());
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.output.find((data / "bad/unknown.stl").string() + ": unknown extension '.stl'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find((data / "bad/unknown.fbx").string() + ": unknown extension '.fbx'"), std::string::npos) << r.output;
 }
 
 TEST(Command, ShardsSplitTheInputs) {

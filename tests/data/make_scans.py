@@ -33,6 +33,24 @@ def ply_binary(path, verts, faces):
         for v in verts: f.write(struct.pack("<3f", *v))
         for t in faces: f.write(struct.pack("<B3i", 3, *t))
 
+def stl_ascii(path, verts, faces):
+    with open(path, "w") as f:
+        f.write("solid tube\n")
+        for t in faces:
+            f.write("  facet normal 0 0 0\n    outer loop\n")
+            for i in t: f.write("      vertex %.4f %.4f %.4f\n" % verts[i])
+            f.write("    endloop\n  endfacet\n")
+        f.write("endsolid tube\n")
+
+def stl_binary(path, verts, faces):
+    with open(path, "wb") as f:
+        f.write(b"solid tube, binary: a header that starts as ASCII STL does".ljust(80, b" "))
+        f.write(struct.pack("<I", len(faces)))
+        for t in faces:
+            f.write(struct.pack("<3f", 0, 0, 0))
+            for i in t: f.write(struct.pack("<3f", *verts[i]))
+            f.write(struct.pack("<H", 0))
+
 def obj(path, verts, faces):
     with open(path, "w") as f:
         for v in verts: f.write("v %.4f %.4f %.4f\n" % v)
@@ -41,6 +59,8 @@ def obj(path, verts, faces):
 verts, faces = tube()
 ply_ascii("scans/tube_mesh.ply", verts, faces)
 obj("scans/skirt_sample/skirt_sample_sim.obj", verts, faces)
+stl_ascii("stl/tube_mesh.stl", verts, faces)
+stl_binary("stl/tube_mesh_binary.stl", verts, faces)
 with open("scans/skirt_sample/skirt_sample_sim_segmentation.txt", "w") as f:
     for v in verts: f.write(("front" if v[2] >= 0 else "back") + "\n")
 with open("scans/tube_points.xyz", "w") as f:
@@ -59,5 +79,13 @@ data = open("bad/full_binary.ply", "rb").read()
 open("bad/truncated.ply", "wb").write(data[: len(data) // 3])
 os.remove("bad/full_binary.ply")
 obj("bad/no_faces.obj", verts[:20], [])
-with open("bad/unknown.stl", "w") as f:
+with open("bad/unknown.fbx", "w") as f:
+    f.write("; FBX 7.4.0 project file\n")
+with open("bad/no_triangles.stl", "w") as f:
     f.write("solid x\nendsolid x\n")
+stl_binary("bad/full_binary.stl", verts, faces)
+data = open("bad/full_binary.stl", "rb").read()
+open("bad/truncated.stl", "wb").write(data[: len(data) // 3])
+os.remove("bad/full_binary.stl")
+with open("bad/vertex_two_numbers.stl", "w") as f:
+    f.write("solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid x\n")

@@ -7,7 +7,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <fstream>
+#include <set>
 
 namespace fs = std::filesystem;
 
@@ -38,6 +42,56 @@ TEST(ScanIO, ReadsAMeshFromPlyAndObjAlike) {
   EXPECT_NEAR(ply.mesh->vertices(0, 1), 60.0f, 1e-4f);
 }
 
+// Each triangle as its three corners, rounded to 0.1 mm and sorted: the same
+// surface whatever order and numbering a format gives its vertices.
+std::multiset<std::array<long, 9>> triangles_of(const Mesh& m) {
+  std::multiset<std::array<long, 9>> out;
+  for (Eigen::Index f = 0; f < m.faces.rows(); ++f) {
+    std::array<std::array<long, 3>, 3> c;
+    for (int k = 0; k < 3; ++k)
+      for (int d = 0; d < 3; ++d) c[size_t(k)][size_t(d)] = std::lround(m.vertices(m.faces(f, k), d) * 1e3);
+    std::sort(c.begin(), c.end());
+    std::array<long, 9> t;
+    for (int k = 0; k < 9; ++k) t[size_t(k)] = c[size_t(k / 3)][size_t(k % 3)];
+    out.insert(t);
+  }
+  return out;
+}
+
+TEST(ScanIO, ReadsStlAsciiAndBinaryAsTheSameMesh) {
+  const Scan ply = read_scan(data / "scans/tube_mesh.ply");
+  const Scan ascii = read_scan(data / "stl/tube_mesh.stl");
+  const Scan binary = read_scan(data / "stl/tube_mesh_binary.stl");  // its header starts with "solid" too
+  ASSERT_TRUE(ascii.mesh && binary.mesh);
+  // STL repeats each corner per triangle; shared corners become one vertex again.
+  EXPECT_EQ(ascii.mesh->vertices.rows(), 16 * 9);
+  EXPECT_EQ(binary.mesh->vertices.rows(), 16 * 9);
+  EXPECT_EQ(ascii.mesh->faces.rows(), 2 * 16 * 8);
+  EXPECT_EQ(triangles_of(*ascii.mesh), triangles_of(*ply.mesh));
+  EXPECT_EQ(triangles_of(*binary.mesh), triangles_of(*ply.mesh));
+  // Units apply as to every format.
+  const Scan metres = read_scan(data / "stl/tube_mesh.stl", /*to_cm=*/100.0);
+  EXPECT_NEAR(metres.mesh->vertices.col(1).maxCoeff(), 100.0f * 100.0f, 1e-2f);
+}
+
+TEST(ScanIO, AnObjNamingMaterialLibrariesIsReadWithoutThem) {
+  // PCL reads every material file an OBJ names; one it could not make sense
+  // of hung it (found by fuzz/fuzz_scan). The geometry needs none.
+  const fs::path dir = test::temp_dir("obj_mtllib");
+  const std::string tube = [] {
+    std::ifstream in(data / "scans/skirt_sample/skirt_sample_sim.obj");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }();
+  fs::create_directories(dir / "folder.mtl");
+  const fs::path file = test::write_text(dir / "named.obj", "mtllib folder.mtl missing.mtl\nusemtl cloth\n" + tube);
+  const Scan scan = read_scan(file);
+  ASSERT_TRUE(scan.mesh);
+  EXPECT_EQ(triangles_of(*scan.mesh), triangles_of(*read_scan(data / "scans/tube_mesh.ply").mesh));
+  // Line numbers in messages stay those of the file itself.
+  const fs::path bad = test::write_text(dir / "bad.obj", "mtllib missing.mtl\nv 1 2\n");
+  EXPECT_EQ(error_of(bad), bad.string() + ": line 2: \"v\" with 2 values, expected 3 to 7");
+}
+
 TEST(ScanIO, ReadsCloudsAndConvertsUnits) {
   const Scan xyz = read_scan(data / "scans/tube_points.xyz", /*to_cm=*/100.0);
   const Scan pcd = read_scan(data / "scans/tube_points.pcd");
@@ -54,8 +108,15 @@ TEST(ScanIO, BadFilesSayWhatIsWrong) {
   const fs::path bad = data / "bad";
   EXPECT_EQ(error_of(bad / "empty.ply"), (bad / "empty.ply").string() + ": file is empty");
   EXPECT_EQ(error_of(bad / "nan.xyz"), (bad / "nan.xyz").string() + ": point 1 has a non-finite coordinate (4, nan, 6)");
-  EXPECT_EQ(error_of(bad / "unknown.stl"),
-            (bad / "unknown.stl").string() + ": unknown extension '.stl' (supported: .ply .obj .pcd .xyz .txt)");
+  EXPECT_EQ(error_of(bad / "unknown.fbx"),
+            (bad / "unknown.fbx").string() + ": unknown extension '.fbx' (supported: .ply .obj .stl .pcd .xyz .txt)");
+  EXPECT_EQ(error_of(bad / "no_triangles.stl"),
+            (bad / "no_triangles.stl").string() + ": ASCII STL with no triangles (no \"vertex\" lines)");
+  EXPECT_EQ(error_of(bad / "truncated.stl"),
+            (bad / "truncated.stl").string() + ": binary STL (its header declares 256 triangles, 12884 bytes, but the file "
+                                                "has 4294: truncated, or a damaged header)");
+  EXPECT_EQ(error_of(bad / "vertex_two_numbers.stl"),
+            (bad / "vertex_two_numbers.stl").string() + ": line 5: \"vertex\" with 2 values, expected 3");
   EXPECT_EQ(error_of(bad / "missing.ply"), (bad / "missing.ply").string() + ": does not exist");
   EXPECT_EQ(error_of(bad), bad.string() + ": is a folder, expected a scan file");
   const std::string truncated = error_of(bad / "truncated.ply");
