@@ -89,6 +89,18 @@ Plugins: folders or .so files under `plugins:` in the config, and the
 Exit status: 0 success, 1 some inputs failed, 2 usage or configuration error.
 )";
 
+// The part of the usage text about one command: its lines from
+// "  neuraltailor COMMAND" to the next command; empty for an unknown one.
+std::string command_usage(const std::string& command) {
+  const std::string text = kUsage, start = "\n  neuraltailor " + command;
+  size_t from = text.find(start + " ");
+  if (from == std::string::npos) from = text.find(start + "\n");
+  if (from == std::string::npos) return "";
+  size_t to = text.find("\n  neuraltailor ", from + 1);
+  if (to == std::string::npos) to = text.find("\n\n", from + 1);
+  return "usage:" + text.substr(from, to - from) + "\n";
+}
+
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -223,6 +235,16 @@ int main(int argc, char** argv) {
     std::fputs(kUsage, stdout);
     return 0;
   }
+  for (int i = 2; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
+      const std::string usage = command_usage(command);
+      if (usage.empty()) {
+        std::fprintf(stderr, "neuraltailor: unknown command \"%s\"\n(neuraltailor --help for usage)\n", command.c_str());
+        return 2;
+      }
+      std::fputs(usage.c_str(), stdout);
+      return 0;
+    }
   if (command == "--version") {
     std::printf("neuraltailor %s (plugin ABI %d)\n", NT_VERSION, NT_ABI_VERSION);
     return 0;
