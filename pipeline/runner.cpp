@@ -19,7 +19,9 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <map>
 #include <set>
 #include <thread>
@@ -352,6 +354,37 @@ RunSummary run_folder(const Pipeline& pipeline, const RunOptions& options) {
   return run_jobs(pipeline, shard(jobs, options.shard_index, options.shard_count), options, std::move(unreadable));
 }
 
+namespace {
+
+// The finished entries of the report an earlier run left (output folder,
+// relative to the output root ->
+// its status, seconds, warnings and metrics), carried through runs that
+// skipped them; none when there is no readable report.
+std::map<std::string, nlohmann::json> earlier_entries(const fs::path& report) {
+  std::map<std::string, nlohmann::json> out;
+  std::error_code ec;
+  if (!fs::is_regular_file(report, ec)) return out;
+  try {
+    std::ifstream in(report);
+    const nlohmann::json old = nlohmann::json::parse(in);
+    const fs::path root = old.at("output").get<std::string>();
+    for (const auto& e : old.at("inputs")) {
+      if (!e.contains("output")) continue;
+      nlohmann::json kept = e.value("status", "") == "skipped" ? e.value("earlier", nlohmann::json()) : e;
+      if (kept.is_null()) continue;
+      kept.erase("input");
+      kept.erase("output");
+      out[fs::path(e.at("output").get<std::string>()).lexically_relative(root).string()] = kept;
+    }
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "warning: %s: the earlier run report is unreadable (%s); its entries are not kept\n",
+                 report.string().c_str(), e.what());
+  }
+  return out;
+}
+
+}  // namespace
+
 RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, const RunOptions& options,
                     std::vector<InputResult> earlier) {
   const auto start = std::chrono::steady_clock::now();
@@ -458,6 +491,12 @@ RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, cons
   report["shard"] = {{"index", options.shard_index}, {"count", options.shard_count}};
   report["threads"] = threads;
   report["batch"] = int(batch);
+  const std::string name = options.shard_count > 1
+                               ? "run_report." + shard_name(options.shard_index, options.shard_count) + ".json"
+                               : "run_report.json";
+  summary.report = options.output / name;
+  // What an earlier run found for the inputs this one skips is kept with them.
+  const std::map<std::string, nlohmann::json> before = earlier_entries(summary.report);
   report["inputs"] = nlohmann::json::array();
   for (const auto& r : summary.results) {
     if (r.status == "ok") ++summary.ok;
@@ -469,6 +508,9 @@ RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, cons
     if (!r.error.empty()) j["error"] = r.error;
     if (!r.warnings.empty()) j["warnings"] = r.warnings;
     if (!r.metrics.empty()) j["metrics"] = r.metrics;
+    if (r.status == "skipped")
+      if (const auto it = before.find(r.output.lexically_relative(options.output).string()); it != before.end())
+        j["earlier"] = it->second;
     report["inputs"].push_back(j);
   }
   report["counts"] = {{"ok", summary.ok}, {"skipped", summary.skipped}, {"failed", summary.failed}};
@@ -477,10 +519,6 @@ RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, cons
     report["interrupted"] = true;
   }
   report["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  const std::string name = options.shard_count > 1
-                               ? "run_report." + shard_name(options.shard_index, options.shard_count) + ".json"
-                               : "run_report.json";
-  summary.report = options.output / name;
   // File names are bytes, JSON strings UTF-8: a name that is not valid UTF-8
   // is written with U+FFFD in place of its bad bytes rather than losing the report.
   write_file_atomic(summary.report, report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");

@@ -92,6 +92,33 @@ TEST_F(RunnerTest, SkipsCompletedInputsUnlessOverwrite) {
   EXPECT_FALSE(fs::exists(out / ".b.old"));
 }
 
+TEST_F(RunnerTest, ARunThatSkipsInputsKeepsWhatTheEarlierRunReportedOfThem) {
+  test::write_text(in / "a.txt", "a");
+  test::write_text(in / "b.txt", "b");
+  run();
+  auto first = nlohmann::json::parse(read(out / "run_report.json"));
+  ASSERT_EQ(first["inputs"][0]["status"], "ok");
+  const double seconds = first["inputs"][0]["seconds"];
+  // A third input, then a run and one more: a and b were done two runs ago.
+  test::write_text(in / "c.txt", "c");
+  run();
+  run();
+  const auto report = nlohmann::json::parse(read(out / "run_report.json"));
+  ASSERT_EQ(report["inputs"].size(), 3u);
+  for (const auto& e : report["inputs"]) {
+    EXPECT_EQ(e["status"], "skipped");
+    ASSERT_TRUE(e.contains("earlier")) << e.dump();
+    EXPECT_EQ(e["earlier"]["status"], "ok");
+    EXPECT_FALSE(e["earlier"].contains("earlier"));  // one level, however many runs skipped it
+  }
+  EXPECT_EQ(report["inputs"][0]["earlier"]["seconds"].get<double>(), seconds);
+  EXPECT_EQ(report["counts"]["skipped"], 3);
+  // An unreadable earlier report loses nothing of this run.
+  test::write_text(out / "run_report.json", "{ not json");
+  EXPECT_EQ(run().skipped, 3);
+  EXPECT_FALSE(nlohmann::json::parse(read(out / "run_report.json"))["inputs"][0].contains("earlier"));
+}
+
 TEST_F(RunnerTest, ResumesAfterAnInterruption) {
   test::write_text(in / "a.txt", "a");
   test::write_text(in / "b.txt", "b");
