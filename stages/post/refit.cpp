@@ -2,6 +2,7 @@
 // body by the project's simulator (synth/pattern_drape.hpp), as
 // configs/drape_patterns.yaml would, and the draped garment is compared with
 // the input (symmetric Chamfer distance, cm). The pattern is not changed.
+#include "garment/errors.hpp"
 #include "garment/mesh_sampling.hpp"
 #include "garment/placement.hpp"
 #include "pipeline/registry.hpp"
@@ -12,6 +13,7 @@
 #include "stages/synth/draped_mesh.hpp"
 
 #include <chrono>
+#include <optional>
 #include <sstream>
 
 namespace nt {
@@ -43,17 +45,26 @@ class Refit : public Stage {
 
     synth::PanelMeshOptions mesh_options;
     mesh_options.edge_cm = edge_cm_;
-    const synth::PatternDrape drape = synth::drape_pattern(placed, body_.model().field, settings_, mesh_options);
-    const synth::DrapeResult& d = drape.result;
-    packet.metrics["refit.sewn"] = d.passed ? 1 : 0;
-    packet.metadata["refit.sewn"] = d.passed ? "yes" : "no: " + d.failure;
-    if (!d.passed) {
-      const std::string why = "refit: the pattern cannot be sewn: " + d.failure;
+    // A panel whose outline cannot be meshed cannot be sewn either: the
+    // pattern is still the prediction, and the fit check says why.
+    std::optional<synth::PatternDrape> drape;
+    std::string failure;
+    try {
+      drape.emplace(synth::drape_pattern(placed, body_.model().field, settings_, mesh_options));
+      if (!drape->result.passed) failure = drape->result.failure;
+    } catch (const PatternError& e) {
+      failure = e.what();
+    }
+    packet.metrics["refit.sewn"] = failure.empty() ? 1 : 0;
+    packet.metadata["refit.sewn"] = failure.empty() ? "yes" : "no: " + failure;
+    if (!failure.empty()) {
+      const std::string why = "refit: the pattern cannot be sewn: " + failure;
       if (must_sew_) throw StageError(why);
       packet.warnings.push_back(why);
     }
-    if (d.finite) {
-      const Chamfer c = chamfer_to_input(packet, drape, to_input);
+    if (drape && drape->result.finite) {
+      const synth::PatternDrape& d = *drape;
+      const Chamfer c = chamfer_to_input(packet, d, to_input);
       packet.metrics["refit.chamfer_cm"] = c.symmetric();
       packet.metrics["refit.input_to_draped_cm"] = c.a_to_b;
       packet.metrics["refit.draped_to_input_cm"] = c.b_to_a;

@@ -76,5 +76,21 @@ TEST(Refit, APatternThatCannotBeSewnSaysWhy) {
   EXPECT_THROW(refit("must_sew: true").run(strict), StageError);
 }
 
+TEST(Refit, APanelThatCannotBeMeshedIsAPatternThatCannotBeSewn) {
+  // The front's outline folded over itself: two vertices swapped.
+  Packet p = skirt_packet();
+  Panel& front = *p.pattern->find("skirt_front");
+  std::swap(front.vertices[1], front.vertices[2]);
+  refit("").run(p);  // a warning, not the input's failure
+  EXPECT_EQ(p.metrics.at("refit.sewn"), 0);
+  EXPECT_EQ(p.metrics.count("refit.chamfer_cm"), 0u);  // nothing was draped to measure
+  ASSERT_EQ(p.warnings.size(), 1u);
+  EXPECT_EQ(p.warnings[0], "refit: the pattern cannot be sewn: panel 'skirt_front': its sampled outline crosses itself "
+                           "and cannot be meshed");
+  Packet strict = skirt_packet();
+  std::swap(strict.pattern->find("skirt_front")->vertices[1], strict.pattern->find("skirt_front")->vertices[2]);
+  EXPECT_THROW(refit("must_sew: true").run(strict), StageError);
+}
+
 }  // namespace
 }  // namespace nt
