@@ -25,6 +25,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <numeric>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -341,10 +342,25 @@ std::vector<std::string> open_loops_of(const fs::path& summary) {
   return j["open_loops"].get<std::vector<std::string>>();
 }
 
+// The fit check of a pipeline with post.refit, per set: how many predictions
+// sew, and how far (symmetric Chamfer) the sewn garments lie from the inputs.
+struct RefitStats {
+  int sewn = 0, patterns = 0;
+  std::vector<double> chamfer_cm;  // of the sewn ones
+};
+
 struct EvalResult {
   nn::Evaluation evaluation;
   std::map<std::string, std::pair<int, int>> draped;  // per set: (draped with every gate passed, patterns)
+  std::map<std::string, RefitStats> refit;            // per set, when the pipeline has post.refit
 };
+
+double median_of(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
 
 EvalResult evaluate_through_pipeline(const EvalPlan& plan) {
   nn::ShapeModelInfo info;
@@ -384,6 +400,19 @@ EvalResult evaluate_through_pipeline(const EvalPlan& plan) {
   out.evaluation.model = fs::absolute(plan.model).string();
   out.evaluation.stitches = std::any_of(pipeline.stages().begin(), pipeline.stages().end(),
                                         [](const StageSlot& s) { return s.stage->name() == "nn.classify_stitches"; });
+  // The fit check, where the pipeline re-drapes its patterns (post.refit):
+  // results are in job order, one per sample.
+  if (std::any_of(pipeline.stages().begin(), pipeline.stages().end(),
+                  [](const StageSlot& s) { return s.stage->name() == "post.refit"; }))
+    for (size_t i = 0; i < samples.size(); ++i) {
+      RefitStats& r = out.refit[samples[i].set];
+      ++r.patterns;  // a failed input or an unsewn pattern counts as not sewn
+      const auto& m = run.results[i].metrics;
+      const auto sewn = m.find("refit.sewn"), chamfer = m.find("refit.chamfer_cm");
+      if (run.results[i].status != "ok" || sewn == m.end() || sewn->second != 1) continue;
+      ++r.sewn;
+      if (chamfer != m.end()) r.chamfer_cm.push_back(chamfer->second);
+    }
   for (const auto& name : set_order) {
     // Unseen types: stitches only where the panel count is right (the paper's rule).
     const bool only_right_count = name == "unseen";
@@ -409,6 +438,23 @@ EvalResult evaluate_through_pipeline(const EvalPlan& plan) {
     }
   }
   return out;
+}
+
+std::string refit_markdown(const EvalResult& r) {
+  if (r.refit.empty()) return "";
+  std::ostringstream s;
+  s << "\n### Fit check: post.refit sews each prediction and measures it against the input\n\n"
+    << "| set | sewn | patterns | share | Chamfer of the sewn, median (cm) | mean (cm) |\n|---|---|---|---|---|---|\n";
+  for (const auto& [set, f] : r.refit) {
+    const double mean = f.chamfer_cm.empty() ? 0
+                                             : std::accumulate(f.chamfer_cm.begin(), f.chamfer_cm.end(), 0.0) /
+                                                   double(f.chamfer_cm.size());
+    char line[200];
+    std::snprintf(line, sizeof line, "| %s | %d | %d | %.1f %% | %.2f | %.2f |\n", set.c_str(), f.sewn, f.patterns,
+                  f.patterns ? 100.0 * f.sewn / f.patterns : 0.0, median_of(f.chamfer_cm), mean);
+    s << line;
+  }
+  return s.str();
 }
 
 std::string drape_markdown(const EvalResult& r) {
@@ -501,12 +547,15 @@ int eval_command(const EvalArgs& a) {
   const bool keep = !a.output.empty();
   plan.output = keep ? fs::path(a.output) : fs::temp_directory_path() / ("neuraltailor_eval_" + std::to_string(::getpid()));
   const EvalResult r = evaluate_through_pipeline(plan);
-  const std::string markdown = nn::evaluation_markdown(r.evaluation) + drape_markdown(r);
+  const std::string markdown = nn::evaluation_markdown(r.evaluation) + drape_markdown(r) + refit_markdown(r);
   std::fputs(markdown.c_str(), stdout);
   if (keep) {
     write_file_atomic(plan.output / "evaluation.md", markdown);
     nlohmann::json j = nlohmann::json::parse(nn::evaluation_json(r.evaluation));
     for (const auto& [set, counts] : r.draped) j["sets"][set]["draped"] = {{"ok", counts.first}, {"patterns", counts.second}};
+    for (const auto& [set, f] : r.refit)
+      j["sets"][set]["refit"] = {{"sewn", f.sewn}, {"patterns", f.patterns}, {"chamfer_cm", f.chamfer_cm},
+                                 {"chamfer_median_cm", median_of(f.chamfer_cm)}};
     j["config"] = fs::absolute(plan.config).string();
     write_file_atomic(plan.output / "evaluation.json", j.dump(2) + "\n");
     std::fprintf(stderr, "written %s/evaluation.md, evaluation.json; the predictions are in %s/predictions\n",

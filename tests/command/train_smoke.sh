@@ -46,6 +46,34 @@ assert row["panel_count_accuracy"] == (1.0 if one["panel_count_correct"] else 0.
 assert one["predicted_panels"] > 0 and one["panel_l2_cm"] > 0, one  # a comparison of something
 print(f"eval and run agree on {sys.argv[3]}: Panel L2 {one['panel_l2_cm']:.4f} cm")
 PY
+# The fit check as an eval column: the same pipeline with post.refit; eval's
+# sewn counts are those the run report's metrics give, input by input.
+python3 - "$work/pipeline.yaml" "$work/refit.yaml" "$src/cache/body" <<'PY'
+import sys
+t = open(sys.argv[1]).read()
+at = t.index("  - stage: io.write_pattern")
+open(sys.argv[2], "w").write(t[:at] + "  - stage: post.refit\n    with: {cache: %s}\n" % sys.argv[3] + t[at:])
+PY
+"$nt" eval "$work/model" --input "$data" --output "$work/eval_refit" --config "$work/refit.yaml" > "$work/eval_refit.md"
+grep -q "### Fit check" "$work/eval_refit.md" || { cat "$work/eval_refit.md"; exit 1; }
+python3 - "$work/eval_refit" <<'PY'
+import json, sys
+j = json.load(open(sys.argv[1] + "/evaluation.json"))
+report = json.load(open(sys.argv[1] + "/predictions/run_report.json"))
+sewn = {e["output"].split("/predictions/")[1]: e["status"] == "ok" and e.get("metrics", {}).get("refit.sewn") == 1
+        for e in report["inputs"]}
+# Every input gets its fit check, sewn or not (the tiny model's patterns need not sew).
+assert all(e["status"] == "ok" and e["metrics"]["refit.sewn"] in (0, 1) for e in report["inputs"]), report["inputs"]
+assert all(e["metrics"]["refit.sewn"] == 1 or any(w.startswith("refit: the pattern cannot be sewn: ") for w in e["warnings"])
+           for e in report["inputs"]), report["inputs"]
+for name, s in j["sets"].items():
+    f = s["refit"]
+    assert f["patterns"] == s["overall"]["patterns"], (name, f)
+    assert f["sewn"] == len(f["chamfer_cm"]) and all(c > 0 for c in f["chamfer_cm"]), f
+total = sum(s["refit"]["sewn"] for s in j["sets"].values())
+assert total == sum(sewn.values()), (total, sewn)
+print("eval's fit check:", {n: (s["refit"]["sewn"], s["refit"]["patterns"]) for n, s in j["sets"].items()})
+PY
 # The noise sweep on the tiny set: a CSV row per level and set, and the plot.
 cat > "$work/sweep.yaml" <<YAML
 sweep:
