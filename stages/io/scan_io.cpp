@@ -10,11 +10,16 @@
 #include <pcl/io/obj_io.h>
 #include <pcl/io/pcd_io.h>
 #include <pcl/io/ply_io.h>
-#include <pcl/io/vtk_lib_io.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <vtkCellArray.h>
+#include <vtkCellArrayIterator.h>
+#include <vtkNew.h>
 #include <vtkObject.h>
+#include <vtkPolyData.h>
+#include <vtkSTLReader.h>
+#include <vtkSmartPointer.h>
 
 #include <unistd.h>
 
@@ -399,6 +404,35 @@ void check_stl(const fs::path& file) {
   if (vertices % 3 != 0) fail(file, "ASCII STL with " + std::to_string(vertices) + " vertices, not whole triangles");
 }
 
+// VTK's STL reader, corners shared by triangles merged into one vertex.
+// (PCL's loadPolygonFileSTL wraps the same reader, but its conversion frees
+// with `delete` what it took with malloc: AddressSanitizer stops there.)
+void read_stl(const fs::path& file, pcl::PointCloud<pcl::PointXYZ>& points, std::vector<pcl::Vertices>& polygons) {
+  const vtkNew<vtkSTLReader> reader;
+  reader->SetFileName(file.string().c_str());
+  reader->MergingOn();
+  reader->Update();
+  vtkPolyData* mesh = reader->GetOutput();
+  if (reader->GetErrorCode() != 0 || !mesh || !mesh->GetPoints() || mesh->GetNumberOfPolys() == 0)
+    fail(file, "VTK could not read the STL file (malformed or truncated)");
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  points.resize(size_t(n));
+  for (vtkIdType i = 0; i < n; ++i) {
+    double p[3];
+    mesh->GetPoint(i, p);
+    points[size_t(i)] = pcl::PointXYZ(float(p[0]), float(p[1]), float(p[2]));
+  }
+  const auto cells = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell()) {
+    vtkIdType count = 0;
+    const vtkIdType* ids = nullptr;
+    cells->GetCurrentCell(count, ids);
+    pcl::Vertices face;
+    for (vtkIdType k = 0; k < count; ++k) face.vertices.push_back(std::uint32_t(ids[k]));
+    polygons.push_back(std::move(face));
+  }
+}
+
 // A PCD header says how its points are laid out; PCL's reader trusts it
 // (a file of one NUL byte crashed it). Checked here: the keys it needs, one
 // SIZE, TYPE (and COUNT) per field, x, y and z among the fields, and points
@@ -537,11 +571,7 @@ Scan read_scan(const fs::path& file, double to_cm) {
     polygons = std::move(poly.polygons);
   } else if (ext == ".stl") {
     check_stl(file);
-    pcl::PolygonMesh poly;
-    if (pcl_read(file, [&] { return pcl::io::loadPolygonFileSTL(file.string(), poly); }) <= 0 || poly.polygons.empty())
-      fail(file, "VTK could not read the STL file (malformed or truncated)");
-    pcl::fromPCLPointCloud2(poly.cloud, points);
-    polygons = std::move(poly.polygons);
+    read_stl(file, points, polygons);
   } else if (ext == ".pcd") {
     check_pcd(file);
     if (pcl_read(file, [&] { return pcl::io::loadPCDFile(file.string(), points); }) < 0)

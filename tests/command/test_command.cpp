@@ -100,6 +100,8 @@ TEST(Command, ValidateReportsTheFirstMistake) {
 }
 
 TEST(Command, ValidateRefusesNnStagesOfTwoModels) {
+  if (nt_command("stages").output.find("nn.encode") == std::string::npos)
+    GTEST_SKIP() << "built without the networks (NEURALTAILOR_WITH_TORCH=OFF)";
   const fs::path root = data.parent_path().parent_path();
   const std::string config = (root / "configs/neuraltailor.yaml").string();
   EXPECT_EQ(nt_command("validate " + config).code, 0);
