@@ -4,7 +4,9 @@
 #include "garment/geometry.hpp"
 #include "garment/placement.hpp"
 
+#include <algorithm>
 #include <map>
+#include <set>
 
 namespace nt {
 namespace {
@@ -96,6 +98,36 @@ void scale_edge(Panel& p, int edge, double factor) {
 
 }  // namespace
 
+std::optional<EdgeRef> mirror_edge(const Pattern& pattern, const EdgeRef& edge, const SymmetryOptions& o) {
+  const Panel* p = pattern.find(edge.panel);
+  if (!p || !usable(*p) || edge.edge < 0 || size_t(edge.edge) >= p->edges.size()) return std::nullopt;
+  // With the panel of the mirror class; a panel of a class that names no
+  // side is its own mirror image, and so is top_front without a
+  // top_front_left (a tee's whole front, not a jacket's half). A panel of a
+  // sided class (sleeve_lf, ..._left) without its partner has none.
+  const std::string partner = mirror_class(class_of(*p));
+  const bool has_partner = !partner.empty() && std::any_of(pattern.panels.begin(), pattern.panels.end(),
+                                                           [&](const Panel& q) { return class_of(q) == partner; });
+  if (!has_partner && !partner.empty() && class_of(*p) != "top_front") return std::nullopt;
+  if (!has_partner) {  // its own mirror image: edge j mirrors to the edge at map[j]
+    std::vector<int> map;
+    const Panel m = mirrored(*p, &map);
+    if (mean_distance(relative_loop(*p), relative_loop(m)) > o.self_distance_cm) return std::nullopt;
+    return EdgeRef{p->name, map[size_t(edge.edge)]};
+  }
+  for (const Panel& q : pattern.panels) {
+    if (class_of(q) != partner || !usable(q) || q.edges.size() != p->edges.size()) continue;
+    if ((centre(*p) - kMirror * centre(q)).norm() > o.pair_distance_cm) continue;
+    // mirrored(q) follows p's loop: q's edge j lies where p's edge map[j] does.
+    std::vector<int> map;
+    const Panel m = mirrored(q, &map);
+    if (mean_distance(relative_loop(*p), relative_loop(m)) > o.pair_distance_cm) continue;
+    for (size_t j = 0; j < map.size(); ++j)
+      if (map[j] == edge.edge) return EdgeRef{q.name, int(j)};
+  }
+  return std::nullopt;
+}
+
 std::string mirror_class(const std::string& c) {
   if (c == "top_front") return "top_front_left";
   if (c == "top_front_left") return "top_front";
@@ -147,6 +179,21 @@ SymmetryReport symmetrize(Pattern& pattern, const SymmetryOptions& o) {
       Panel copy = a;
       average_pair(a, copy, m, map);  // `a` becomes the mean of itself and its mirror image
       report.self.push_back(a.name);
+    }
+  }
+
+  if (o.stitches) {
+    auto key = [](const EdgeRef& e) { return std::make_pair(e.panel, e.edge); };
+    std::set<std::pair<std::string, int>> used;
+    for (const Stitch& s : pattern.stitches) used.insert(key(s.a)), used.insert(key(s.b));
+    const std::vector<Stitch> existing = pattern.stitches;
+    for (const Stitch& s : existing) {
+      const auto a = mirror_edge(pattern, s.a, o), b = mirror_edge(pattern, s.b, o);
+      if (!a || !b || a->panel == b->panel || used.count(key(*a)) || used.count(key(*b))) continue;
+      used.insert(key(*a));
+      used.insert(key(*b));
+      pattern.stitches.push_back({*a, *b});
+      report.stitches_added.push_back({*a, *b});
     }
   }
 

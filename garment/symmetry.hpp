@@ -8,6 +8,7 @@
 
 #include "garment/pattern.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@ namespace nt {
 struct SymmetryOptions {
   bool pairs = true;           // mirror-average left-right pairs of panels
   bool self = true;            // make panels that are their own mirror image symmetric
+  bool stitches = true;        // add the mirror image of a stitch where both its edges are free
   bool stitch_lengths = true;  // make the two edges of every stitch equally long
   double pair_distance_cm = 15;  // a pair's 3D centres must mirror each other within this
   double self_distance_cm = 3;   // a panel is "nearly symmetric" within this mean vertex distance
@@ -24,6 +26,7 @@ struct SymmetryOptions {
 struct SymmetryReport {
   std::vector<std::pair<std::string, std::string>> pairs;  // panels averaged as mirror images
   std::vector<std::string> self;                           // panels made symmetric
+  std::vector<Stitch> stitches_added;  // mirror images of stitches, appended to the pattern's
   int stitches_equalized = 0;
 };
 
@@ -36,9 +39,17 @@ std::string mirror_class(const std::string& panel_class);
 // `edge_map` (optional) receives, for each edge of `panel`, its index in the result.
 Panel mirrored(const Panel& panel, std::vector<int>* edge_map = nullptr);
 
+// The edge that is the mirror image of `edge`: on the panel's mirror image
+// (its left-right partner, or the panel itself when it is its own mirror
+// image and nearly symmetric), at the same place of the loop mirrored; none
+// when there is no such panel or the loops do not correspond.
+std::optional<EdgeRef> mirror_edge(const Pattern& pattern, const EdgeRef& edge, const SymmetryOptions& options = {});
+
 // Panel classes are read from Panel::panel_class (the name when it is empty).
-// Panels and stitches keep their names, order and indices; only vertex
-// positions and curvatures change. Rotations and the first vertex of each loop
+// Panels and existing stitches keep their names, order and indices; vertex
+// positions and curvatures change, and mirror images of stitches may be
+// appended (`stitches`): a garment is sewn the same on both sides, and a
+// network that finds a seam on one side may miss it on the other. Rotations and the first vertex of each loop
 // (so each panel's place in 3D) are kept.
 SymmetryReport symmetrize(Pattern& pattern, const SymmetryOptions& options);
 

@@ -12,6 +12,8 @@ class Symmetry : public Stage {
   void declare(Params& p) override {
     p.add("pairs", &o_.pairs, true, "Mirror-average left-right pairs of panels (by class and mirrored 3D place)");
     p.add("self", &o_.self, true, "Make panels that nearly are their own mirror image (fronts, backs) symmetric");
+    p.add("stitches", &o_.stitches, true,
+          "Add the mirror image of a stitch (the same seam on the other side) where both its edges are free");
     p.add("stitch_lengths", &o_.stitch_lengths, true, "Make the two edges of every stitch equally long");
     p.add("pair_distance_cm", &o_.pair_distance_cm, 15.0,
           "A pair's 3D centres must mirror each other within this distance").min(0);
@@ -27,6 +29,7 @@ class Symmetry : public Stage {
     packet.metadata["symmetry.pairs"] = pairs.str();
     packet.metadata["symmetry.self"] = std::to_string(r.self.size());
     packet.metadata["symmetry.stitches"] = std::to_string(r.stitches_equalized);
+    packet.metadata["symmetry.stitches_added"] = std::to_string(r.stitches_added.size());
   }
 };
 

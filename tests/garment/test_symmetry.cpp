@@ -134,10 +134,91 @@ TEST(Symmetry, StitchedEdgesBecomeEquallyLong) {
   pattern.stitches = {{{"top_front", 1}, {"top_back", 1}}};
   SymmetryOptions o;
   o.self = false;
+  o.stitches = false;
   const SymmetryReport r = symmetrize(pattern, o);
   EXPECT_EQ(r.stitches_equalized, 1);
   EXPECT_NEAR(edge_length(pattern.panels[0], 1), 32.0, 1e-9);
   EXPECT_NEAR(edge_length(pattern.panels[1], 1), 32.0, 1e-9);
+}
+
+// A tee-like pattern: a symmetric front and back (the back turned to face
+// backwards, as the dataset places it) and a left-right pair of sleeves.
+Pattern tee() {
+  Pattern t;
+  Panel front = loop("top_front", {{0, 0}, {40, 0}, {40, 50}, {30, 60}, {10, 60}, {0, 50}});
+  front.translation = {-20, 90, 10};
+  Panel back = front;
+  back.name = back.panel_class = "top_back";
+  back.translation = {20, 90, -10};
+  back.rotation_deg = {0, 180, 0};
+  Panel left = loop("sleeve_lf", {{0, 0}, {20, 0}, {20, 15}, {0, 15}});
+  left.translation = {20, 135, 0};
+  Panel right = mirrored(left);
+  right.name = right.panel_class = "sleeve_rf";
+  t.panels = {front, back, left, right};
+  return t;
+}
+
+TEST(Symmetry, EdgesMirrorAcrossTheBody) {
+  const Pattern t = tee();
+  // A symmetric panel's right side (edge 1) mirrors to its left side (edge 5);
+  // its hem (edge 0) to itself.
+  EXPECT_EQ(mirror_edge(t, {"top_front", 1})->edge, 5);
+  EXPECT_EQ(mirror_edge(t, {"top_front", 5})->edge, 1);
+  EXPECT_EQ(mirror_edge(t, {"top_front", 0})->edge, 0);
+  // A pair's edges mirror onto the partner, where the mirrored 3D edge lies.
+  for (int e = 0; e < 4; ++e) {
+    const auto m = mirror_edge(t, {"sleeve_lf", e});
+    ASSERT_TRUE(m);
+    EXPECT_EQ(m->panel, "sleeve_rf");
+    const Panel& l = *t.find("sleeve_lf");
+    const Panel& r = *t.find("sleeve_rf");
+    const Eigen::Vector3d mid = 0.5 * (to_world(l, l.vertices[size_t(l.edges[size_t(e)].start)]) +
+                                       to_world(l, l.vertices[size_t(l.edges[size_t(e)].end)]));
+    const Eigen::Vector3d mirrored_mid = 0.5 * (to_world(r, r.vertices[size_t(r.edges[size_t(m->edge)].start)]) +
+                                                to_world(r, r.vertices[size_t(r.edges[size_t(m->edge)].end)]));
+    EXPECT_LT((mirrored_mid - Eigen::Vector3d(-mid.x(), mid.y(), mid.z())).norm(), 1e-9) << e;
+    EXPECT_EQ(mirror_edge(t, *m)->edge, e);
+  }
+  // No mirror image: a class without its partner, or a panel far from symmetric.
+  Pattern lone = t;
+  lone.panels.pop_back();
+  EXPECT_FALSE(mirror_edge(lone, {"sleeve_lf", 0}));  // a sleeve is not its own mirror image
+  Pattern skew = t;
+  skew.panels[0].vertices[3].x() += 20;
+  EXPECT_FALSE(mirror_edge(skew, {"top_front", 1}));
+}
+
+TEST(Symmetry, AStitchFoundOnOneSideIsAddedOnTheOther) {
+  Pattern t = tee();
+  // Side seams: the front's right side (1) to the back's edge at the same
+  // place; found on one side only. The sleeve's seam likewise.
+  const EdgeRef back_right = *mirror_edge(t, {"top_back", 1});  // the back faces the other way
+  t.stitches = {{{"top_front", 1}, back_right}, {{"sleeve_lf", 3}, {"top_front", 2}}};
+  SymmetryOptions o;
+  o.stitch_lengths = false;
+  const SymmetryReport r = symmetrize(t, o);
+  ASSERT_EQ(r.stitches_added.size(), 2u);
+  ASSERT_EQ(t.stitches.size(), 4u);
+  EXPECT_EQ(t.stitches[2].a.panel, "top_front");
+  EXPECT_EQ(t.stitches[2].a.edge, 5);
+  EXPECT_EQ(t.stitches[2].b.panel, "top_back");
+  EXPECT_EQ(t.stitches[2].b.edge, 1);
+  EXPECT_EQ(t.stitches[3].a.panel, "sleeve_rf");
+  EXPECT_EQ(t.stitches[3].b.panel, "top_front");
+  EXPECT_EQ(t.stitches[3].b.edge, 4);
+  // Once both sides are sewn nothing more is added; an edge already in a stitch is not reused.
+  EXPECT_TRUE(symmetrize(t, o).stitches_added.empty());
+  Pattern busy = tee();
+  busy.stitches = {{{"top_front", 1}, back_right}, {{"top_front", 5}, {"sleeve_lf", 0}}};
+  EXPECT_TRUE(symmetrize(busy, o).stitches_added.empty());  // both mirror images need the front's edge 1 or 5
+  EXPECT_EQ(busy.stitches.size(), 2u);
+  // Off: the stitches stay as found.
+  Pattern off = tee();
+  off.stitches = {{{"top_front", 1}, back_right}};
+  o.stitches = false;
+  EXPECT_TRUE(symmetrize(off, o).stitches_added.empty());
+  EXPECT_EQ(off.stitches.size(), 1u);
 }
 
 }  // namespace
