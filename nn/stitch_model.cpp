@@ -79,6 +79,11 @@ std::vector<Stitch> predict_stitches(StitchMlp& model, const StitchModelInfo& in
   std::vector<ScoredPair> scored;
   for (size_t k = 0; k < pairs.size(); ++k) scored.push_back({pairs[k], acc[long(k)]});
   if (scores) *scores = scored;
+  return select_stitches(pattern, info, std::move(scored), threshold);
+}
+
+std::vector<Stitch> select_stitches(const Pattern& pattern, const StitchModelInfo& info, std::vector<ScoredPair> scored,
+                                    double threshold) {
   std::stable_sort(scored.begin(), scored.end(), [](const ScoredPair& x, const ScoredPair& y) { return x.probability > y.probability; });
   // Two panel shapes the training garments sew together are sewn only as they
   // are there; two panels of classes they never sew together not at all; two
@@ -96,26 +101,61 @@ std::vector<Stitch> predict_stitches(StitchMlp& model, const StitchModelInfo& in
     if (shapes.count({{k.class_a, k.edges_a}, {k.class_b, k.edges_b}})) return !info.seams.count(k);
     return !classes.count({k.class_a, k.class_b});
   };
-  std::set<std::pair<std::string, int>> used;
+  using EdgeKey = std::pair<std::string, int>;
+  auto key = [](const EdgeRef& e) { return EdgeKey{e.panel, e.edge}; };
+  std::set<EdgeKey> used;
+  std::vector<Stitch> out;
+  auto take = [&](const EdgePair& pair) {
+    if (used.count(key(pair.a)) || used.count(key(pair.b))) return false;  // an edge joins one stitch: the most probable
+    used.insert(key(pair.a));
+    used.insert(key(pair.b));
+    out.push_back({pair.a, pair.b});
+    return true;
+  };
+  // The pairs above the threshold the kinds allow, most probable first, per edge.
+  std::map<EdgeKey, std::vector<EdgeRef>> sure;
+  for (const auto& s : scored) {
+    if (s.probability <= threshold) break;
+    if (refused(s.pair)) continue;
+    take(s.pair);
+    sure[key(s.pair.a)].push_back(s.pair.b);
+    sure[key(s.pair.b)].push_back(s.pair.a);
+  }
+  // Two stitches for one: where a stitch (a, b) holds the edges that two other
+  // sure pairs, (a, c) and (b, d) with c and d free, would sew, those two
+  // replace it. Taken most probable first, a seam between two panels could cut
+  // out the panel between them (a skirt's front sewn to its back past its
+  // side panel, a bodice to a skirt past the waistband).
+  for (bool more = true; more;) {
+    more = false;
+    for (size_t k = 0; k < out.size() && !more; ++k) {
+      const EdgeRef a = out[k].a, b = out[k].b;
+      for (const EdgeRef& c : sure[key(a)]) {
+        if (used.count(key(c))) continue;
+        for (const EdgeRef& d : sure[key(b)])
+          if (!used.count(key(d)) && key(d) != key(c)) {
+            out[k] = {a, c};
+            out.push_back({b, d});
+            used.insert(key(c));
+            used.insert(key(d));
+            more = true;
+            break;
+          }
+        if (more) break;
+      }
+    }
+  }
   std::map<std::string, std::string> piece;  // panel -> a panel of the same sewn piece (union-find)
   for (const Panel& panel : pattern.panels) piece[panel.name] = panel.name;
   std::function<std::string(const std::string&)> root = [&](const std::string& n) {
     return piece[n] == n ? n : piece[n] = root(piece[n]);
   };
-  std::vector<Stitch> out;
-  auto take = [&](const EdgePair& pair) {
-    const auto a = std::make_pair(pair.a.panel, pair.a.edge), b = std::make_pair(pair.b.panel, pair.b.edge);
-    if (used.count(a) || used.count(b)) return false;  // an edge joins one stitch: the most probable
-    used.insert(a);
-    used.insert(b);
+  for (const Stitch& s : out) piece[root(s.a.panel)] = root(s.b.panel);
+  auto join = [&](const EdgePair& pair) {
+    if (!take(pair)) return false;
     piece[root(pair.a.panel)] = root(pair.b.panel);
-    out.push_back({pair.a, pair.b});
     return true;
   };
-  for (const auto& s : scored) {
-    if (s.probability <= threshold) break;
-    if (!refused(s.pair)) take(s.pair);
-  }
   // A garment is one piece: while some panels are sewn to none of the others,
   // join them by the most probable free pair of edges between two pieces,
   // one the kinds of seam allow where there is one.
@@ -123,7 +163,7 @@ std::vector<Stitch> predict_stitches(StitchMlp& model, const StitchModelInfo& in
     for (bool joined = true; joined;) {
       joined = false;
       for (const auto& s : scored)
-        if (root(s.pair.a.panel) != root(s.pair.b.panel) && !(allowed_only && refused(s.pair)) && take(s.pair)) {
+        if (root(s.pair.a.panel) != root(s.pair.b.panel) && !(allowed_only && refused(s.pair)) && join(s.pair)) {
           joined = true;
           break;
         }

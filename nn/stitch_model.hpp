@@ -2,7 +2,8 @@
 // Stitches from the stitch MLP: every pair of edges of different panels is
 // scored; pairs above the threshold are taken most probable first, each edge
 // joining at most one stitch, and (when the model lists the kinds of seam of
-// its training garments) only where those garments would have a seam; then
+// its training garments) only where those garments would have a seam; a
+// stitch that blocks two others the model is sure of gives way to them; then
 // panels left apart are joined, so that the garment is one piece.
 
 #include "garment/pattern.hpp"
@@ -50,5 +51,12 @@ std::set<SeamKind> seam_kinds(const std::vector<Pattern>& patterns);
 // are joined by the most probable free pairs below it (allowed ones first).
 std::vector<Stitch> predict_stitches(StitchMlp& model, const StitchModelInfo& info, const Pattern& pattern,
                                      double threshold = 0.5, std::vector<ScoredPair>* scores = nullptr);
+
+// The read-out of predict_stitches from scored pairs: those above the
+// threshold most probable first, each edge in one stitch, within the kinds
+// of seam; a stitch gives way to two sure ones that its edges would
+// otherwise block; then panels left apart are joined.
+std::vector<Stitch> select_stitches(const Pattern& pattern, const StitchModelInfo& info, std::vector<ScoredPair> scored,
+                                    double threshold);
 
 }  // namespace nt::nn

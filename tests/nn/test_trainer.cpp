@@ -85,8 +85,12 @@ TEST(StitchInference, EachEdgeJoinsAtMostOneStitch) {
     EXPECT_NE(s.a.panel, s.b.panel);
   }
   for (const auto& [edge, n] : uses) EXPECT_EQ(n, 1) << edge.first << " " << edge.second;
-  // In pair order: the back's 4 edges with the front's first 4, the front's last with the sleeve.
-  EXPECT_EQ(stitches.size(), 5u);
+  // In pair order the back's 4 edges go with the front's first 4 and the
+  // front's last with the sleeve, leaving 2 sleeve edges free; then one
+  // back-front stitch gives way to two, back-sleeve and front-sleeve: all 12
+  // edges in 6 stitches.
+  EXPECT_EQ(stitches.size(), 6u);
+  EXPECT_EQ(uses.size(), 12u);
   // The first stitch is the most probable pair.
   const auto best = std::max_element(scores.begin(), scores.end(),
                                      [](const ScoredPair& a, const ScoredPair& b) { return a.probability < b.probability; });
@@ -97,6 +101,39 @@ TEST(StitchInference, EachEdgeJoinsAtMostOneStitch) {
   EXPECT_TRUE(g.segment<3>(0).isApprox(f.segment<3>(3)));
   EXPECT_DOUBLE_EQ(g[6], 1 - f[6]);
   EXPECT_DOUBLE_EQ(g[7], -f[7]);
+}
+
+TEST(StitchInference, AStitchThatCutsAPanelOutGivesWayToTwo) {
+  // back 3 - front 1 is the surest pair, but back 3 - sleeve 0 and
+  // front 1 - sleeve 2 are sure too, and nothing else wants those sleeve
+  // edges: taken most probable first, the sleeve would be cut out.
+  const Pattern p = with_classes(test::three_panel_pattern());
+  std::vector<ScoredPair> scored;
+  for (const EdgePair& pair : cross_panel_pairs(p)) {
+    auto is = [&](const char* a, int ea, const char* b, int eb) {
+      return (pair.a.panel == a && pair.a.edge == ea && pair.b.panel == b && pair.b.edge == eb) ||
+             (pair.a.panel == b && pair.a.edge == eb && pair.b.panel == a && pair.b.edge == ea);
+    };
+    double prob = 0.01;
+    if (is("top_back", 3, "top_front", 1)) prob = 0.95;
+    if (is("top_back", 3, "sleeve_lf", 0)) prob = 0.8;
+    if (is("top_front", 1, "sleeve_lf", 2)) prob = 0.7;
+    scored.push_back({pair, prob});
+  }
+  ASSERT_EQ(p.panels[2].name, "sleeve_lf");
+  const auto stitches = select_stitches(p, StitchModelInfo{}, scored, 0.5);
+  std::set<std::pair<std::pair<std::string, int>, std::pair<std::string, int>>> got;
+  for (const auto& s : stitches) got.insert(std::minmax(std::make_pair(s.a.panel, s.a.edge), std::make_pair(s.b.panel, s.b.edge)));
+  const decltype(got) expected = {std::minmax(std::make_pair(std::string("top_back"), 3), std::make_pair(std::string("sleeve_lf"), 0)),
+                                  std::minmax(std::make_pair(std::string("top_front"), 1), std::make_pair(std::string("sleeve_lf"), 2))};
+  EXPECT_EQ(got, expected);
+  // When one of the two is not sure, the surest pair stays.
+  for (auto& s : scored)
+    if (s.probability == 0.7) s.probability = 0.3;
+  const auto kept = select_stitches(p, StitchModelInfo{}, scored, 0.5);
+  ASSERT_EQ(kept.size(), 2u);  // and the sleeve joined to the rest by a pair of free edges
+  EXPECT_EQ(std::minmax(kept[0].a.panel, kept[0].b.panel), std::minmax(std::string("top_back"), std::string("top_front")));
+  EXPECT_TRUE(kept[1].a.panel == "sleeve_lf" || kept[1].b.panel == "sleeve_lf");
 }
 
 TEST(StitchInference, OnlyKindsOfSeamTheTrainingGarmentsHaveAreStitched) {
