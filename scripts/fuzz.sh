@@ -15,7 +15,7 @@ seconds=${1:-30}
 build=${FUZZ_BUILD_DIR:-build-fuzz}
 bash scripts/setup.sh
 CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DNEURALTAILOR_FUZZ=ON \
-  -DNEURALTAILOR_WITH_TORCH=OFF -DNEURALTAILOR_WITH_SYNTH=OFF -DNEURALTAILOR_BUILD_TESTS=OFF > /dev/null
+  -DNEURALTAILOR_WITH_TORCH=OFF -DNEURALTAILOR_WITH_SYNTH=OFF -DNEURALTAILOR_BUILD_TESTS=ON > /dev/null
 targets=(fuzz_scan fuzz_specification fuzz_config)
 cmake --build "$build" -j "${JOBS:-2}" --target "${targets[@]}"
 

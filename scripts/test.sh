@@ -7,6 +7,9 @@ bash scripts/build.sh
 build=${BUILD_DIR:-build}
 cd "$build"
 ctest --output-on-failure -j "${JOBS:-2}"
-# The readers' fuzzers, a fixed seeded run each, and the inputs that once crashed them.
+# The tests that need neither LibTorch nor the simulator again, built with
+# AddressSanitizer and UBSan; then, from the same build, the readers'
+# fuzzers: a fixed seeded run each, and the inputs that once crashed them.
 cd "$root"
+bash scripts/sanitize.sh
 FUZZ_RUNS=${FUZZ_RUNS:-50000} bash scripts/fuzz.sh
