@@ -379,29 +379,73 @@ void check_stl(const fs::path& file) {
                    std::to_string(count) + " triangles, " + std::to_string(84 + 50 * std::uintmax_t(count)) +
                    " bytes, but the file has " + std::to_string(size) + ": truncated, or a damaged header)");
   }
+  // ASCII: the grammar, line by line (VTK's parser ran out of memory on a
+  // file that only looked like it; found by fuzz/fuzz_scan). solid NAME,
+  // then facets "facet normal x y z / outer loop / vertex x y z (3 times) /
+  // endloop / endfacet", then endsolid; several solids may follow.
   in.clear();
   in.seekg(0);
+  enum class Want { Solid, Facet, Outer, Vertex, EndFacet } want = Want::Solid;
   std::string line, key, token;
-  std::size_t number = 0, vertices = 0;
+  std::size_t number = 0, triangles = 0;
+  int corners = 0;
+  auto at = [&](const std::string& why) { fail(file, "line " + std::to_string(number) + ": " + why); };
+  auto numbers = [&](std::istringstream& words, const std::string& what, int expected) {
+    int n = 0;
+    while (words >> token) {
+      if (!is_number(token)) at("\"" + shortened(token) + "\" is not a number");
+      ++n;
+    }
+    if (n != expected)
+      at("\"" + what + "\" with " + std::to_string(n) + " values, expected " + std::to_string(expected));
+  };
   while (std::getline(in, line)) {
     ++number;
+    if (std::any_of(line.begin(), line.end(), [](char c) { return (unsigned char)c < 32 && c != '\t' && c != '\r'; }))
+      at("a control byte in ASCII STL");
     std::istringstream words(line);
     if (!(words >> key)) continue;
     key = lower(key);
-    if (key == "endloop" && vertices % 3 != 0)
-      fail(file, "line " + std::to_string(number) + ": a facet ends after " + std::to_string(vertices % 3) +
-                     " vertices, a triangle needs 3");
-    if (key != "vertex") continue;
-    std::size_t n = 0;
-    while (words >> token) {
-      if (!is_number(token)) fail(file, "line " + std::to_string(number) + ": \"" + shortened(token) + "\" is not a number");
-      ++n;
+    const std::string where = "\"" + shortened(key) + "\" where ASCII STL has ";
+    switch (want) {
+      case Want::Solid:
+        if (key != "solid") at(where + "\"solid\"");
+        want = Want::Facet;
+        break;
+      case Want::Facet:
+        if (key == "endsolid") {
+          want = Want::Solid;
+          break;
+        }
+        if (key != "facet") at(where + "\"facet\" or \"endsolid\"");
+        if (!(words >> token) || lower(token) != "normal") at("\"facet\" without \"normal\"");
+        numbers(words, "facet normal", 3);
+        want = Want::Outer;
+        break;
+      case Want::Outer:
+        if (key != "outer" || !(words >> token) || lower(token) != "loop") at(where + "\"outer loop\"");
+        want = Want::Vertex;
+        corners = 0;
+        break;
+      case Want::Vertex:
+        if (key == "endloop") {
+          if (corners != 3) at("a facet ends after " + std::to_string(corners) + " vertices, a triangle needs 3");
+          want = Want::EndFacet;
+          break;
+        }
+        if (key != "vertex") at(where + "\"vertex\" or \"endloop\"");
+        numbers(words, "vertex", 3);
+        if (++corners > 3) at("a facet with more than 3 vertices");
+        break;
+      case Want::EndFacet:
+        if (key != "endfacet") at(where + "\"endfacet\"");
+        ++triangles;
+        want = Want::Facet;
+        break;
     }
-    if (n != 3) fail(file, "line " + std::to_string(number) + ": \"vertex\" with " + std::to_string(n) + " values, expected 3");
-    ++vertices;
   }
-  if (vertices == 0) fail(file, "ASCII STL with no triangles (no \"vertex\" lines)");
-  if (vertices % 3 != 0) fail(file, "ASCII STL with " + std::to_string(vertices) + " vertices, not whole triangles");
+  if (want != Want::Solid && want != Want::Facet) fail(file, "ASCII STL that ends inside a facet (truncated?)");
+  if (triangles == 0) fail(file, "ASCII STL with no triangles");
 }
 
 // VTK's STL reader, corners shared by triangles merged into one vertex.

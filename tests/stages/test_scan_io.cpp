@@ -74,6 +74,28 @@ TEST(ScanIO, ReadsStlAsciiAndBinaryAsTheSameMesh) {
   EXPECT_NEAR(metres.mesh->vertices.col(1).maxCoeff(), 100.0f * 100.0f, 1e-2f);
 }
 
+TEST(ScanIO, AsciiStlFollowsItsGrammar) {
+  const fs::path dir = test::temp_dir("stl_grammar");
+  const std::string facet = "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n";
+  auto error = [&](const std::string& name, const std::string& text) {
+    return error_of(test::write_text(dir / name, text)).substr((dir / name).string().size() + 2);
+  };
+  // Two solids of one triangle each, mixed case, no trouble.
+  const fs::path ok = test::write_text(dir / "ok.stl", "solid a\n" + facet + "endsolid a\nSOLID b\n" + facet + "ENDSOLID\n");
+  EXPECT_EQ(read_scan(ok).mesh->faces.rows(), 2);
+  // What fuzz/fuzz_scan sent VTK's parser out of memory with: a word that is
+  // no STL keyword, vertex lines out of place, a control byte.
+  EXPECT_EQ(error("word.stl", "solid x\n" + facet + "vertex 1 endloop\nendsolid\n"),
+            "line 9: \"vertex\" where ASCII STL has \"facet\" or \"endsolid\"");
+  EXPECT_EQ(error("nul.stl", "solid x\n" + facet + std::string("ver\x04\0tex 0 0 0\n", 15) + "endsolid\n"),
+            "line 9: a control byte in ASCII STL");
+  EXPECT_EQ(error("four.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nvertex 1 1 0\n"),
+            "line 7: a facet with more than 3 vertices");
+  EXPECT_EQ(error("cut.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"),
+            "ASCII STL that ends inside a facet (truncated?)");
+  EXPECT_EQ(error("text.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 zero 0\n"), "line 4: \"zero\" is not a number");
+}
+
 TEST(ScanIO, AnObjNamingMaterialLibrariesIsReadWithoutThem) {
   // PCL reads every material file an OBJ names; one it could not make sense
   // of hung it (found by fuzz/fuzz_scan). The geometry needs none.
@@ -110,8 +132,7 @@ TEST(ScanIO, BadFilesSayWhatIsWrong) {
   EXPECT_EQ(error_of(bad / "nan.xyz"), (bad / "nan.xyz").string() + ": point 1 has a non-finite coordinate (4, nan, 6)");
   EXPECT_EQ(error_of(bad / "unknown.fbx"),
             (bad / "unknown.fbx").string() + ": unknown extension '.fbx' (supported: .ply .obj .stl .pcd .xyz .txt)");
-  EXPECT_EQ(error_of(bad / "no_triangles.stl"),
-            (bad / "no_triangles.stl").string() + ": ASCII STL with no triangles (no \"vertex\" lines)");
+  EXPECT_EQ(error_of(bad / "no_triangles.stl"), (bad / "no_triangles.stl").string() + ": ASCII STL with no triangles");
   EXPECT_EQ(error_of(bad / "truncated.stl"),
             (bad / "truncated.stl").string() + ": binary STL (its header declares 256 triangles, 12884 bytes, but the file "
                                                 "has 4294: truncated, or a damaged header)");
