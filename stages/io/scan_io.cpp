@@ -528,8 +528,14 @@ void check_pcd(const fs::path& file) {
   for (const char* axis : {"x", "y", "z"})
     if (std::find(fields.begin(), fields.end(), axis) == fields.end())
       fail(file, std::string("the PCD file has no ") + axis + " field (FIELDS " + shortened(fields.front()) + " ...)");
+  for (const char* key : {"WIDTH", "HEIGHT", "POINTS", "DATA"})
+    if (header[key].size() > 1)
+      fail(file, "the PCD header's " + std::string(key) + " line has " + std::to_string(header[key].size()) +
+                     " values, expected 1");
   const unsigned long long points = whole(header["WIDTH"][0], "WIDTH", 1000000000ULL) *
                                     whole(header["HEIGHT"][0], "HEIGHT", 1000000000ULL);
+  // PCL bound a reference to the first of no points (UBSan; found by fuzz/fuzz_scan).
+  if (points == 0) fail(file, "the PCD header declares no points (WIDTH x HEIGHT is 0)");
   if (!header["POINTS"].empty() && whole(header["POINTS"][0], "POINTS", 1000000000000000000ULL) != points)
     fail(file, "the PCD header's POINTS " + header["POINTS"][0] + " is not WIDTH x HEIGHT (" + std::to_string(points) + ")");
   const std::string& data = header["DATA"][0];

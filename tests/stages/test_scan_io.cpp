@@ -74,6 +74,15 @@ TEST(ScanIO, ReadsStlAsciiAndBinaryAsTheSameMesh) {
   EXPECT_NEAR(metres.mesh->vertices.col(1).maxCoeff(), 100.0f * 100.0f, 1e-2f);
 }
 
+TEST(ScanIO, APcdHeaderDeclaringNoPointsIsRefused) {
+  const fs::path dir = test::temp_dir("pcd_empty");
+  const std::string head = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\nWIDTH 144\n";
+  const fs::path none = test::write_text(dir / "none.pcd", head + "HEIGHT 0\nDATA ascii\n1 2 3\n");
+  EXPECT_EQ(error_of(none), none.string() + ": the PCD header declares no points (WIDTH x HEIGHT is 0)");
+  const fs::path two = test::write_text(dir / "two.pcd", head + "HEIGHT 1 1\nDATA ascii\n1 2 3\n");
+  EXPECT_EQ(error_of(two), two.string() + ": the PCD header's HEIGHT line has 2 values, expected 1");
+}
+
 TEST(ScanIO, AsciiStlFollowsItsGrammar) {
   const fs::path dir = test::temp_dir("stl_grammar");
   const std::string facet = "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n";
