@@ -126,24 +126,22 @@ std::vector<Stitch> select_stitches(const Pattern& pattern, const StitchModelInf
   // replace it. Taken most probable first, a seam between two panels could cut
   // out the panel between them (a skirt's front sewn to its back past its
   // side panel, a bodice to a skirt past the waistband).
+  auto give_way = [&](size_t k) {
+    const EdgeRef a = out[k].a, b = out[k].b;
+    for (const EdgeRef& c : sure[key(a)])
+      for (const EdgeRef& d : sure[key(b)])
+        if (!used.count(key(c)) && !used.count(key(d)) && key(c) != key(d)) {
+          out[k] = {a, c};
+          out.push_back({b, d});
+          used.insert(key(c));
+          used.insert(key(d));
+          return true;
+        }
+    return false;
+  };
   for (bool more = true; more;) {
     more = false;
-    for (size_t k = 0; k < out.size() && !more; ++k) {
-      const EdgeRef a = out[k].a, b = out[k].b;
-      for (const EdgeRef& c : sure[key(a)]) {
-        if (used.count(key(c))) continue;
-        for (const EdgeRef& d : sure[key(b)])
-          if (!used.count(key(d)) && key(d) != key(c)) {
-            out[k] = {a, c};
-            out.push_back({b, d});
-            used.insert(key(c));
-            used.insert(key(d));
-            more = true;
-            break;
-          }
-        if (more) break;
-      }
-    }
+    for (size_t k = 0; k < out.size() && !more; ++k) more = give_way(k);
   }
   std::map<std::string, std::string> piece;  // panel -> a panel of the same sewn piece (union-find)
   for (const Panel& panel : pattern.panels) piece[panel.name] = panel.name;
