@@ -52,6 +52,7 @@ endif()
 
 if(NEURALTAILOR_WITH_PCL)
   find_package(PCL 1.12 REQUIRED COMPONENTS common io filters kdtree search sample_consensus surface)
+  add_subdirectory(scan)
   add_subdirectory(pipeline)
   add_subdirectory(stages)
   add_subdirectory(apps)

@@ -372,7 +372,7 @@ EvalResult evaluate_through_pipeline(const EvalPlan& plan) {
   // is the mesh's file name, as `run --input MESH` names it: eval of a sample is
   // `run` on its mesh, to the last digit.
   std::vector<Job> jobs;
-  for (const auto& s : samples) jobs.push_back({s.mesh.filename().string(), s.mesh, predictions / s.id, {}});
+  for (const auto& s : samples) jobs.push_back({s.mesh.filename().string(), s.mesh, predictions / s.id, {}, {}});
   std::fprintf(stderr, "eval: %s over %zu samples of %s\n", plan.config.c_str(), samples.size(), plan.dataset.c_str());
   const RunSummary run = run_jobs(pipeline, jobs, eval_run_options(plan, predictions));
 
@@ -426,7 +426,7 @@ EvalResult evaluate_through_pipeline(const EvalPlan& plan) {
     for (const auto& s : samples)
       if (fs::exists(predictions / s.id / "specification.json"))
         drape_jobs.push_back({s.id + "/specification.json", predictions / s.id / "specification.json",
-                              plan.output / "draped" / s.id, {}});
+                              plan.output / "draped" / s.id, {}, {}});
     std::fprintf(stderr, "eval: draping %zu predicted patterns with %s\n", drape_jobs.size(), drape_config.c_str());
     const RunSummary draped = run_jobs(drape, drape_jobs, eval_run_options(plan, plan.output / "draped"));
     std::map<std::string, std::string> status;

@@ -1,6 +1,7 @@
 // The neuraltailor command: run a pipeline over scans, check a configuration,
 // list the stages.
 
+#include "pipeline/config.hpp"
 #include "pipeline/errors.hpp"
 #include "pipeline/pipeline.hpp"
 #include "pipeline/registry.hpp"
@@ -255,7 +256,14 @@ int main(int argc, char** argv) {
     if (command == "stages") return list_stages(a.verbose);
     if (command == "validate") {
       if (a.positional.size() != 1) throw UsageError("validate takes one CONFIG");
-      nt::Pipeline p = nt::Pipeline::load(a.positional[0], a.overrides);
+      // A `synth` plan (a dataset: section) is checked as `synth` runs it: its
+      // packets start with a garment type and seed to sample.
+      const nt::ConfigValue root = nt::read_yaml(a.positional[0]);
+      bool plan = false;
+      if (root.kind == nt::ConfigValue::Kind::Map)
+        for (const auto& f : root.fields) plan = plan || f.key == "dataset";
+      nt::Pipeline p = plan ? nt::Pipeline::from_config(root, a.overrides, nt::Data::Design, {"dataset"})
+                            : nt::Pipeline::from_config(root, a.overrides);
       std::printf("%s: valid, %zu stages:", a.positional[0].c_str(), p.stages().size());
       for (const auto& s : p.stages()) std::printf(" %s", s.stage->name().c_str());
       std::printf("\n");

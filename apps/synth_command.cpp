@@ -74,7 +74,7 @@ std::uint64_t sample_seed(std::uint64_t dataset_seed, const std::string& type, i
 
 int synth_command(const SynthArgs& a) {
   const DatasetPlan plan = read_plan(a.config);
-  const Pipeline pipeline = Pipeline::load(a.config, a.overrides, {"dataset"});
+  const Pipeline pipeline = Pipeline::from_config(read_yaml(a.config), a.overrides, Data::Design, {"dataset"});
   const std::vector<synth::GarmentType> types = synth::load_garment_types(plan.types_dir);
 
   struct TypePlan {
@@ -105,8 +105,8 @@ int synth_command(const SynthArgs& a) {
       Job job;
       job.id = p.folder + "/" + name;
       job.output = fs::path(a.output) / job.id;
-      job.metadata = {{"type", t.name}, {"seed", std::to_string(sample_seed(plan.seed, t.name, i))},
-                      {"index", std::to_string(i)}};
+      job.design = Design{t.name, sample_seed(plan.seed, t.name, i)};
+      job.metadata = {{"type", t.name}, {"seed", std::to_string(job.design->seed)}, {"index", std::to_string(i)}};
       jobs.push_back(job);
     }
     plans.push_back(p);

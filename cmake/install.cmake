@@ -12,7 +12,7 @@ install(TARGETS neuraltailor_core EXPORT neuraltailorTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The command's own libraries: installed for it, not exported (plugins need only the core).
 install(TARGETS neuraltailor_stages LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-foreach(lib neuraltailor_synth neuraltailor_nn)
+foreach(lib neuraltailor_scan neuraltailor_synth neuraltailor_nn)
   if(TARGET ${lib})
     install(TARGETS ${lib} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   endif()
@@ -22,6 +22,7 @@ install(TARGETS neuraltailor_stage_crop_box LIBRARY DESTINATION ${CMAKE_INSTALL_
 
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/pipeline/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/neuraltailor/pipeline
   FILES_MATCHING PATTERN "*.hpp")
+install(FILES ${PROJECT_SOURCE_DIR}/scan/cloud.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/neuraltailor/scan)
 install(FILES ${PROJECT_BINARY_DIR}/pipeline/include/pipeline/version.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/neuraltailor/pipeline)
 

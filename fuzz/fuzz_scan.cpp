@@ -1,6 +1,6 @@
 // libFuzzer target: the scan readers (PLY, OBJ, PCD, XYZ/TXT through PCL and
 // our checks). The first byte picks the format; the rest is the file.
-#include "stages/io/scan_io.hpp"
+#include "scan/scan_io.hpp"
 
 #include <unistd.h>
 

@@ -1,6 +1,7 @@
 # The garment domain library: patterns, placement math, panel classes,
 # specification.json read/write, SVG drawing. Eigen and nlohmann-json only.
 add_library(neuraltailor_garment SHARED
+  alignment.cpp
   atomic_file.cpp
   edge_loops.cpp
   geometry.cpp
@@ -38,6 +39,7 @@ set_target_properties(neuraltailor_garment PROPERTIES
 
 # Public headers only: json_io.hpp exposes nlohmann-json and stays private.
 set(NT_GARMENT_PUBLIC_HEADERS
+  alignment.hpp
   atomic_file.hpp
   edge_loops.hpp
   errors.hpp

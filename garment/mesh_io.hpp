@@ -16,6 +16,13 @@ struct TriangleMesh {
   Eigen::MatrixX3i faces;
 };
 
+// A triangle mesh whose vertices may carry labels: `labels` (optional) index
+// `label_names`, one per vertex.
+struct Mesh : TriangleMesh {
+  std::vector<int> labels;
+  std::vector<std::string> label_names;
+};
+
 // Reads v and f records (f with any of v, v/vt, v/vt/vn, v//vn; polygons split
 // into fans; negative indices count from the end). Throws FileError / a
 // std::runtime_error naming file:line and the problem.

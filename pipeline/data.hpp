@@ -17,6 +17,8 @@ enum class Data : unsigned {
   Panels = 1u << 6,     // predicted panels with placement
   Stitches = 1u << 7,   // predicted stitches
   Metrics = 1u << 8,
+  Alignment = 1u << 9,  // the motion into the networks' frame (Packet::to_training)
+  Design = 1u << 10,    // a garment type and seed to sample (Packet::design; `neuraltailor synth` gives it)
 };
 
 constexpr Data operator|(Data a, Data b) { return Data(unsigned(a) | unsigned(b)); }

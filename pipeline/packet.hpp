@@ -5,6 +5,7 @@
 
 #include "garment/mesh_io.hpp"
 #include "garment/pattern.hpp"
+#include "scan/cloud.hpp"
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -15,20 +16,13 @@
 #include <string>
 #include <vector>
 
-namespace pcl {
-struct PointXYZ;
-template <typename PointT>
-class PointCloud;
-}  // namespace pcl
-
 namespace nt {
 
-using Cloud = pcl::PointCloud<pcl::PointXYZ>;
-
-// Triangle mesh in cm. `labels` (optional) index `label_names`, one per vertex.
-struct Mesh : TriangleMesh {
-  std::vector<int> labels;
-  std::vector<std::string> label_names;
+// What a garment is made from in `neuraltailor synth`: a garment type and the
+// seed its design parameters are sampled with.
+struct Design {
+  std::string type;
+  std::uint64_t seed = 0;
 };
 
 struct Packet {
@@ -37,6 +31,11 @@ struct Packet {
   std::filesystem::path output_dir;  // where stages write this packet's files (a staging folder during a run)
   std::map<std::string, std::string> metadata;  // free-form, stages may add
   std::vector<std::string> warnings;            // reported with the packet's result
+  std::optional<Design> design;                 // Data::Design
+
+  // Data::Alignment: the motion pcl.align applied, from the input's frame and
+  // units to the networks' (cm); several aligning stages compose into one.
+  std::optional<Eigen::Matrix4d> to_training;
 
   std::optional<Mesh> mesh;
   std::shared_ptr<Cloud> cloud;  // cm

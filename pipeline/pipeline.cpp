@@ -78,7 +78,8 @@ std::string describe(Data d) {
   static const std::pair<Data, const char*> names[] = {
       {Data::Geometry, "geometry (mesh or cloud)"}, {Data::Mesh, "mesh"}, {Data::Cloud, "cloud"},
       {Data::Truth, "truth"}, {Data::Codes, "codes"}, {Data::Attention, "attention"},
-      {Data::Panels, "panels"}, {Data::Stitches, "stitches"}, {Data::Metrics, "metrics"}};
+      {Data::Panels, "panels"}, {Data::Stitches, "stitches"}, {Data::Metrics, "metrics"},
+      {Data::Alignment, "alignment"}, {Data::Design, "design (a garment type and seed, from `neuraltailor synth`)"}};
   std::vector<std::string> parts;
   for (const auto& [flag, name] : names)
     if (any(d & flag)) parts.push_back(name);

@@ -339,7 +339,7 @@ RunSummary run_folder(const Pipeline& pipeline, const RunOptions& options) {
   const std::vector<fs::path>& all = listed.files;
   const std::vector<fs::path> all_outputs = output_folders(options.input, all, options.output);
   std::vector<Job> jobs;
-  for (size_t i = 0; i < all.size(); ++i) jobs.push_back(Job{relative_id(all[i], options.input), all[i], all_outputs[i], {}});
+  for (size_t i = 0; i < all.size(); ++i) jobs.push_back(Job{relative_id(all[i], options.input), all[i], all_outputs[i], {}, {}});
 
   std::vector<InputResult> unreadable;
   if (options.shard_index == 0)  // reported once, by the first shard
@@ -435,6 +435,7 @@ RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, cons
         packet.id = job.id;
         packet.source = job.source;
         packet.metadata = job.metadata;
+        packet.design = job.design;
         packet.output_dir = staging_folder(r.output);
         try {
           remove_quietly(packet.output_dir);  // left over from an interrupted run

@@ -3,10 +3,12 @@
 // folder per input written all at once (a staging folder renamed into place),
 // completed inputs skipped, bad inputs reported and passed over, a JSON report.
 
+#include "pipeline/packet.hpp"
 #include "pipeline/pipeline.hpp"
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -95,6 +97,7 @@ struct Job {
   std::filesystem::path source;   // may be empty
   std::filesystem::path output;   // the output folder
   std::map<std::string, std::string> metadata;  // copied into the packet
+  std::optional<Design> design;                 // copied into the packet
 };
 
 // Run the pipeline on each job, as run_folder does for files (threads, skip,

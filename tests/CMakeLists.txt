@@ -15,7 +15,7 @@ endif()
 function(nt_add_test name)
   cmake_parse_arguments(ARG "PCL" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
-  target_link_libraries(${name} PRIVATE neuraltailor_stages neuraltailor_core GTest::gtest_main ${ARG_LIBS})
+  target_link_libraries(${name} PRIVATE neuraltailor_stages neuraltailor_scan neuraltailor_core GTest::gtest_main ${ARG_LIBS})
   target_compile_definitions(${name} PRIVATE
     NT_TEST_DATA_DIR="${NT_TEST_DATA_DIR}"
     NT_PLUGIN_DIR="${NT_PLUGIN_DIR}"
@@ -45,10 +45,13 @@ nt_add_test(test_pipeline SOURCES
   pipeline/fake_stages.cpp)
 add_dependencies(test_pipeline nt_test_no_abi nt_test_wrong_abi neuraltailor_stage_crop_box)
 
+# The scan library: readers, samplers, Chamfer distance.
+nt_add_test(test_scan PCL SOURCES
+  scan/test_scan_io.cpp
+  scan/test_sampling.cpp)
+
 nt_add_test(test_stages PCL SOURCES
-  stages/test_scan_io.cpp
   stages/test_align.cpp
-  stages/test_sampling.cpp
   stages/test_stages.cpp)
 add_dependencies(test_stages neuraltailor_stage_crop_box)
 

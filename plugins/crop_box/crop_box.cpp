@@ -33,7 +33,7 @@ class CropBox : public nt::Stage {
     box.setNegative(outside_);
     auto out = std::make_shared<nt::Cloud>();
     box.filter(*out);
-    if (out->empty()) throw nt::StageError("the crop box keeps no point of " + packet.source.string());
+    if (out->empty()) throw nt::StageError("the crop box keeps no point");
     packet.cloud = out;
     packet.cloud_labels.clear();
   }

@@ -1,8 +1,9 @@
+#include "garment/alignment.hpp"
 #include "garment/mesh_io.hpp"
 #include "garment/panel_classes.hpp"
 #include "garment/specification.hpp"
 #include "pipeline/registry.hpp"
-#include "stages/io/scan_io.hpp"
+#include "scan/scan_io.hpp"
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -36,10 +37,9 @@ class LoadScan : public Stage {
   }
 
   void run(Packet& packet) override {
-    static const std::map<std::string, double> to_cm{{"cm", 1.0}, {"mm", 0.1}, {"m", 100.0}, {"in", 2.54}};
-    Scan scan = read_scan(packet.source, to_cm.at(units_));
+    Scan scan = read_scan(packet.source, cm_per_unit(units_));
     if (expect_ == "mesh" && !scan.mesh)
-      throw StageError(packet.source.string() + ": mesh has no faces (" + std::to_string(scan.cloud->size()) +
+      throw StageError("mesh has no faces (" + std::to_string(scan.cloud->size()) +
                        " vertices only); expect: mesh needs a triangle mesh");
     if (expect_ == "cloud" && scan.mesh) {
       scan.cloud = make_cloud(scan.mesh->vertices);

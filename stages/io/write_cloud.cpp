@@ -1,6 +1,6 @@
 #include "pipeline/registry.hpp"
 #include "stages/io/output_file.hpp"
-#include "stages/io/ply_file.hpp"
+#include "scan/ply_file.hpp"
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>

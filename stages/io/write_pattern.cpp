@@ -1,6 +1,7 @@
 // io.write_pattern: the pattern as specification.json and SVG, and, to look at
 // it against the input: the panels placed in 3D (OBJ), the input points
 // coloured by the attention that built each panel (PLY), and a short summary.
+#include "garment/alignment.hpp"
 #include "garment/atomic_file.hpp"
 #include "garment/geometry.hpp"
 #include "garment/placement.hpp"
@@ -9,14 +10,13 @@
 #include "garment/validate.hpp"
 #include "pipeline/registry.hpp"
 #include "stages/io/output_file.hpp"
-#include "stages/io/ply_file.hpp"
-#include "stages/pcl/align.hpp"
+#include "scan/panel_triangles.hpp"
+#include "scan/ply_file.hpp"
 
 #include <nlohmann/json.hpp>
 #include <pcl/conversions.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
-#include <pcl/surface/ear_clipping.h>
 
 #include <cmath>
 #include <sstream>
@@ -34,34 +34,6 @@ Eigen::Vector3f class_colour(int index) {
   return rgb[sector] + Eigen::Vector3f::Constant(m);
 }
 
-// The loop as a polygon: a straight edge is one segment, a curve eight.
-std::vector<Eigen::Vector2d> outline(const Panel& panel) {
-  std::vector<Eigen::Vector2d> points;
-  for (int e = 0; e < int(panel.edges.size()); ++e) {
-    const auto samples = sample_edge(panel, e, panel.edges[size_t(e)].curved ? 9 : 2);
-    points.insert(points.end(), samples.begin(), samples.end() - 1);
-  }
-  return points;
-}
-
-std::vector<std::array<int, 3>> triangulate(const std::vector<Eigen::Vector2d>& polygon) {
-  pcl::PointCloud<pcl::PointXYZ> cloud;
-  for (const auto& p : polygon) cloud.push_back(pcl::PointXYZ(float(p.x()), float(p.y()), 0.f));
-  auto mesh = std::make_shared<pcl::PolygonMesh>();
-  pcl::toPCLPointCloud2(cloud, mesh->cloud);
-  pcl::Vertices loop;
-  for (std::uint32_t i = 0; i < polygon.size(); ++i) loop.vertices.push_back(i);
-  mesh->polygons.push_back(loop);
-  pcl::EarClipping clipper;
-  clipper.setInputMesh(mesh);
-  pcl::PolygonMesh out;
-  clipper.process(out);
-  std::vector<std::array<int, 3>> triangles;
-  for (const auto& t : out.polygons)
-    if (t.vertices.size() == 3) triangles.push_back({int(t.vertices[0]), int(t.vertices[1]), int(t.vertices[2])});
-  return triangles;
-}
-
 // Panels as faces (and their outlines as lines), grouped by panel.
 std::string panels_obj(const Pattern& pattern, const Eigen::Affine3d& to_output) {
   std::ostringstream s;
@@ -70,13 +42,14 @@ std::string panels_obj(const Pattern& pattern, const Eigen::Affine3d& to_output)
   int base = 1;
   for (const Panel& panel : pattern.panels) {
     if (panel.edges.size() < 2) continue;
-    const auto polygon = outline(panel);
+    const PanelPolygon cut = triangulate_panel(panel);
+    const auto& polygon = cut.outline;
     s << "g " << panel.name << "\n";
     for (const auto& p : polygon) {
       const Eigen::Vector3d v = to_output * to_world(panel, p);
       s << "v " << v.x() << " " << v.y() << " " << v.z() << "\n";
     }
-    for (const auto& t : triangulate(polygon)) s << "f " << base + t[0] << " " << base + t[1] << " " << base + t[2] << "\n";
+    for (const auto& t : cut.triangles) s << "f " << base + t[0] << " " << base + t[1] << " " << base + t[2] << "\n";
     s << "l";
     for (int i = 0; i <= int(polygon.size()); ++i) s << " " << base + i % int(polygon.size());
     s << "\n";
@@ -95,6 +68,10 @@ std::string summary_json(const Pattern& pattern, const Packet& packet, const std
   nlohmann::json j = {{"input", packet.source.string()}, {"panel_count", pattern.panels.size()}, {"panels", panels},
                       {"stitches", pattern.stitches.size()}, {"open_loops", packet.open_loops}, {"frame", frame}};
   for (const auto& [key, value] : packet.metadata) j["metadata"][key] = value;
+  if (packet.to_training) {  // row by row
+    const Eigen::Matrix4d& m = *packet.to_training;
+    for (int r = 0; r < 4; ++r) j["to_training"].push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
+  }
   if (!packet.warnings.empty()) j["warnings"] = packet.warnings;
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";  // file names need not be UTF-8
 }
@@ -126,15 +103,16 @@ class WritePattern : public Stage {
     if (source_ != "truth" && packet.pattern) pattern = &*packet.pattern;
     else if (source_ != "prediction" && packet.truth) pattern = &*packet.truth;
     if (!pattern) {
-      const std::string why = packet.source.string() + ": no " +
+      const std::string why = "no " +
                               (source_ == "auto" ? std::string("predicted or ground-truth") : source_) +
                               " pattern to write (no prediction stage, and no specification.json beside the input)";
       if (required_) throw StageError(why);
       packet.warnings.push_back(why);
       return;
     }
-    validate(*pattern, packet.source.string());
-    const std::optional<Eigen::Affine3d> alignment = recorded_alignment(packet);
+    validate(*pattern, source_ == "truth" || !packet.pattern ? "the pattern" : "the predicted pattern");
+    std::optional<Eigen::Affine3d> alignment;
+    if (packet.to_training) alignment = Eigen::Affine3d(*packet.to_training);
     // The truth is read in the input's frame already; a prediction is in the networks'.
     const bool predicted = packet.pattern && pattern == &*packet.pattern;
     const bool to_input = frame_ == "input" && alignment && predicted;

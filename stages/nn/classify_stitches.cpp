@@ -27,7 +27,7 @@ class ClassifyStitches : public Stage {
     const double threshold = threshold_ < 0 ? m.stitch_info.threshold : threshold_;
     packet.pattern->stitches =
         without_torch_trace([&] { return nn::predict_stitches(stitch, m.stitch_info, *packet.pattern, threshold); });
-    validate(*packet.pattern, packet.source.string() + " (predicted)");
+    validate(*packet.pattern, "the predicted pattern");
   }
 };
 

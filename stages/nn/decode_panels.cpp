@@ -51,7 +51,7 @@ class DecodePanels : public Stage {
     for (size_t i = 0; i < packets.size(); ++i) {
       const Packet& packet = *packets[i];
       if (packet.codes.cols() != code || packet.codes.rows() != classes) {
-        errors[i] = packet.source.string() + ": the codes are " + std::to_string(packet.codes.rows()) + " x " +
+        errors[i] = "the codes are " + std::to_string(packet.codes.rows()) + " x " +
                     std::to_string(packet.codes.cols()) + " but " + model_.folder.string() + " decodes " +
                     std::to_string(classes) + " x " + std::to_string(code) +
                     ": nn.encode and nn.decode_panels must use the same model";
@@ -75,11 +75,11 @@ class DecodePanels : public Stage {
           if (predicted.pattern.panels.empty()) {
             char threshold[32];
             std::snprintf(threshold, sizeof threshold, "%g", reading_.presence_threshold);
-            throw StageError(packet.source.string() + ": the model is sure of no panel (no panel group's presence "
-                             "probability is above presence_threshold " + threshold +
+            throw StageError(std::string("the model is sure of no panel (no panel group's presence "
+                             "probability is above presence_threshold ") + threshold +
                              "); is this a garment of a type it was trained on?");
           }
-          validate(predicted.pattern, packet.source.string() + " (predicted)");
+          validate(predicted.pattern, "the predicted pattern");
           for (const auto& panel : predicted.open_loops)
             packet.warnings.push_back("panel " + panel + " did not close; an edge was added");
           packet.open_loops = predicted.open_loops;

@@ -1,6 +1,6 @@
 #include "nn/evaluate.hpp"
 #include "pipeline/registry.hpp"
-#include "stages/io/scan_io.hpp"
+#include "scan/scan_io.hpp"
 #include "stages/nn/model_option.hpp"
 
 #include <map>

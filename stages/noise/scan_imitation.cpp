@@ -1,6 +1,6 @@
 #include "pipeline/registry.hpp"
 #include "stages/synth/body_option.hpp"
-#include "stages/synth/scan_imitation.hpp"
+#include "synth/scan_imitation.hpp"
 
 namespace nt {
 
@@ -30,8 +30,8 @@ class ScanImitation : public Stage {
     o.min_visible = min_visible_;
     o.seed = packet.seed_for(std::uint64_t(seed_));
     const TriangleMesh none;
-    Mesh scanned = imitate_scan(*packet.mesh, occlude_body_ ? body_.model().mesh : none, o);
-    if (scanned.faces.rows() == 0) throw StageError(packet.source.string() + ": scan imitation removed every face");
+    Mesh scanned = synth::imitate_scan(*packet.mesh, occlude_body_ ? body_.model().mesh : none, o);
+    if (scanned.faces.rows() == 0) throw StageError("scan imitation removed every face");
     packet.metadata["scan_imitation_kept_faces"] =
         std::to_string(scanned.faces.rows()) + "/" + std::to_string(packet.mesh->faces.rows());
     packet.mesh = std::move(scanned);

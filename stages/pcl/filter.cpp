@@ -41,7 +41,7 @@ class Filter : public Stage {
       grid.filter(*out);
       cloud = out;
     }
-    if (cloud->empty()) throw StageError("filtering removed every point of " + packet.source.string());
+    if (cloud->empty()) throw StageError("filtering removed every point");
     packet.cloud = cloud;
     packet.cloud_labels.clear();  // the filters do not say which points survived
   }

@@ -1,6 +1,6 @@
 #include "pipeline/registry.hpp"
-#include "stages/io/scan_io.hpp"
-#include "stages/pcl/sampling.hpp"
+#include "scan/scan_io.hpp"
+#include "scan/sampling.hpp"
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -27,7 +27,7 @@ class Resample : public Stage {
     if (method == "auto") method = packet.mesh ? "area" : "random";
     if (method == "area") {
       if (!packet.mesh)
-        throw StageError(packet.source.string() + ": mesh has no faces; area sampling needs triangles (use method: random or fps)");
+        throw StageError("mesh has no faces; area sampling needs triangles (use method: random or fps)");
       SurfaceSample s = sample_surface(*packet.mesh, points_, seed);
       packet.cloud = make_cloud(s.points);
       packet.cloud_labels.clear();

@@ -6,9 +6,9 @@
 #include "garment/mesh_sampling.hpp"
 #include "garment/placement.hpp"
 #include "pipeline/registry.hpp"
-#include "stages/pcl/align.hpp"
-#include "stages/pcl/sampling.hpp"
-#include "stages/io/scan_io.hpp"
+#include "garment/alignment.hpp"
+#include "scan/sampling.hpp"
+#include "scan/scan_io.hpp"
 #include "stages/synth/body_option.hpp"
 #include "stages/synth/draped_mesh.hpp"
 
@@ -40,7 +40,7 @@ class Refit : public Stage {
     // the body's frame lands on the body again.
     Pattern placed = *packet.pattern;
     Eigen::Isometry3d to_input = Eigen::Isometry3d::Identity();
-    if (const auto alignment = recorded_alignment(packet)) to_input = input_motion_cm(*alignment);
+    if (packet.to_training) to_input = input_motion_cm(Eigen::Affine3d(*packet.to_training));
     move_pattern(placed, to_input.linear(), to_input.translation());
 
     synth::PanelMeshOptions mesh_options;

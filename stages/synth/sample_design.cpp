@@ -20,15 +20,14 @@ class SampleDesign : public Stage {
     for (auto& t : synth::load_garment_types(types_dir_)) types_[t.name] = std::move(t);
     body_.model();
   }
+  Needs needs() const override { return Data::Design; }
   Data provides() const override { return Data::Truth; }
 
   void run(Packet& packet) override {
-    const auto type = packet.metadata.find("type"), seed = packet.metadata.find("seed");
-    if (type == packet.metadata.end() || seed == packet.metadata.end())
-      throw StageError(packet.id + ": no garment type and seed to sample (run through `neuraltailor synth`)");
-    const auto it = types_.find(type->second);
-    if (it == types_.end()) throw StageError(packet.id + ": no garment type \"" + type->second + "\" in " + types_dir_.string());
-    Pattern pattern = synth::sample_pattern(it->second, std::stoull(seed->second), body_.model().landmarks);
+    const Design& design = *packet.design;
+    const auto it = types_.find(design.type);
+    if (it == types_.end()) throw StageError("no garment type \"" + design.type + "\" in " + types_dir_.string());
+    Pattern pattern = synth::sample_pattern(it->second, design.seed, body_.model().landmarks);
     pattern.name = std::filesystem::path(packet.id).filename().string();
     packet.truth = std::move(pattern);
   }

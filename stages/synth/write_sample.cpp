@@ -4,7 +4,7 @@
 #include "pipeline/registry.hpp"
 #include "stages/io/output_file.hpp"
 #include "stages/synth/body_option.hpp"
-#include "stages/synth/scan_imitation.hpp"
+#include "synth/scan_imitation.hpp"
 
 namespace nt {
 
@@ -42,7 +42,7 @@ class WriteSample : public Stage {
       o.rays = rays_;
       o.min_visible = min_visible_;
       o.seed = packet.seed_for(0x5ca9);
-      const Mesh scanned = imitate_scan(*packet.mesh, body_.model().mesh, o);
+      const Mesh scanned = synth::imitate_scan(*packet.mesh, body_.model().mesh, o);
       write_obj(scanned, output_file(packet, name + "_scan_imitation.obj"));
       write_segmentation_labels(labels_of(scanned), output_file(packet, name + "_scan_imitation_segmentation.txt"));
     }

@@ -118,6 +118,28 @@ TEST(Command, ValidateRefusesNnStagesOfTwoModels) {
       << r.output;
 }
 
+// A synth plan validates as `synth` runs it (its packets carry a garment type
+// and seed); the same stages in a plan without a dataset cannot get one.
+TEST(Command, ValidateKnowsWhatOnlySynthGives) {
+  if (nt_command("stages").output.find("synth.sample_design") == std::string::npos)
+    GTEST_SKIP() << "built without the simulator (NEURALTAILOR_WITH_SYNTH=OFF)";
+  const fs::path root = data.parent_path().parent_path();
+  const Result plan = nt_command("validate " + (root / "configs/synth/fresh_test.yaml").string());
+  EXPECT_EQ(plan.code, 0) << plan.output;
+  EXPECT_NE(plan.output.find("valid, 3 stages: synth.sample_design synth.drape synth.write_sample"), std::string::npos)
+      << plan.output;
+  const fs::path dir = fs::temp_directory_path() / "nt_validate_design";
+  fs::create_directories(dir);
+  std::ofstream(dir / "run.yaml") << "pipeline:\n  - stage: synth.sample_design\n    with: {types: "
+                                  << (root / "configs/synth/types").string() << "}\n";
+  const Result r = nt_command("validate " + (dir / "run.yaml").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("run.yaml:2:12: stage 'synth.sample_design': needs design (a garment type and seed, from "
+                          "`neuraltailor synth`), which no earlier stage provides"),
+            std::string::npos)
+      << r.output;
+}
+
 TEST(Command, RunsTheFolderAndResumes) {
   const auto out = nt::test::temp_dir("cmd") / "out";
   const std::string args = "run " + (data / "configs/points.yaml").string() + " --input " + (data / "scans").string() +

@@ -6,8 +6,8 @@
 #include "pipeline/config.hpp"
 #include "pipeline/pipeline.hpp"
 #include "stages/builtin.hpp"
-#include "stages/io/scan_io.hpp"
-#include "stages/pcl/align.hpp"
+#include "scan/scan_io.hpp"
+#include "garment/alignment.hpp"
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
@@ -141,12 +141,12 @@ TEST(Align, StageMovesTheMeshAndRecordsTheTransform) {
   packet.source = examples / "skirt_4_panels/skirt_4_panels_scan.obj";
   packet.output_dir = test::temp_dir("align");
   p.run(packet);
-  const auto t = recorded_alignment(packet);
-  ASSERT_TRUE(t.has_value());
+  ASSERT_TRUE(packet.to_training.has_value());
+  const Eigen::Affine3d t(*packet.to_training);
   EXPECT_LT(area_centroid(*packet.mesh).norm(), 1e-3);
   // The recorded transform takes the loaded (cm) vertices to the aligned ones.
   const Eigen::MatrixX3d loaded = example("skirt_4_panels") * 100;  // units: m
-  EXPECT_LT(largest_gap(apply(*t, loaded), packet.mesh->vertices.cast<double>()), 0.05);
+  EXPECT_LT(largest_gap(apply(t, loaded), packet.mesh->vertices.cast<double>()), 0.05);
   EXPECT_EQ(packet.cloud->size(), 200u);
 
   const std::string bad = "pipeline:\n  - stage: io.load_scan\n  - stage: pcl.align\n    with: {up: +y, front: -y}\n";

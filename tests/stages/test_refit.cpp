@@ -5,7 +5,7 @@
 #include "pipeline/config.hpp"
 #include "pipeline/pipeline.hpp"
 #include "stages/builtin.hpp"
-#include "stages/io/scan_io.hpp"
+#include "scan/scan_io.hpp"
 
 #include <gtest/gtest.h>
 

@@ -6,7 +6,7 @@
 #include "pipeline/config.hpp"
 #include "pipeline/pipeline.hpp"
 #include "stages/builtin.hpp"
-#include "stages/io/scan_io.hpp"
+#include "scan/scan_io.hpp"
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>

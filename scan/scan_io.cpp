@@ -1,4 +1,4 @@
-#include "stages/io/scan_io.hpp"
+#include "scan/scan_io.hpp"
 
 #include "garment/file_status.hpp"
 

@@ -1,10 +1,8 @@
 #pragma once
 // Bringing a scan into the networks' frame (cm, Y up, facing +Z, the surface's
-// centroid at the origin) and back. The math is here, apart from the stage,
-// so that tests and other stages can use it.
+// centroid at the origin) and back: the math of pcl.align, on plain points.
 
-#include "pipeline/packet.hpp"
-
+#include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <optional>
 #include <string>
@@ -35,10 +33,8 @@ Alignment estimate_alignment(const Eigen::MatrixX3d& points, const AlignOptions&
 // "+y" -> (0, 1, 0); throws std::invalid_argument for anything else.
 Eigen::Vector3d axis_direction(const std::string& name);
 
-// The transform recorded by pcl.align in a packet's metadata ("align.to_training",
-// 16 numbers, row-major), if the packet went through it.
-std::optional<Eigen::Affine3d> recorded_alignment(const Packet& packet);
-void record_alignment(Packet& packet, const Eigen::Affine3d& to_training);
+// Centimetres in one "cm", "mm", "m" or "in"; throws std::invalid_argument for anything else.
+double cm_per_unit(const std::string& unit);
 
 // The rigid motion that takes the networks' frame back to the input's, in cm (the
 // unit conversion left out: patterns stay in cm): rotation R^T, translation -R^T t

@@ -4,7 +4,9 @@
 // Area-weighted sampling of a mesh surface is garment/mesh_sampling.hpp.
 
 #include "garment/mesh_sampling.hpp"
-#include "pipeline/packet.hpp"
+#include "scan/cloud.hpp"
+
+#include <Eigen/Core>
 
 #include <cstdint>
 #include <vector>

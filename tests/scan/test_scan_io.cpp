@@ -1,6 +1,6 @@
 // Reading scans: every format, and every kind of bad file with its message.
 #include "../pipeline/fake_stages.hpp"
-#include "stages/io/scan_io.hpp"
+#include "scan/scan_io.hpp"
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>

@@ -1,6 +1,6 @@
 // Sampling gives exactly N points, by area on meshes, and is seeded.
-#include "stages/io/scan_io.hpp"
-#include "stages/pcl/sampling.hpp"
+#include "scan/scan_io.hpp"
+#include "scan/sampling.hpp"
 
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>

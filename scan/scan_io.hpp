@@ -4,7 +4,10 @@
 //   nt::Scan scan = nt::read_scan("shirt.ply", /*to_cm=*/100.0);  // a file in metres
 //   if (scan.mesh) ... else scan.cloud ...
 
-#include "pipeline/packet.hpp"
+#include "garment/mesh_io.hpp"
+#include "scan/cloud.hpp"
+
+#include <Eigen/Core>
 
 #include <filesystem>
 #include <memory>

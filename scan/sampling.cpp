@@ -1,6 +1,6 @@
-#include "stages/pcl/sampling.hpp"
+#include "scan/sampling.hpp"
 
-#include "stages/io/scan_io.hpp"
+#include "scan/scan_io.hpp"
 
 #include <pcl/filters/farthest_point_sampling.h>
 #include <pcl/filters/random_sample.h>

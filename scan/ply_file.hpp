@@ -6,7 +6,7 @@
 // flushed and renamed into place.
 
 #include "garment/atomic_file.hpp"
-#include "pipeline/stage.hpp"
+#include <stdexcept>
 
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/io/ply_io.h>
@@ -26,7 +26,7 @@ void write_ply_atomic(const pcl::PointCloud<Point>& cloud, const std::filesystem
   auto give_up = [&](const std::string& why) {
     std::error_code ec;
     std::filesystem::remove(temp, ec);
-    throw StageError("cannot write " + target.string() + ": " + why);
+    throw std::runtime_error("cannot write " + target.string() + ": " + why);
   };
   if (pcl::PLYWriter().write(temp.string(), cloud, binary, false) < 0) give_up("PCL's PLY writer failed");
   pcl::PCLPointCloud2 back;
