@@ -40,6 +40,7 @@ set_target_properties(neuraltailor_garment PROPERTIES
 # Public headers only: json_io.hpp exposes nlohmann-json and stays private.
 set(NT_GARMENT_PUBLIC_HEADERS
   alignment.hpp
+  process_cache.hpp
   atomic_file.hpp
   edge_loops.hpp
   errors.hpp

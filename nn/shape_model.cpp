@@ -25,17 +25,18 @@ void ShapeModel::save(const std::filesystem::path& folder, const ShapeModelInfo&
   else save_model(folder, baseline_, info);
 }
 
-ShapePrediction ShapeModel::forward(const torch::Tensor& points) {
-  return neuraltailor_ ? neuraltailor_->forward(points) : baseline_->forward(points);
+// The holders share their modules (ptr()), as LibTorch's module holders do.
+ShapePrediction ShapeModel::forward(const torch::Tensor& points) const {
+  return neuraltailor_ ? neuraltailor_.ptr()->forward(points) : baseline_.ptr()->forward(points);
 }
 
-std::pair<torch::Tensor, torch::Tensor> ShapeModel::encode(const torch::Tensor& points) {
-  if (neuraltailor_) return neuraltailor_->encode(points);
-  return {baseline_->encode(points), torch::Tensor()};
+std::pair<torch::Tensor, torch::Tensor> ShapeModel::encode(const torch::Tensor& points) const {
+  if (neuraltailor_) return neuraltailor_.ptr()->encode(points);
+  return {baseline_.ptr()->encode(points), torch::Tensor()};
 }
 
-ShapePrediction ShapeModel::decode(const torch::Tensor& codes) {
-  return neuraltailor_ ? neuraltailor_->decode_codes(codes) : baseline_->decode_codes(codes);
+ShapePrediction ShapeModel::decode(const torch::Tensor& codes) const {
+  return neuraltailor_ ? neuraltailor_.ptr()->decode_codes(codes) : baseline_.ptr()->decode_codes(codes);
 }
 
 torch::nn::Module& ShapeModel::module() {
@@ -44,11 +45,11 @@ torch::nn::Module& ShapeModel::module() {
   throw std::logic_error("ShapeModel: no model");
 }
 
-int64_t ShapeModel::edge_features() {
+int64_t ShapeModel::edge_features() const {
   return neuraltailor_ ? neuraltailor_->options().decoder.edge_features : baseline_->options().decoder.edge_features;
 }
 
-int64_t ShapeModel::code_size() {
+int64_t ShapeModel::code_size() const {
   return neuraltailor_ ? neuraltailor_->options().decoder.code : baseline_->options().decoder.code;
 }
 

@@ -20,14 +20,16 @@ class ShapeModel {
   static ShapeModel load(const std::filesystem::path& folder, ShapeModelInfo* info = nullptr);
   void save(const std::filesystem::path& folder, const ShapeModelInfo& info);
 
-  ShapePrediction forward(const torch::Tensor& points);
+  // The forward passes read the model only (training mode, if wanted, is set
+  // through module()), so threads may share one model for inference.
+  ShapePrediction forward(const torch::Tensor& points) const;
   // forward in two steps: panel codes (and attention, NeuralTailor only), then edges and placement.
-  std::pair<torch::Tensor, torch::Tensor> encode(const torch::Tensor& points);
-  ShapePrediction decode(const torch::Tensor& codes);
+  std::pair<torch::Tensor, torch::Tensor> encode(const torch::Tensor& points) const;
+  ShapePrediction decode(const torch::Tensor& codes) const;
   torch::nn::Module& module();
   std::string architecture() const { return neuraltailor_ ? "neuraltailor" : "lstm_baseline"; }
-  int64_t edge_features();
-  int64_t code_size();  // the panel code the decoder takes
+  int64_t edge_features() const;
+  int64_t code_size() const;  // the panel code the decoder takes
   explicit operator bool() const { return neuraltailor_ || baseline_; }
 
  private:

@@ -68,13 +68,12 @@ std::set<SeamKind> seam_kinds(const std::vector<Pattern>& patterns) {
   return out;
 }
 
-std::vector<Stitch> predict_stitches(StitchMlp& model, const StitchModelInfo& info, const Pattern& pattern,
+std::vector<Stitch> predict_stitches(const StitchMlp& model, const StitchModelInfo& info, const Pattern& pattern,
                                      double threshold, std::vector<ScoredPair>* scores) {
   const std::vector<EdgePair> pairs = cross_panel_pairs(pattern);
   if (pairs.empty()) return {};
   torch::NoGradGuard no_grad;
-  model->eval();
-  const torch::Tensor p = model->probability(pair_features(pattern, pairs, info)).reshape({-1}).to(torch::kFloat64);
+  const torch::Tensor p = model.ptr()->probability(pair_features(pattern, pairs, info)).reshape({-1}).to(torch::kFloat64);
   auto acc = p.accessor<double, 1>();
   std::vector<ScoredPair> scored;
   for (size_t k = 0; k < pairs.size(); ++k) scored.push_back({pairs[k], acc[long(k)]});

@@ -49,7 +49,8 @@ std::set<SeamKind> seam_kinds(const std::vector<Pattern>& patterns);
 // it sews together, in shapes it never shows together, are left to the model.
 // A garment is one piece: panels the pairs above the threshold leave apart
 // are joined by the most probable free pairs below it (allowed ones first).
-std::vector<Stitch> predict_stitches(StitchMlp& model, const StitchModelInfo& info, const Pattern& pattern,
+// The model is only read (put it in eval mode first), so threads may share it.
+std::vector<Stitch> predict_stitches(const StitchMlp& model, const StitchModelInfo& info, const Pattern& pattern,
                                      double threshold = 0.5, std::vector<ScoredPair>* scores = nullptr);
 
 // The read-out of predict_stitches from scored pairs: those above the

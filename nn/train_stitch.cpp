@@ -105,6 +105,7 @@ StitchExample label_prediction(const Pattern& truth, const Pattern& predicted, c
 StitchScores score_stitches(StitchMlp& model, const StitchModelInfo& info, const std::vector<StitchExample>& examples,
                             double threshold) {
   StitchScores s;
+  model->eval();
   double precision = 0, recall = 0;
   for (const auto& ex : examples) {
     const auto found = predict_stitches(model, info, ex.predicted, threshold);

@@ -17,7 +17,7 @@ std::string error_text(const std::exception& e) {
   return dynamic_cast<const std::bad_alloc*>(&e) ? "ran out of memory" : e.what();
 }
 
-void Stage::run(std::vector<Packet>& batch) {
+void Stage::run(std::vector<Packet>& batch) const {
   std::vector<std::string> errors(batch.size());
   bool failed = false;
   for (size_t i = 0; i < batch.size(); ++i) {

@@ -1,13 +1,14 @@
 #pragma once
 // A pipeline stage. One file per stage: options in declare(), the work in run().
 // run() may be called from several threads at once on different packets, so it
-// must not change the stage's members; prepare() is the place for one-off work.
+// is const: it cannot change the stage's members; prepare() is the place for
+// one-off work.
 //
 //   class GaussianNoise : public nt::Stage {
 //     double sigma_cm_ = 0;
 //     void declare(nt::Params& p) override { p.add("sigma", &sigma_cm_, 0.5, "cm").min(0); }
 //     nt::Needs needs() const override { return nt::Data::Cloud; }
-//     void run(nt::Packet& packet) override;
+//     void run(nt::Packet& packet) const override;
 //   };
 //   NT_REGISTER_STAGE(GaussianNoise, "noise.gaussian", "Add Gaussian noise to point positions");
 
@@ -20,7 +21,7 @@
 #include <string>
 #include <vector>
 
-#define NT_ABI_VERSION 2
+#define NT_ABI_VERSION 3
 
 namespace nt {
 
@@ -32,13 +33,13 @@ class Stage {
   virtual void prepare() {}
   virtual Needs needs() const { return {}; }
   virtual Data provides() const { return Data::None; }
-  virtual void run(Packet& packet) = 0;
+  virtual void run(Packet& packet) const = 0;
   // Several packets at once (the runner's --batch). The default runs them one by
   // one. An override either finishes every packet, or throws BatchError saying
   // which failed (the others finished), or throws anything else having changed
   // no packet: the pipeline then runs each of them alone, so that only the
   // packet at fault fails.
-  virtual void run(std::vector<Packet>& batch);
+  virtual void run(std::vector<Packet>& batch) const;
 
   const std::string& name() const { return name_; }  // the registered name
 

@@ -150,4 +150,14 @@ TriangleMesh keep_faces(const TriangleMesh& mesh, const std::vector<bool>& keep,
   return out;
 }
 
+Mesh imitate_scan(const Mesh& mesh, const TriangleMesh& body, const ScanImitationOptions& options) {
+  std::vector<int> kept_vertices;
+  Mesh out;
+  static_cast<TriangleMesh&>(out) = keep_faces(mesh, visible_faces(mesh, body, options), &kept_vertices);
+  out.label_names = mesh.label_names;
+  if (!mesh.labels.empty())
+    for (int v : kept_vertices) out.labels.push_back(mesh.labels[size_t(v)]);
+  return out;
+}
+
 }  // namespace nt::synth

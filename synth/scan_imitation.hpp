@@ -36,4 +36,8 @@ std::vector<bool> visible_faces(const TriangleMesh& garment, const TriangleMesh&
 TriangleMesh keep_faces(const TriangleMesh& mesh, const std::vector<bool>& keep,
                         std::vector<int>* vertex_map = nullptr);
 
+// The faces of `mesh` a scanner around it would see (the body occluding),
+// with the vertex labels carried over.
+Mesh imitate_scan(const Mesh& mesh, const TriangleMesh& body, const ScanImitationOptions& options);
+
 }  // namespace nt::synth

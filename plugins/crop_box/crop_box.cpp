@@ -25,7 +25,7 @@ class CropBox : public nt::Stage {
   nt::Needs needs() const override { return nt::Data::Cloud; }
   nt::Data provides() const override { return nt::Data::Cloud; }
 
-  void run(nt::Packet& packet) override {
+  void run(nt::Packet& packet) const override {
     pcl::CropBox<pcl::PointXYZ> box;
     box.setInputCloud(packet.cloud);
     box.setMin(Eigen::Vector4f(float(min_cm_[0]), float(min_cm_[1]), float(min_cm_[2]), 1.f));

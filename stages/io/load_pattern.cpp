@@ -18,7 +18,7 @@ class LoadPattern : public Stage {
   }
   Data provides() const override { return Data::Truth; }
 
-  void run(Packet& packet) override {
+  void run(Packet& packet) const override {
     packet.truth = read_specification(packet.source);
     assign_panel_classes(*packet.truth, classes_);
   }

@@ -36,7 +36,7 @@ class LoadScan : public Stage {
     return geometry | Data::Truth;
   }
 
-  void run(Packet& packet) override {
+  void run(Packet& packet) const override {
     Scan scan = read_scan(packet.source, cm_per_unit(units_));
     if (expect_ == "mesh" && !scan.mesh)
       throw StageError("mesh has no faces (" + std::to_string(scan.cloud->size()) +

@@ -22,7 +22,7 @@ class WriteCloud : public Stage {
   }
   Needs needs() const override { return Data::Cloud; }
 
-  void run(Packet& packet) override {
+  void run(Packet& packet) const override {
     write_ply_atomic(*packet.cloud, output_file(packet, file_), binary_);
   }
 };

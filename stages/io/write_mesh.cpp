@@ -19,7 +19,7 @@ class WriteMesh : public Stage {
   }
   Needs needs() const override { return Data::Mesh; }
 
-  void run(Packet& packet) override {
+  void run(Packet& packet) const override {
     write_obj(*packet.mesh, output_file(packet, file_));
     if (!labels_ || packet.mesh->labels.empty()) return;
     std::vector<std::string> names;

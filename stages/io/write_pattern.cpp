@@ -98,7 +98,7 @@ class WritePattern : public Stage {
   }
   Needs needs() const override { return Needs::one_of(Data::Panels | Data::Truth); }
 
-  void run(Packet& packet) override {
+  void run(Packet& packet) const override {
     const Pattern* pattern = nullptr;
     if (source_ != "truth" && packet.pattern) pattern = &*packet.pattern;
     else if (source_ != "prediction" && packet.truth) pattern = &*packet.truth;
@@ -133,7 +133,7 @@ class WritePattern : public Stage {
     }
   }
 
-  void write_attention(Packet& packet, const Eigen::Affine3d& to_output) {
+  void write_attention(Packet& packet, const Eigen::Affine3d& to_output) const {
     if (!packet.cloud || packet.attention.rows() == 0 || packet.attention.rows() != Eigen::Index(packet.cloud->size())) {
       packet.warnings.push_back("no attention.ply: " + std::string(packet.attention.rows() == 0
                                                                       ? "the model gives no per-point attention"

@@ -21,12 +21,11 @@ class ClassifyStitches : public Stage {
   Needs needs() const override { return Data::Panels; }
   Data provides() const override { return Data::Stitches; }
 
-  void run(Packet& packet) override {
+  void run(Packet& packet) const override {
     const LoadedModels& m = model_.get();
-    nn::StitchMlp stitch = m.stitch;
     const double threshold = threshold_ < 0 ? m.stitch_info.threshold : threshold_;
     packet.pattern->stitches =
-        without_torch_trace([&] { return nn::predict_stitches(stitch, m.stitch_info, *packet.pattern, threshold); });
+        without_torch_trace([&] { return nn::predict_stitches(m.stitch, m.stitch_info, *packet.pattern, threshold); });
     validate(*packet.pattern, "the predicted pattern");
   }
 };

@@ -29,14 +29,14 @@ class DecodePanels : public Stage {
   Needs needs() const override { return Data::Codes; }
   Data provides() const override { return Data::Panels; }
 
-  void run(Packet& packet) override {
+  void run(Packet& packet) const override {
     std::vector<Packet*> one{&packet};
     decode(one);
   }
 
   // All codes through the decoder as one batch; a packet whose codes or
   // pattern are wrong fails alone (BatchError), the others go on.
-  void run(std::vector<Packet>& batch) override {
+  void run(std::vector<Packet>& batch) const override {
     std::vector<Packet*> all;
     for (auto& p : batch) all.push_back(&p);
     decode(all);
@@ -44,7 +44,7 @@ class DecodePanels : public Stage {
 
   void decode(const std::vector<Packet*>& packets) const {
     const LoadedModels& m = model_.get();
-    const int64_t code = const_cast<nn::ShapeModel&>(m.shape).code_size(), classes = int64_t(m.shape_info.classes.size());
+    const int64_t code = m.shape.code_size(), classes = int64_t(m.shape_info.classes.size());
     std::vector<std::string> errors(packets.size());
     std::vector<torch::Tensor> codes;
     std::vector<size_t> good;
@@ -64,7 +64,7 @@ class DecodePanels : public Stage {
     if (!good.empty()) {
       torch::NoGradGuard no_grad;
       const nn::ShapePrediction p =
-          without_torch_trace([&] { return const_cast<nn::ShapeModel&>(m.shape).decode(torch::stack(codes)); });
+          without_torch_trace([&] { return m.shape.decode(torch::stack(codes)); });
       for (size_t k = 0; k < good.size(); ++k) {
         Packet& packet = *packets[good[k]];
         try {

@@ -17,14 +17,14 @@ class Encode : public Stage {
   Needs needs() const override { return Data::Cloud; }
   Data provides() const override { return Data::Codes | Data::Attention; }
 
-  void run(Packet& packet) override {
+  void run(Packet& packet) const override {
     std::vector<Packet*> one{&packet};
     encode(one);
   }
 
   // Clouds of the same size go through the network as one batch. Everything is
   // computed before any packet changes, so a failure leaves the batch as it was.
-  void run(std::vector<Packet>& batch) override {
+  void run(std::vector<Packet>& batch) const override {
     std::map<size_t, std::vector<Packet*>> by_size;
     for (auto& p : batch) by_size[p.cloud ? p.cloud->size() : 0].push_back(&p);
     if (by_size.count(0)) return Stage::run(batch);  // one by one: the packets without a cloud fail alone
@@ -42,7 +42,7 @@ class Encode : public Stage {
     torch::NoGradGuard no_grad;
     auto [codes, attention] = without_torch_trace([&] {
       const torch::Tensor points = m.shape_info.stats.standardize_points(torch::stack(clouds)).to(torch::kFloat32);
-      return const_cast<nn::ShapeModel&>(m.shape).encode(points);
+      return m.shape.encode(points);
     });
     using Rows = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
     for (size_t i = 0; i < group.size(); ++i) {

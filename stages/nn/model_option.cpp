@@ -3,31 +3,27 @@
 #include "nn/threads.hpp"
 #include "pipeline/stage.hpp"
 
-#include <map>
-#include <mutex>
+#include "garment/process_cache.hpp"
 
 namespace nt {
 
 const LoadedModels& loaded_models(const std::filesystem::path& folder) {
-  static std::mutex mutex;
-  static std::map<std::string, std::unique_ptr<LoadedModels>> cache;
-  std::lock_guard lock(mutex);
-  auto& slot = cache[std::filesystem::absolute(folder).lexically_normal().string()];
-  if (slot) return *slot;
-  const auto shape_dir = folder / "shape";
-  if (!std::filesystem::is_directory(shape_dir))
-    throw std::runtime_error(folder.string() + ": not a model folder (no shape/ inside; `neuraltailor train` makes one)");
-  auto m = std::make_unique<LoadedModels>();
-  m->shape = nn::ShapeModel::load(shape_dir, &m->shape_info);
-  m->shape.module().eval();
-  if (std::filesystem::is_directory(folder / "stitch")) {
-    nn::LoadedStitchMlp s = nn::load_stitch_mlp(folder / "stitch");
-    m->stitch = s.model;
-    m->stitch_info = s.info;
-    m->stitch->eval();
-  }
-  slot = std::move(m);
-  return *slot;
+  static ProcessCache<LoadedModels> cache;
+  return cache.get(folder, [&] {
+    const auto shape_dir = folder / "shape";
+    if (!std::filesystem::is_directory(shape_dir))
+      throw std::runtime_error(folder.string() + ": not a model folder (no shape/ inside; `neuraltailor train` makes one)");
+    auto m = std::make_unique<LoadedModels>();
+    m->shape = nn::ShapeModel::load(shape_dir, &m->shape_info);
+    m->shape.module().eval();
+    if (std::filesystem::is_directory(folder / "stitch")) {
+      nn::LoadedStitchMlp s = nn::load_stitch_mlp(folder / "stitch");
+      m->stitch = s.model;
+      m->stitch_info = s.info;
+      m->stitch->eval();
+    }
+    return m;
+  });
 }
 
 const LoadedModels& ModelOption::get() const {

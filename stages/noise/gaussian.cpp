@@ -18,7 +18,7 @@ class GaussianNoise : public Stage {
   Needs needs() const override { return Data::Cloud; }
   Data provides() const override { return Data::Cloud; }
 
-  void run(Packet& packet) override {
+  void run(Packet& packet) const override {
     if (sigma_cm_ == 0) return;
     std::mt19937_64 rng(packet.seed_for(std::uint64_t(seed_)));
     std::normal_distribution<float> noise(0.f, float(sigma_cm_));

@@ -24,7 +24,7 @@ class ScanImitation : public Stage {
   Needs needs() const override { return Data::Mesh; }
   Data provides() const override { return Data::Mesh; }
 
-  void run(Packet& packet) override {
+  void run(Packet& packet) const override {
     synth::ScanImitationOptions o;
     o.rays = rays_;
     o.min_visible = min_visible_;

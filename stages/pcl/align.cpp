@@ -44,7 +44,7 @@ class Align : public Stage {
   Needs needs() const override { return Data::Geometry; }
   Data provides() const override { return Data::Alignment; }
 
-  void run(Packet& packet) override {
+  void run(Packet& packet) const override {
     const Eigen::MatrixX3f pts = packet.mesh ? packet.mesh->vertices : cloud_points(*packet.cloud);
     std::optional<Eigen::Vector3d> centroid;
     if (packet.mesh && packet.mesh->faces.rows() > 0) centroid = area_centroid(*packet.mesh);

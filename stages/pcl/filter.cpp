@@ -22,7 +22,7 @@ class Filter : public Stage {
   Needs needs() const override { return Data::Cloud; }
   Data provides() const override { return Data::Cloud; }
 
-  void run(Packet& packet) override {
+  void run(Packet& packet) const override {
     auto cloud = std::make_shared<Cloud>(*packet.cloud);
     if (outliers_) {
       pcl::StatisticalOutlierRemoval<pcl::PointXYZ> sor;

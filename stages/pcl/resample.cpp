@@ -21,7 +21,7 @@ class Resample : public Stage {
   Needs needs() const override { return Data::Geometry; }
   Data provides() const override { return Data::Cloud; }
 
-  void run(Packet& packet) override {
+  void run(Packet& packet) const override {
     const std::uint64_t seed = packet.seed_for(std::uint64_t(seed_));
     std::string method = method_;
     if (method == "auto") method = packet.mesh ? "area" : "random";

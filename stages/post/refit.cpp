@@ -34,7 +34,7 @@ class Refit : public Stage {
   void prepare() override { body_.model(); }
   Needs needs() const override { return Data::Stitches; }
 
-  void run(Packet& packet) override {
+  void run(Packet& packet) const override {
     const auto start = std::chrono::steady_clock::now();
     // In the input's frame, in cm, as io.write_pattern writes it: a garment in
     // the body's frame lands on the body again.

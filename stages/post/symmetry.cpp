@@ -22,7 +22,7 @@ class Symmetry : public Stage {
   }
   Needs needs() const override { return Data::Panels; }
 
-  void run(Packet& packet) override {
+  void run(Packet& packet) const override {
     const SymmetryReport r = symmetrize(*packet.pattern, o_);
     std::ostringstream pairs;
     for (const auto& [a, b] : r.pairs) pairs << (pairs.tellp() > 0 ? " " : "") << a << "+" << b;

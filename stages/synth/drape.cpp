@@ -28,7 +28,7 @@ class Drape : public Stage {
   Needs needs() const override { return Data::Truth; }
   Data provides() const override { return Data::Mesh; }
 
-  void run(Packet& packet) override {
+  void run(Packet& packet) const override {
     synth::PanelMeshOptions mesh_options;
     mesh_options.edge_cm = edge_cm_;
     const synth::PatternDrape d = synth::drape_pattern(*packet.truth, body_.model().field, settings_, mesh_options);

@@ -23,7 +23,7 @@ class SampleDesign : public Stage {
   Needs needs() const override { return Data::Design; }
   Data provides() const override { return Data::Truth; }
 
-  void run(Packet& packet) override {
+  void run(Packet& packet) const override {
     const Design& design = *packet.design;
     const auto it = types_.find(design.type);
     if (it == types_.end()) throw StageError("no garment type \"" + design.type + "\" in " + types_dir_.string());

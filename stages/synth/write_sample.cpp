@@ -32,7 +32,7 @@ class WriteSample : public Stage {
   }
 
   // Writes the dataset's files for one sample, named after its folder.
-  void run(Packet& packet) override {
+  void run(Packet& packet) const override {
     const std::string name = std::filesystem::path(packet.id).filename().string();
     write_specification(*packet.truth, output_file(packet, "specification.json"));
     write_obj(*packet.mesh, output_file(packet, name + "_sim.obj"));

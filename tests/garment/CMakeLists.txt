@@ -6,12 +6,13 @@ add_executable(test_garment
   test_metrics.cpp
   test_panel_classes.cpp
   test_placement.cpp
+  test_process_cache.cpp
   test_specification.cpp
   test_svg.cpp
   test_symmetry.cpp
   test_validate.cpp
 )
-target_link_libraries(test_garment PRIVATE neuraltailor::garment nlohmann_json::nlohmann_json GTest::gtest_main)
+target_link_libraries(test_garment PRIVATE neuraltailor::garment nlohmann_json::nlohmann_json GTest::gtest_main Threads::Threads)
 target_compile_definitions(test_garment PRIVATE
   NT_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
   NT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/configs")

@@ -17,7 +17,7 @@ class ReadText : public Stage {
   std::string output_;
   void declare(Params& p) override { p.add("output", &output_, "copy.txt", "file written per input"); }
   Data provides() const override { return Data::Mesh; }
-  void run(Packet& packet) override {
+  void run(Packet& packet) const override {
     ++text_runs;
     std::ifstream in(packet.source);
     std::stringstream text;
@@ -39,8 +39,8 @@ std::atomic<int> largest_batch{0};
 // Sees batches whole: records their size, and marks each packet with its batch size.
 class BatchSizes : public Stage {
   Needs needs() const override { return Data::Mesh; }
-  void run(Packet& packet) override { packet.metadata["batch"] = "1"; }
-  void run(std::vector<Packet>& batch) override {
+  void run(Packet& packet) const override { packet.metadata["batch"] = "1"; }
+  void run(std::vector<Packet>& batch) const override {
     for (int seen = largest_batch; int(batch.size()) > seen && !largest_batch.compare_exchange_weak(seen, int(batch.size()));) {
     }
     for (auto& p : batch) p.metadata["batch"] = std::to_string(batch.size());
@@ -52,11 +52,11 @@ NT_REGISTER_STAGE(BatchSizes, "test.batch_sizes", "Record the size of the batche
 // batched call throw for every packet; alone, only the poisoned one fails.
 class BatchFailsWhole : public Stage {
   Needs needs() const override { return Data::Mesh; }
-  void run(Packet& packet) override {
+  void run(Packet& packet) const override {
     if (packet.metadata.count("poison")) throw StageError("cannot take this packet");
     packet.metadata["whole"] = "alone";
   }
-  void run(std::vector<Packet>& batch) override {
+  void run(std::vector<Packet>& batch) const override {
     for (const auto& p : batch)
       if (p.metadata.count("poison")) throw StageError("the batch cannot be stacked");
     for (auto& p : batch) p.metadata["whole"] = "batched";
@@ -83,13 +83,13 @@ class Model : public Stage {
   }
   Needs needs() const override { return Data::Geometry; }
   Data provides() const override { return Data::Codes; }
-  void run(Packet&) override {}
+  void run(Packet&) const override {}
 };
 NT_REGISTER_STAGE(Model, "test.model", "Options of every kind")
 
 class NeedsPanels : public Stage {
   Needs needs() const override { return Data::Panels; }
-  void run(Packet&) override {}
+  void run(Packet&) const override {}
 };
 NT_REGISTER_STAGE(NeedsPanels, "test.needs_panels", "Needs predicted panels")
 

@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <type_traits>
+
 namespace nt {
 namespace {
 
@@ -27,6 +29,13 @@ std::filesystem::path crop_box_config(const std::string& min) {
                               "]\npipeline:\n  - stage: test.read_text\n  - stage: pcl.resample\n"
                               "  - stage: pcl.crop_box\n    with: {min: " + min + ", max: [1, 1, 1]}\n");
 }
+
+// run() runs on several threads at once: it is const, so a stage that changes
+// its members there does not compile.
+static_assert(std::is_same_v<decltype(static_cast<void (Stage::*)(Packet&) const>(&Stage::run)),
+                             void (Stage::*)(Packet&) const>);
+static_assert(std::is_same_v<decltype(static_cast<void (Stage::*)(std::vector<Packet>&) const>(&Stage::run)),
+                             void (Stage::*)(std::vector<Packet>&) const>);
 
 TEST(Registry, BuiltInStagesRegisterThemselves) {
   link_builtin_stages();
@@ -73,7 +82,7 @@ TEST(Registry, RefusesAPluginWithoutAbiSymbols) {
 
 TEST(Registry, RefusesAPluginForAnotherAbi) {
   const std::string f = std::string(NT_TEST_PLUGIN_DIR) + "/libnt_test_wrong_abi.so";
-  EXPECT_EQ(plugin_error(f), "plugin " + f + ": built for plugin ABI 43 (core 9.9.9), this is ABI 2 (core " +
+  EXPECT_EQ(plugin_error(f), "plugin " + f + ": built for plugin ABI 44 (core 9.9.9), this is ABI 3 (core " +
                                  std::string(NT_VERSION_TEXT) + "); rebuild the plugin against this neuraltailor");
   EXPECT_EQ(Registry::instance().find("test.wrong_abi"), nullptr);
 }

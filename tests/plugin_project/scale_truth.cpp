@@ -5,7 +5,7 @@ class ScaleTruth : public nt::Stage {
   double factor_ = 1.0;
   void declare(nt::Params& p) override { p.add("factor", &factor_, 1.0, "Scale factor").min(0.01); }
   nt::Needs needs() const override { return nt::Data::Truth; }
-  void run(nt::Packet& packet) override {
+  void run(nt::Packet& packet) const override {
     for (auto& panel : packet.truth->panels)
       for (auto& v : panel.vertices) v *= factor_;
   }

@@ -3,6 +3,6 @@
 #include "pipeline/registry.hpp"
 
 class Nothing : public nt::Stage {
-  void run(nt::Packet&) override {}
+  void run(nt::Packet&) const override {}
 };
 NT_REGISTER_STAGE(Nothing, "test.no_abi", "Does nothing")

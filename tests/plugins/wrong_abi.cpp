@@ -2,7 +2,7 @@
 #include "pipeline/registry.hpp"
 
 class Nothing : public nt::Stage {
-  void run(nt::Packet&) override {}
+  void run(nt::Packet&) const override {}
 };
 NT_REGISTER_STAGE(Nothing, "test.wrong_abi", "Does nothing")
 
