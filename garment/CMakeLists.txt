@@ -52,6 +52,7 @@ set(NT_GARMENT_PUBLIC_HEADERS
   specification.hpp
   svg.hpp
   validate.hpp
+  text.hpp
   mesh_io.hpp
   mesh_sampling.hpp
   dataset.hpp

@@ -1,4 +1,5 @@
 #include "garment/json_io.hpp"
+#include "garment/text.hpp"
 
 #include <algorithm>
 #include <cstdint>
@@ -149,9 +150,7 @@ std::vector<std::string> Cursor::keys() const {
 void Cursor::reject_unknown(std::initializer_list<const char*> known) const {
   const Json unknown = unknown_members(*value_, known);
   if (unknown.empty()) return;
-  std::string expected;
-  for (const char* k : known) expected += (expected.empty() ? "" : ", ") + std::string(k);
-  fail("unknown key '" + unknown.begin().key() + "' (expected " + expected + ")");
+  fail("unknown key '" + unknown.begin().key() + "' (expected " + join(known) + ")");
 }
 
 std::size_t Cursor::size() const {

@@ -1,4 +1,5 @@
 #include "pipeline/params.hpp"
+#include "garment/text.hpp"
 
 #include "garment/file_status.hpp"
 #include "pipeline/suggest.hpp"
@@ -103,11 +104,6 @@ struct Overloaded : Ts... {
 template <class... Ts>
 Overloaded(Ts...) -> Overloaded<Ts...>;
 
-std::string join(const std::vector<std::string>& items, const std::string& sep) {
-  std::string out;
-  for (size_t i = 0; i < items.size(); ++i) out += (i ? sep : "") + items[i];
-  return out;
-}
 
 template <class T, class F>
 std::string list_text(const std::vector<T>& xs, F f) {

@@ -1,4 +1,5 @@
 #include "pipeline/pipeline.hpp"
+#include "garment/text.hpp"
 
 #include "pipeline/config.hpp"
 #include "pipeline/registry.hpp"
@@ -8,12 +9,6 @@
 
 namespace nt {
 namespace {
-
-std::string join(const std::vector<std::string>& items) {
-  std::string out;
-  for (size_t i = 0; i < items.size(); ++i) out += (i ? ", " : "") + items[i];
-  return out;
-}
 
 const ConfigValue& expect(const ConfigValue& v, ConfigValue::Kind kind, const std::string& what) {
   if (v.kind != kind) {

@@ -1,4 +1,5 @@
 #include "pipeline/registry.hpp"
+#include "garment/text.hpp"
 
 #include "pipeline/errors.hpp"
 #include "pipeline/plugin_abi.hpp"
@@ -120,9 +121,7 @@ void Registry::load_plugin(const std::filesystem::path& file) {
     reject(why.str());
   }
   if (!clashes_.empty()) {
-    std::string names;
-    for (const auto& c : clashes_) names += (names.empty() ? "" : ", ") + c;
-    reject("registers stages that already exist: " + names);
+    reject("registers stages that already exist: " + join(clashes_));
   }
   if (stages_.size() == before.size()) reject("registers no stage (no NT_REGISTER_STAGE line?)");
   loaded_plugins_.push_back(key);

@@ -1,4 +1,5 @@
 #include "pipeline/runner.hpp"
+#include "garment/text.hpp"
 
 #include "garment/atomic_file.hpp"
 #include "garment/file_status.hpp"
@@ -49,11 +50,6 @@ const char* special_kind(const fs::file_status& st) {
   }
 }
 
-std::string join_globs(const std::vector<std::string>& globs) {
-  std::string s;
-  for (const auto& g : globs) s += (s.empty() ? "" : ", ") + g;
-  return s;
-}
 
 std::atomic<bool> stop_flag{false};
 
@@ -221,7 +217,7 @@ void walk(const fs::path& folder, const InputSelection& selection, InputList& ou
 std::string warnings_line(const std::vector<std::string>& warnings) {
   if (warnings.empty()) return "";
   std::string line = std::to_string(warnings.size()) + (warnings.size() == 1 ? " warning: " : " warnings: ");
-  for (size_t i = 0; i < warnings.size(); ++i) line += (i ? "; " : "") + warnings[i];
+  line += join(warnings, "; ");
   return line;
 }
 
@@ -245,8 +241,8 @@ InputList list_inputs(const fs::path& input, const InputSelection& selection) {
   if (out.files.empty() && out.unreadable.empty()) {
     std::string found;
     for (const auto& [ext, n] : out.passed_over) found += (found.empty() ? "" : ", ") + ext + " (" + std::to_string(n) + ")";
-    throw std::runtime_error("no input files in " + input.string() + ": looked for " + join_globs(selection.include) +
-                             (selection.exclude.empty() ? "" : " except " + join_globs(selection.exclude)) +
+    throw std::runtime_error("no input files in " + input.string() + ": looked for " + join(selection.include) +
+                             (selection.exclude.empty() ? "" : " except " + join(selection.exclude)) +
                              "; found " + (found.empty() ? "no files" : found));
   }
   std::sort(out.files.begin(), out.files.end());

@@ -1,4 +1,5 @@
 #include "scan/scan_io.hpp"
+#include "garment/text.hpp"
 
 #include "garment/file_status.hpp"
 
@@ -595,11 +596,7 @@ Scan read_scan(const fs::path& file, double to_cm) {
   const std::string ext = lower(file.extension().string());
   const auto& known = scan_extensions();
   if (std::find(known.begin(), known.end(), ext) == known.end())
-  {
-    std::string names;
-    for (const auto& e : known) names += (names.empty() ? "" : " ") + e;
-    fail(file, "unknown extension '" + ext + "' (supported: " + names + ")");
-  }
+    fail(file, "unknown extension '" + ext + "' (supported: " + join(known, " ") + ")");
   if (fs::file_size(file, ec) == 0) fail(file, "file is empty");
   if (!std::ifstream(file).good()) fail(file, "cannot open the file for reading");
 

@@ -1,4 +1,5 @@
 #include "synth/component.hpp"
+#include "garment/text.hpp"
 
 namespace nt::synth {
 
@@ -43,9 +44,7 @@ const std::map<std::string, ComponentKind>& registry() {
 const ComponentKind& component_kind(const std::string& name) {
   auto it = registry().find(name);
   if (it != registry().end()) return it->second;
-  std::string known;
-  for (const auto& n : component_kind_names()) known += (known.empty() ? "" : ", ") + n;
-  throw DesignError("unknown component '" + name + "' (known: " + known + ")");
+  throw DesignError("unknown component '" + name + "' (known: " + join(component_kind_names()) + ")");
 }
 
 std::vector<std::string> component_kind_names() {

@@ -1,6 +1,7 @@
 // Reading garment type files: every problem is reported as "<file>:<line>: ..."
 // with what would be right.
 #include "synth/garment_type.hpp"
+#include "garment/text.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -39,9 +40,7 @@ class Reader {
     for (const auto& kv : map) {
       const std::string key = kv.first.as<std::string>();
       if (keys.count(key)) continue;
-      std::string list;
-      for (const auto& k : keys) list += (list.empty() ? "" : ", ") + k;
-      fail(kv.first, "unknown key '" + key + "' in " + where + " (known: " + list + ")");
+      fail(kv.first, "unknown key '" + key + "' in " + where + " (known: " + join(keys) + ")");
     }
   }
 
@@ -81,9 +80,7 @@ class Reader {
         const std::string value = scalar(kv.second, "option '" + key + "'");
         const auto& vs = allowed->second;
         if (std::find(vs.begin(), vs.end(), value) == vs.end()) {
-          std::string list;
-          for (const auto& v : vs) list += (list.empty() ? "" : ", ") + v;
-          fail(kv.second, spec.kind + " option '" + key + "' is '" + value + "', expected one of: " + list);
+          fail(kv.second, spec.kind + " option '" + key + "' is '" + value + "', expected one of: " + join(vs));
         }
         spec.options[key] = value;
       }
@@ -103,10 +100,9 @@ class Reader {
             known = true;
           }
         if (!known) {
-          std::string list;
-          for (const auto& p : kind->params) list += (list.empty() ? "" : ", ") + p;
-          for (const auto& [p, d] : kind->optional_params) list += ", " + p;
-          fail(kv.first, spec.kind + " has no parameter '" + key + "' (known: " + list + ")");
+          std::vector<std::string> names = kind->params;
+          for (const auto& [p, d] : kind->optional_params) names.push_back(p);
+          fail(kv.first, spec.kind + " has no parameter '" + key + "' (known: " + join(names) + ")");
         }
         if (!seen.insert(key).second) fail(kv.first, "parameter '" + key + "' given twice");
         spec.params.emplace_back(key, range(kv.second, "parameter '" + key + "'"));

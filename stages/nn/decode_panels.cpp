@@ -14,14 +14,15 @@ class DecodePanels : public Stage {
 
   void declare(Params& p) override {
     model_.declare(p);
-    p.add("closure_cm", &reading_.closure_tolerance_cm, 3.0,
+    const nn::PredictionReading defaults;  // the read-out's defaults live with it
+    p.add("closure_cm", &reading_.closure_tolerance_cm, defaults.closure_tolerance_cm,
           "A panel loop ending farther than this from its start gets a closing edge, cm")
         .min(0);
-    p.add("presence_threshold", &reading_.presence_threshold, 0.5,
+    p.add("presence_threshold", &reading_.presence_threshold, defaults.presence_threshold,
           "A panel exists where the mean presence probability of its group (sleeve pieces, left and right "
           "halves, ...) is above this")
         .range(0, 1);
-    p.add("straight_tolerance", &reading_.straight_tolerance, 0.02,
+    p.add("straight_tolerance", &reading_.straight_tolerance, defaults.straight_tolerance,
           "An edge whose control point lies within this (relative to the edge length) of the line is straight")
         .min(0);
   }

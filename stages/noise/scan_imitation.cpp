@@ -1,33 +1,30 @@
 #include "pipeline/registry.hpp"
 #include "stages/synth/body_option.hpp"
-#include "synth/scan_imitation.hpp"
+#include "stages/synth/scan_imitation_option.hpp"
 
 namespace nt {
 
 class ScanImitation : public Stage {
-  int rays_ = 30, min_visible_ = 4, seed_ = 0;
+  ScanImitationOption scan_;
+  int seed_ = 0;
   bool occlude_body_ = true;
   BodyOption body_;
 
   void declare(Params& p) override {
-    p.add("rays", &rays_, 30, "Rays cast from each face centre in random directions").min(1);
-    p.add("min_visible", &min_visible_, 4, "A face stays when at least this many of its rays reach the camera box").min(1);
+    scan_.declare(p);
     p.add("seed", &seed_, 0, "Random seed (combined with the input's id)");
     p.add("occlude_body", &occlude_body_, true, "The body hides what is behind it (false: only the garment occludes)");
     body_.declare(p);
   }
   void prepare() override {
-    if (min_visible_ > rays_) throw StageError("min_visible (" + std::to_string(min_visible_) + ") exceeds rays (" +
-                                               std::to_string(rays_) + ")");
+    scan_.check();
     if (occlude_body_) body_.model();  // load once, before packets run
   }
   Needs needs() const override { return Data::Mesh; }
   Data provides() const override { return Data::Mesh; }
 
   void run(Packet& packet) const override {
-    synth::ScanImitationOptions o;
-    o.rays = rays_;
-    o.min_visible = min_visible_;
+    synth::ScanImitationOptions o = scan_.options;
     o.seed = packet.seed_for(std::uint64_t(seed_));
     const TriangleMesh none;
     Mesh scanned = synth::imitate_scan(*packet.mesh, occlude_body_ ? body_.model().mesh : none, o);

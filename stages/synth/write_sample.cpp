@@ -4,23 +4,23 @@
 #include "pipeline/registry.hpp"
 #include "stages/io/output_file.hpp"
 #include "stages/synth/body_option.hpp"
-#include "synth/scan_imitation.hpp"
+#include "stages/synth/scan_imitation_option.hpp"
 
 namespace nt {
 
 class WriteSample : public Stage {
   bool scan_ = true, svg_ = true;
-  int rays_ = 30, min_visible_ = 4;
+  ScanImitationOption imitation_;
   BodyOption body_;
 
   void declare(Params& p) override {
     p.add("scan_imitation", &scan_, true, "Also write <name>_scan_imitation.obj, the faces a scanner would see");
-    p.add("rays", &rays_, 30, "Scan imitation: rays per face").min(1);
-    p.add("min_visible", &min_visible_, 4, "Scan imitation: visible rays a face needs to stay").min(1);
+    imitation_.declare(p);
     p.add("svg", &svg_, true, "Also write <name>_pattern.svg");
     body_.declare(p);
   }
   void prepare() override {
+    imitation_.check();
     if (scan_) body_.model();
   }
   Needs needs() const override { return Data::Truth | Data::Mesh; }
@@ -38,9 +38,7 @@ class WriteSample : public Stage {
     write_obj(*packet.mesh, output_file(packet, name + "_sim.obj"));
     write_segmentation_labels(labels_of(*packet.mesh), output_file(packet, name + "_sim_segmentation.txt"));
     if (scan_) {
-      synth::ScanImitationOptions o;
-      o.rays = rays_;
-      o.min_visible = min_visible_;
+      synth::ScanImitationOptions o = imitation_.options;
       o.seed = packet.seed_for(0x5ca9);
       const Mesh scanned = synth::imitate_scan(*packet.mesh, body_.model().mesh, o);
       write_obj(scanned, output_file(packet, name + "_scan_imitation.obj"));
