@@ -1,5 +1,6 @@
+find_package(CLI11 2 REQUIRED)
 add_executable(neuraltailor main.cpp)
-target_link_libraries(neuraltailor PRIVATE neuraltailor_stages neuraltailor_core)
+target_link_libraries(neuraltailor PRIVATE neuraltailor_stages neuraltailor_core CLI11::CLI11)
 if(TARGET neuraltailor_nn)
   target_sources(neuraltailor PRIVATE learn_commands.cpp)
   target_compile_definitions(neuraltailor PRIVATE NT_WITH_NN)

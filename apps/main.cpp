@@ -1,6 +1,7 @@
 // The neuraltailor command: run a pipeline over scans, check a configuration,
 // list the stages.
 
+#include "garment/text.hpp"
 #include "pipeline/config.hpp"
 #include "pipeline/errors.hpp"
 #include "pipeline/pipeline.hpp"
@@ -16,6 +17,7 @@
 #include "apps/learn_commands.hpp"
 #endif
 
+#include <CLI/CLI.hpp>
 #include <unistd.h>
 
 #include <cstdio>
@@ -47,10 +49,12 @@ usage:
       List the registered stages; --verbose adds every option with its type,
       default and help.
   neuraltailor synth CONFIG --output DIR [--per-type N] [--threads N] [--shard I/N]
+                     [--overwrite] [--quiet] [--set S.O=V ...]
       Generate synthetic garments as a dataset (configs/synth/dataset.yaml):
       every garment type of the config's `dataset:` block, sampled, draped on
       the body and written in the dataset layout, with split.json. Resumable:
-      finished samples are kept. --per-type N makes N samples of every type.
+      finished samples are kept. --per-type N makes N samples of every type;
+      --shard I/N (or Slurm's array variables) as for run.
   neuraltailor train CONFIG --output MODEL_DIR [--nproc N] [--set train.OPTION=V ...]
       Train the shape model on a dataset (configs/train/*.yaml), then the
       stitch model on its predictions. Checkpoints every epoch: running the
@@ -106,8 +110,12 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// What the commands read from their arguments; each command declares the
+// part it takes (CLI11 subcommands), so a flag another command takes is an
+// error naming this one.
 struct Args {
-  std::vector<std::string> positional;
+  std::vector<std::string> positional;  // CONFIG or MODEL_DIR; compare: PREDICTED and TRUTH
+  std::vector<std::string> samples;     // render
   std::vector<std::string> overrides;
   std::string input, output, shard, mesh = "sim", config = "configs/neuraltailor.yaml";
   int threads = 1, per_type = -1, size = 320, batch = 1, nproc = 1;
@@ -115,60 +123,97 @@ struct Args {
   bool overwrite = false, verbose = false, quiet = false, validation = false, drape = false;
 };
 
-Args parse(int argc, char** argv, int first) {
+// The commands this build has, with their options. Help is the usage text
+// above (--help is answered before parsing), so CLI11's own is off.
+struct Commands {
+  CLI::App app{"neuraltailor"};
   Args a;
-  auto value = [&](int& i, const char* flag) -> std::string {
-    if (i + 1 >= argc) throw UsageError(std::string(flag) + " needs a value");
-    return argv[++i];
-  };
-  auto number = [&](int& i, const char* flag, long lo, long hi) {
-    const std::string t = value(i, flag);
-    char* end = nullptr;
-    const long n = std::strtol(t.c_str(), &end, 10);
-    if (t.empty() || *end || n < lo || n > hi)
-      throw UsageError(std::string(flag) + " expects a whole number from " + std::to_string(lo) + " to " +
-                       std::to_string(hi) + ", got \"" + t + "\"");
-    return int(n);
-  };
-  for (int i = first; i < argc; ++i) {
-    const std::string s = argv[i];
-    if (s == "--input") a.input = value(i, "--input");
-    else if (s == "--output") a.output = value(i, "--output");
-    else if (s == "--set") a.overrides.push_back(value(i, "--set"));
-    else if (s == "--shard") a.shard = value(i, "--shard");
-    else if (s == "--mesh") a.mesh = value(i, "--mesh");
-    else if (s == "--threads") a.threads = number(i, "--threads", 1, 256);
-    else if (s == "--batch") a.batch = number(i, "--batch", 1, 4096);
-    else if (s == "--nproc") a.nproc = number(i, "--nproc", 1, 64);
-    else if (s == "--per-type") a.per_type = number(i, "--per-type", 0, 1000000);
-    else if (s == "--size") a.size = number(i, "--size", 32, 4096);
-    else if (s == "--noise") {
-      const std::string t = value(i, "--noise");
-      char* end = nullptr;
-      a.noise = std::strtod(t.c_str(), &end);
-      if (t.empty() || *end || !(a.noise >= 0 && a.noise <= 100))
-        throw UsageError("--noise expects a sigma in cm from 0 to 100, got \"" + t + "\"");
-    }
-    else if (s == "--config") a.config = value(i, "--config");
-    else if (s == "--drape") a.drape = true;
-    else if (s == "--validation") a.validation = true;
-    else if (s == "--overwrite") a.overwrite = true;
-    else if (s == "--verbose" || s == "-v") a.verbose = true;
-    else if (s == "--quiet" || s == "-q") a.quiet = true;
-    else if (s.rfind("--", 0) == 0) throw UsageError("unknown option " + s);
-    else a.positional.push_back(s);
-  }
-  return a;
-}
 
-void parse_shard(const std::string& text, nt::RunOptions& o) {
-  int i = 0, n = 0;
-  char extra = 0;
-  if (std::sscanf(text.c_str(), "%d/%d%c", &i, &n, &extra) != 2 || n < 1 || i < 0 || i >= n)
-    throw UsageError("--shard expects I/N with 0 <= I < N, got \"" + text + "\"");
-  o.shard_index = i;
-  o.shard_count = n;
-}
+  // The first argument the command did not take, said as a user would want it.
+  std::string unexpected(const std::string& name) {
+    CLI::App* c = app.get_subcommand(name);
+    const std::vector<std::string> rest = c->remaining();
+    if (rest.empty()) return "";
+    if (rest[0].size() < 2 || rest[0][0] != '-') return "unexpected argument \"" + rest[0] + "\"";
+    std::vector<std::string> flags;
+    for (const CLI::Option* o : c->get_options())
+      if (!o->get_positional()) flags.push_back(o->get_name());
+    return "unknown option " + rest[0] + " (" + name + " takes " + (flags.empty() ? "none" : nt::join(flags)) + ")";
+  }
+  bool has(const std::string& name) {
+    return !app.get_subcommands([&](const CLI::App* c) { return c->get_name() == name; }).empty();
+  }
+  CLI::App* add(const std::string& name) {
+    CLI::App* c = app.add_subcommand(name);
+    c->set_help_flag();
+    c->allow_extras();  // reported by unexpected(), naming the command's options
+    return c;
+  }
+  static void one(CLI::App* c, const std::string& name, std::string& into) { c->add_option(name, into)->required(); }
+  void overrides(CLI::App* c) {
+    c->add_option("--set", a.overrides)->allow_extra_args(false);  // one value each time
+  }
+  void threads(CLI::App* c) { c->add_option("--threads", a.threads)->check(CLI::Range(1, 256)); }
+  void batch(CLI::App* c) { c->add_option("--batch", a.batch)->check(CLI::Range(1, 4096)); }
+  void output(CLI::App* c, bool required) {
+    CLI::Option* o = c->add_option("--output", a.output);
+    if (required) o->required();
+  }
+  void input(CLI::App* c) { c->add_option("--input", a.input)->required(); }
+
+  Commands() {
+    app.set_help_flag();
+    app.require_subcommand(1, 1);
+    a.positional.resize(2);
+    CLI::App* c = add("run");
+    one(c, "CONFIG", a.positional[0]);
+    input(c), output(c, true), threads(c), batch(c), overrides(c);
+    c->add_option("--shard", a.shard);
+    c->add_flag("--overwrite", a.overwrite);
+    c->add_flag("-q,--quiet", a.quiet);
+    c = add("validate");
+    one(c, "CONFIG", a.positional[0]);
+    overrides(c);
+    c = add("stages");
+    c->add_flag("-v,--verbose", a.verbose);
+#ifdef NT_WITH_NN
+    c = add("train");
+    one(c, "CONFIG", a.positional[0]);
+    output(c, true), overrides(c);
+    c->add_option("--nproc", a.nproc)->check(CLI::Range(1, 64));
+    c = add("eval");
+    one(c, "MODEL_DIR", a.positional[0]);
+    input(c), output(c, false), threads(c), batch(c), overrides(c);
+    c->add_option("--config", a.config);
+    c->add_option("--mesh", a.mesh)->check(CLI::IsMember({"sim", "scan_imitation"}));
+    c->add_option("--noise", a.noise)->check(CLI::Range(0.0, 100.0));
+    c->add_flag("--validation", a.validation);
+    c->add_flag("--drape", a.drape);
+    c = add("compare");
+    one(c, "PREDICTED", a.positional[0]);
+    one(c, "TRUTH", a.positional[1]);
+    c = add("seams");
+    one(c, "MODEL_DIR", a.positional[0]);
+    input(c);
+    c = add("sweep");
+    one(c, "CONFIG", a.positional[0]);
+    input(c), output(c, true), threads(c);
+#endif
+#ifdef NT_WITH_SYNTH
+    c = add("synth");
+    one(c, "CONFIG", a.positional[0]);
+    output(c, true), threads(c), overrides(c);
+    c->add_option("--per-type", a.per_type)->check(CLI::Range(0, 1000000));
+    c->add_option("--shard", a.shard);
+    c->add_flag("--overwrite", a.overwrite);
+    c->add_flag("-q,--quiet", a.quiet);
+    c = add("render");
+    c->add_option("SAMPLE", a.samples)->required();
+    output(c, true);
+    c->add_option("--size", a.size)->check(CLI::Range(32, 4096));
+#endif
+  }
+};
 
 int list_stages(bool verbose) {
   for (const nt::StageInfo* info : nt::Registry::instance().all()) {
@@ -187,9 +232,15 @@ int list_stages(bool verbose) {
   return 0;
 }
 
+nt::Shard choose_shard_or_usage(const std::string& text) {
+  try {
+    return nt::choose_shard(text);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+}
+
 int run(const Args& a) {
-  if (a.positional.size() != 1) throw UsageError("run takes one CONFIG");
-  if (a.input.empty() || a.output.empty()) throw UsageError("run needs --input and --output");
   nt::Pipeline pipeline = nt::Pipeline::load(a.positional[0], a.overrides);
 #ifdef NT_WITH_NN
   nt::configure_inference_threads();
@@ -201,11 +252,9 @@ int run(const Args& a) {
   o.batch = a.batch;
   o.overwrite = a.overwrite;
   if (a.quiet) o.progress = nt::RunOptions::Progress::Quiet;
-  if (!a.shard.empty()) parse_shard(a.shard, o);
-  else if (nt::shard_from_slurm(o.shard_index, o.shard_count) &&
-           (o.shard_count < 1 || o.shard_index < 0 || o.shard_index >= o.shard_count))
-    throw UsageError("Slurm array variables give shard " + std::to_string(o.shard_index) + "/" +
-                     std::to_string(o.shard_count) + ", which is not valid");
+  const nt::Shard shard = choose_shard_or_usage(a.shard);
+  o.shard_index = shard.index;
+  o.shard_count = shard.count;
   nt::install_stop_handlers();
   nt::RunSummary s = nt::run_folder(pipeline, o);
   std::fprintf(stderr, "%d ok, %d skipped, %d failed; report: %s\n", s.ok, s.skipped, s.failed, s.report.c_str());
@@ -250,12 +299,22 @@ int main(int argc, char** argv) {
     std::printf("neuraltailor %s (plugin ABI %d)\n", NT_VERSION, NT_ABI_VERSION);
     return 0;
   }
+  Commands commands;
+  const Args& a = commands.a;
   try {
+    if (!commands.has(command)) throw UsageError("unknown command \"" + command + "\"");
+    try {
+      commands.app.parse(argc, argv);
+      const std::string extra = commands.unexpected(command);
+      if (!extra.empty()) throw UsageError(extra);
+    } catch (const CLI::ParseError& e) {
+      std::fprintf(stderr, "neuraltailor %s: %s\n(neuraltailor %s --help for its options)\n", command.c_str(), e.what(),
+                   command.c_str());
+      return 2;
+    }
     nt::Registry::instance().load_plugins_from_environment();
-    const Args a = parse(argc, argv, 2);
     if (command == "stages") return list_stages(a.verbose);
     if (command == "validate") {
-      if (a.positional.size() != 1) throw UsageError("validate takes one CONFIG");
       // A `synth` plan (a dataset: section) is checked as `synth` runs it: its
       // packets start with a garment type and seed to sample.
       const nt::ConfigValue root = nt::read_yaml(a.positional[0]);
@@ -271,13 +330,9 @@ int main(int argc, char** argv) {
     }
     if (command == "run") return run(a);
 #ifdef NT_WITH_NN
-    if (command == "train") {
-      if (a.positional.size() != 1 || a.output.empty()) throw UsageError("train takes one CONFIG and --output MODEL_DIR");
+    if (command == "train")
       return nt::train_command(a.positional[0], a.output, a.overrides, a.nproc, std::vector<std::string>(argv, argv + argc));
-    }
     if (command == "eval") {
-      if (a.positional.size() != 1 || a.input.empty()) throw UsageError("eval takes one MODEL_DIR and --input DATASET");
-      if (a.mesh != "sim" && a.mesh != "scan_imitation") throw UsageError("--mesh is sim or scan_imitation");
       nt::EvalArgs e;
       e.model_dir = a.positional[0];
       e.dataset = a.input;
@@ -292,34 +347,26 @@ int main(int argc, char** argv) {
       e.overrides = a.overrides;
       return nt::eval_command(e);
     }
-    if (command == "compare") {
-      if (a.positional.size() != 2) throw UsageError("compare takes PREDICTED and TRUTH (specification.json files)");
-      return nt::compare_command(a.positional[0], a.positional[1]);
-    }
-    if (command == "seams") {
-      if (a.positional.size() != 1 || a.input.empty()) throw UsageError("seams takes one MODEL_DIR and --input DATASET");
-      return nt::seams_command(a.positional[0], a.input);
-    }
-    if (command == "sweep") {
-      if (a.positional.size() != 1 || a.input.empty() || a.output.empty())
-        throw UsageError("sweep takes one CONFIG, --input DATASET and --output DIR");
-      return nt::sweep_command(a.positional[0], a.input, a.output, a.threads);
-    }
+    if (command == "compare") return nt::compare_command(a.positional[0], a.positional[1]);
+    if (command == "seams") return nt::seams_command(a.positional[0], a.input);
+    if (command == "sweep") return nt::sweep_command(a.positional[0], a.input, a.output, a.threads);
 #endif
 #ifdef NT_WITH_SYNTH
-    if (command == "render") {
-      if (a.positional.empty() || a.output.empty()) throw UsageError("render takes SAMPLE... and --output DIR");
-      return nt::render_command(a.positional, a.output, a.size);
-    }
+    if (command == "render") return nt::render_command(a.samples, a.output, a.size);
     if (command == "synth") {
-      if (a.positional.size() != 1 || a.output.empty()) throw UsageError("synth takes one CONFIG and --output DIR");
-      nt::SynthArgs s{a.positional[0], a.output, a.shard, a.overrides, a.threads, a.per_type, a.overwrite, a.quiet};
+      const nt::Shard shard = choose_shard_or_usage(a.shard);
+      nt::SynthArgs s{a.positional[0], a.output, shard.index, shard.count, a.overrides, a.threads, a.per_type,
+                      a.overwrite, a.quiet};
       return nt::synth_command(s);
     }
 #endif
     throw UsageError("unknown command \"" + command + "\"");
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "neuraltailor: %s\n(neuraltailor --help for usage)\n", e.what());
+    if (commands.has(command))
+      std::fprintf(stderr, "neuraltailor %s: %s\n(neuraltailor %s --help for its options)\n", command.c_str(), e.what(),
+                   command.c_str());
+    else
+      std::fprintf(stderr, "neuraltailor: %s\n(neuraltailor --help for usage)\n", e.what());
     return 2;
   } catch (const nt::ConfigError& e) {
     std::fprintf(stderr, "%s\n", e.what());

@@ -117,8 +117,8 @@ int synth_command(const SynthArgs& a) {
   o.threads = a.threads;
   o.overwrite = a.overwrite;
   if (a.quiet) o.progress = RunOptions::Progress::Quiet;
-  if (!a.shard.empty() && std::sscanf(a.shard.c_str(), "%d/%d", &o.shard_index, &o.shard_count) != 2)
-    throw std::invalid_argument("--shard expects I/N, got \"" + a.shard + "\"");
+  o.shard_index = a.shard_index;
+  o.shard_count = a.shard_count;
   install_stop_handlers();
   const RunSummary summary = run_jobs(pipeline, shard(jobs, o.shard_index, o.shard_count), o);
 

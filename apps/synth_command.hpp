@@ -5,7 +5,8 @@
 namespace nt {
 
 struct SynthArgs {
-  std::string config, output, shard;
+  std::string config, output;
+  int shard_index = 0, shard_count = 1;
   std::vector<std::string> overrides;
   int threads = 1, per_type = -1;
   bool overwrite = false, quiet = false;

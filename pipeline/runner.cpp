@@ -291,6 +291,21 @@ bool shard_from_slurm(int& index, int& count) {
   return true;
 }
 
+Shard choose_shard(const std::string& text) {
+  Shard s;
+  if (text.empty()) {
+    if (shard_from_slurm(s.index, s.count) && (s.count < 1 || s.index < 0 || s.index >= s.count))
+      throw std::invalid_argument("Slurm's array variables give shard " + std::to_string(s.index) + "/" +
+                                  std::to_string(s.count) + ", which is not valid (0 <= I < N)");
+    return s;
+  }
+  char extra = 0;
+  if (std::sscanf(text.c_str(), "%d/%d%c", &s.index, &s.count, &extra) != 2 || s.count < 1 || s.index < 0 ||
+      s.index >= s.count)
+    throw std::invalid_argument("--shard expects I/N with 0 <= I < N, got \"" + text + "\"");
+  return s;
+}
+
 std::vector<fs::path> output_folders(const fs::path& input_root, const std::vector<fs::path>& inputs,
                                      const fs::path& output_root) {
   // An input's folder is its path without the extension, unless another input

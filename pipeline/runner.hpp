@@ -70,6 +70,14 @@ std::vector<T> shard(const std::vector<T>& all, int index, int count) {
 // Shard from Slurm's array variables (SLURM_ARRAY_TASK_ID/MIN/COUNT), if they are set.
 bool shard_from_slurm(int& index, int& count);
 
+// The shard a command takes (every command with --shard reads it so): "I/N"
+// with 0 <= I < N; with no text, Slurm's array variables where they are set,
+// else the whole list (0/1). Throws std::invalid_argument saying what is wrong.
+struct Shard {
+  int index = 0, count = 1;
+};
+Shard choose_shard(const std::string& text);
+
 // Output folder of each input: its path below the input root without extension;
 // inputs that would share one keep their extension ("a_ply", "a_obj"), as does a
 // file beside a folder of its own name ("a.obj" and "a/b.obj" give "a_obj" and

@@ -7,7 +7,7 @@ packages=(
   build-essential cmake ninja-build ccache pkg-config git python3
   libtorch-dev libgloo-dev libopenblas0-pthread
   libpcl-dev libflann-dev libeigen3-dev
-  libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev
+  libyaml-cpp-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev
   libassimp-dev assimp-testmodels libcgal-dev libembree-dev libpng-dev librsvg2-bin
   clang libclang-rt-14-dev
 )

@@ -22,8 +22,9 @@ struct Result {
   std::string output;  // stdout and stderr
 };
 
-Result nt_command(const std::string& args) {
-  const std::string cmd = std::string(NT_EXECUTABLE) + " " + args + " 2>&1";
+// `env`: variable assignments for the command ("A=1 B=2").
+Result nt_command(const std::string& args, const std::string& env = "") {
+  const std::string cmd = env + (env.empty() ? "" : " ") + std::string(NT_EXECUTABLE) + " " + args + " 2>&1";
   Result r;
   FILE* pipe = popen(cmd.c_str(), "r");
   std::array<char, 4096> buf{};
@@ -232,7 +233,38 @@ TEST(Command, ShardsSplitTheInputs) {
   EXPECT_EQ(a["counts"]["ok"].get<int>() + b["counts"]["ok"].get<int>(), 4);
   Result r = nt_command(args + " --shard 2/2");
   EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.output, "neuraltailor: --shard expects I/N with 0 <= I < N, got \"2/2\"\n(neuraltailor --help for usage)\n");
+  EXPECT_EQ(r.output,
+            "neuraltailor run: --shard expects I/N with 0 <= I < N, got \"2/2\"\n(neuraltailor run --help for its options)\n");
+  // Slurm's array variables give the shard when --shard is not there, and are
+  // checked the same way.
+  r = nt_command(args, "SLURM_ARRAY_TASK_ID=5 SLURM_ARRAY_TASK_MIN=1 SLURM_ARRAY_TASK_COUNT=4");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("neuraltailor run: Slurm's array variables give shard 4/4, which is not valid (0 <= I < N)"),
+            std::string::npos)
+      << r.output;
+}
+
+// Each command takes its own options: one that belongs to another command, or
+// a second CONFIG, is an error naming the command, not something ignored.
+TEST(Command, OptionsOfAnotherCommandAreRefused) {
+  const std::string config = (data / "configs/points.yaml").string();
+  Result r = nt_command("run " + config + " --input in --output out --noise 0.5");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.output.rfind("neuraltailor run: unknown option --noise (run takes --input, --output, --threads, ", 0), 0u)
+      << r.output;
+  r = nt_command("validate " + config + " " + config);
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.output, "neuraltailor validate: unexpected argument \"" + config +
+                          "\"\n(neuraltailor validate --help for its options)\n");
+  r = nt_command("run " + config + " --input in --output out --threads 0");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.output.rfind("neuraltailor run: --threads: Value 0 not in range 1 to 256\n", 0), 0u) << r.output;
+  r = nt_command("run " + config + " --input in");
+  EXPECT_EQ(r.output.rfind("neuraltailor run: --output is required\n", 0), 0u) << r.output;
+  // --set takes one override each time: what follows is the command's again.
+  r = nt_command("validate --set a.b=1 " + config);
+  EXPECT_EQ(r.output.find("unexpected argument"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("no stage \"a\""), std::string::npos) << r.output;
 }
 
 }  // namespace
