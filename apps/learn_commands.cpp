@@ -409,7 +409,7 @@ EvalResult evaluate_through_pipeline(const EvalPlan& plan) {
       ++r.patterns;  // a failed input or an unsewn pattern counts as not sewn
       const auto& m = run.results[i].metrics;
       const auto sewn = m.find("refit.sewn"), chamfer = m.find("refit.chamfer_cm");
-      if (run.results[i].status != "ok" || sewn == m.end() || sewn->second != 1) continue;
+      if (run.results[i].status != InputStatus::Ok || sewn == m.end() || sewn->second != 1) continue;
       ++r.sewn;
       if (chamfer != m.end()) r.chamfer_cm.push_back(chamfer->second);
     }
@@ -429,12 +429,12 @@ EvalResult evaluate_through_pipeline(const EvalPlan& plan) {
                               plan.output / "draped" / s.id, {}, {}});
     std::fprintf(stderr, "eval: draping %zu predicted patterns with %s\n", drape_jobs.size(), drape_config.c_str());
     const RunSummary draped = run_jobs(drape, drape_jobs, eval_run_options(plan, plan.output / "draped"));
-    std::map<std::string, std::string> status;
+    std::map<std::string, InputStatus> status;
     for (const auto& r : draped.results) status[r.input.string()] = r.status;
     for (const auto& s : samples) {
       auto& [ok, total] = out.draped[s.set];
       ++total;
-      ok += status[(predictions / s.id / "specification.json").string()] == "ok";
+      ok += status[(predictions / s.id / "specification.json").string()] == InputStatus::Ok;
     }
   }
   return out;

@@ -143,7 +143,7 @@ int synth_command(const SynthArgs& a) {
       std::snprintf(name, sizeof name, "%s_%05d", p.name.c_str(), i);
       const std::string id = p.folder + "/" + name;
       const auto r = result_of.find(id);
-      if (r != result_of.end() && r->second->status == "failed") {
+      if (r != result_of.end() && r->second->status == InputStatus::Failed) {
         failed.push_back(name);
         reasons[name] = r->second->error;
       }

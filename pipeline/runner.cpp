@@ -357,7 +357,7 @@ RunSummary run_folder(const Pipeline& pipeline, const RunOptions& options) {
     for (const auto& [entry, why] : listed.unreadable) {
       InputResult r;
       r.input = entry;
-      r.status = "failed";
+      r.status = InputStatus::Failed;
       r.error = why;
       std::fprintf(stderr, "failed %s\n", why.c_str());
       unreadable.push_back(r);
@@ -396,105 +396,95 @@ std::map<std::string, nlohmann::json> earlier_entries(const fs::path& report) {
 
 }  // namespace
 
-RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, const RunOptions& options,
-                    std::vector<InputResult> earlier) {
-  const auto start = std::chrono::steady_clock::now();
-  fs::create_directories(options.output);
-  const OutputLock lock(options.output, options.shard_index, options.shard_count);
-  RunSummary summary;
-  summary.results = std::move(earlier);
-  const size_t first = summary.results.size();
-  summary.results.resize(first + mine.size());
-  for (size_t i = 0; i < mine.size(); ++i) {
-    InputResult& r = summary.results[first + i];
-    r.input = mine[i].source.empty() ? fs::path(mine[i].id) : mine[i].source;
-    r.output = mine[i].output;
-  }
-  auto mode = Progress::Mode::Lines;
-  switch (options.progress) {
-    case RunOptions::Progress::Auto: mode = Progress::detect(); break;
-    case RunOptions::Progress::Bar: mode = Progress::Mode::Bar; break;
-    case RunOptions::Progress::Lines: mode = Progress::Mode::Lines; break;
-    case RunOptions::Progress::Quiet: mode = Progress::Mode::Quiet; break;
-  }
-  Progress progress(mine.size(), mode);
+namespace {
 
-  // Each thread takes `batch` inputs at a time through the stages together;
-  // every input keeps its own staging folder, result and error.
-  const size_t batch = size_t(std::max(1, options.batch));
-  std::atomic<size_t> next{0};
-  auto work = [&] {
-    for (size_t begin = next.fetch_add(batch); begin < mine.size(); begin = next.fetch_add(batch)) {
-      if (stop_requested()) {  // what is not started stays for the next run
-        for (size_t i = begin; i < std::min(mine.size(), begin + batch); ++i) summary.results[first + i].status = "not run";
-        continue;
-      }
-      const size_t end = std::min(mine.size(), begin + batch);
-      const auto t0 = std::chrono::steady_clock::now();
-      std::vector<size_t> todo;
-      std::vector<Packet> packets;
-      for (size_t i = begin; i < end; ++i) {
-        InputResult& r = summary.results[first + i];
-        const Job& job = mine[i];
-        std::error_code ec;
-        if (!options.overwrite && fs::is_directory(r.output, ec)) {
-          r.status = "skipped";
-          progress.done(job.id, r.status, 0, r.error);
-          continue;
-        }
-        Packet packet;
-        packet.id = job.id;
-        packet.source = job.source;
-        packet.metadata = job.metadata;
-        packet.design = job.design;
-        packet.output_dir = staging_folder(r.output);
-        try {
-          remove_quietly(packet.output_dir);  // left over from an interrupted run
-          fs::create_directories(packet.output_dir);
-        } catch (const std::exception& e) {
-          r.status = "failed";
-          r.error = e.what();
-          progress.done(job.id, r.status, 0, r.error);
-          continue;
-        }
-        todo.push_back(i);
-        packets.push_back(std::move(packet));
-      }
-      if (packets.empty()) continue;
-      std::vector<std::string> errors = pipeline.run(packets);
-      const double seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / double(packets.size());
-      for (size_t k = 0; k < todo.size(); ++k) {
-        InputResult& r = summary.results[first + todo[k]];
-        Packet& packet = packets[k];
-        r.metadata = packet.metadata;
-        if (errors[k].empty()) {
-          try {
-            publish(packet.output_dir, r.output);
-            r.status = "ok";
-            r.warnings = packet.warnings;
-          } catch (const std::exception& e) {
-            errors[k] = e.what();
-          }
-        }
-        if (!errors[k].empty()) {
-          remove_quietly(packet.output_dir);
-          r.status = "failed";
-          r.error = errors[k];
-        }
-        r.seconds = seconds;
-        r.metrics = packet.metrics;
-        progress.done(mine[todo[k]].id, r.status, r.seconds, r.error.empty() ? warnings_line(r.warnings) : r.error);
-      }
+Progress::Mode progress_mode(RunOptions::Progress p) {
+  switch (p) {
+    case RunOptions::Progress::Auto: return Progress::detect();
+    case RunOptions::Progress::Bar: return Progress::Mode::Bar;
+    case RunOptions::Progress::Lines: return Progress::Mode::Lines;
+    case RunOptions::Progress::Quiet: return Progress::Mode::Quiet;
+  }
+  return Progress::Mode::Lines;
+}
+
+// The packet of a job, in a fresh staging folder; none where the job is
+// skipped (its output exists) or its staging folder cannot be made (`r` says).
+std::optional<Packet> start_packet(const Job& job, bool overwrite, InputResult& r) {
+  std::error_code ec;
+  if (!overwrite && fs::is_directory(r.output, ec)) {
+    r.status = InputStatus::Skipped;
+    return std::nullopt;
+  }
+  Packet packet;
+  packet.id = job.id;
+  packet.source = job.source;
+  packet.metadata = job.metadata;
+  packet.design = job.design;
+  packet.output_dir = staging_folder(r.output);
+  try {
+    remove_quietly(packet.output_dir);  // left over from an interrupted run
+    fs::create_directories(packet.output_dir);
+  } catch (const std::exception& e) {
+    r.status = InputStatus::Failed;
+    r.error = e.what();
+    return std::nullopt;
+  }
+  return packet;
+}
+
+// A packet the pipeline is done with: its staging folder published as the
+// output (ok) or removed (failed, with `error`).
+void finish_packet(const Packet& packet, std::string error, double seconds, InputResult& r) {
+  r.metadata = packet.metadata;
+  if (error.empty()) {
+    try {
+      publish(packet.output_dir, r.output);
+      r.status = InputStatus::Ok;
+      r.warnings = packet.warnings;
+    } catch (const std::exception& e) {
+      error = e.what();
     }
-  };
-  const int threads = std::max(1, std::min<int>(options.threads, int(std::max<size_t>(mine.size(), 1))));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (auto& t : pool) t.join();
-  progress.finish();
+  }
+  if (!error.empty()) {
+    remove_quietly(packet.output_dir);
+    r.status = InputStatus::Failed;
+    r.error = error;
+  }
+  r.seconds = seconds;
+  r.metrics = packet.metrics;
+}
 
+// Jobs [begin, end) through the stages together, each with its own staging
+// folder, result and error.
+void run_batch(const Pipeline& pipeline, const std::vector<Job>& jobs, size_t begin, size_t end,
+               const RunOptions& options, InputResult* results, Progress& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<size_t> todo;
+  std::vector<Packet> packets;
+  for (size_t i = begin; i < end; ++i) {
+    std::optional<Packet> packet = start_packet(jobs[i], options.overwrite, results[i]);
+    if (!packet) {
+      progress.done(jobs[i].id, status_name(results[i].status), 0, results[i].error);
+      continue;
+    }
+    todo.push_back(i);
+    packets.push_back(std::move(*packet));
+  }
+  if (packets.empty()) return;
+  const std::vector<std::string> errors = pipeline.run(packets);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / double(packets.size());
+  for (size_t k = 0; k < todo.size(); ++k) {
+    InputResult& r = results[todo[k]];
+    finish_packet(packets[k], errors[k], seconds, r);
+    progress.done(jobs[todo[k]].id, status_name(r.status), r.seconds, r.error.empty() ? warnings_line(r.warnings) : r.error);
+  }
+}
+
+// run_report.json (or its shard's), keeping what an earlier run found for the
+// inputs this one skips; counts the results into `summary`.
+nlohmann::json run_report(const Pipeline& pipeline, const RunOptions& options, int threads, RunSummary& summary) {
   nlohmann::json report;
   report["neuraltailor"] = NT_VERSION;
   report["config"] = pipeline.file();
@@ -502,25 +492,22 @@ RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, cons
   report["output"] = options.output.string();
   report["shard"] = {{"index", options.shard_index}, {"count", options.shard_count}};
   report["threads"] = threads;
-  report["batch"] = int(batch);
-  const std::string name = options.shard_count > 1
-                               ? "run_report." + shard_name(options.shard_index, options.shard_count) + ".json"
-                               : "run_report.json";
-  summary.report = options.output / name;
-  // What an earlier run found for the inputs this one skips is kept with them.
+  report["batch"] = std::max(1, options.batch);
   const std::map<std::string, nlohmann::json> before = earlier_entries(summary.report);
   report["inputs"] = nlohmann::json::array();
   for (const auto& r : summary.results) {
-    if (r.status == "ok") ++summary.ok;
-    else if (r.status == "skipped") ++summary.skipped;
-    else if (r.status == "not run") ++summary.not_run;
-    else ++summary.failed;
-    nlohmann::json j = {{"input", r.input.string()}, {"output", r.output.string()}, {"status", r.status},
+    switch (r.status) {
+      case InputStatus::Ok: ++summary.ok; break;
+      case InputStatus::Skipped: ++summary.skipped; break;
+      case InputStatus::NotRun: ++summary.not_run; break;
+      case InputStatus::Failed: ++summary.failed; break;
+    }
+    nlohmann::json j = {{"input", r.input.string()}, {"output", r.output.string()}, {"status", status_name(r.status)},
                         {"seconds", r.seconds}};
     if (!r.error.empty()) j["error"] = r.error;
     if (!r.warnings.empty()) j["warnings"] = r.warnings;
     if (!r.metrics.empty()) j["metrics"] = r.metrics;
-    if (r.status == "skipped")
+    if (r.status == InputStatus::Skipped)
       if (const auto it = before.find(r.output.lexically_relative(options.output).string()); it != before.end())
         j["earlier"] = it->second;
     report["inputs"].push_back(j);
@@ -530,6 +517,60 @@ RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, cons
     report["counts"]["not_run"] = summary.not_run;
     report["interrupted"] = true;
   }
+  return report;
+}
+
+}  // namespace
+
+const char* status_name(InputStatus s) {
+  switch (s) {
+    case InputStatus::Ok: return "ok";
+    case InputStatus::Skipped: return "skipped";
+    case InputStatus::Failed: return "failed";
+    case InputStatus::NotRun: return "not run";
+  }
+  return "?";
+}
+
+RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, const RunOptions& options,
+                    std::vector<InputResult> earlier) {
+  const auto start = std::chrono::steady_clock::now();
+  fs::create_directories(options.output);
+  const OutputLock lock(options.output, options.shard_index, options.shard_count);
+  RunSummary summary;
+  summary.results = std::move(earlier);
+  const size_t first = summary.results.size();
+  summary.results.resize(first + mine.size());
+  InputResult* results = summary.results.data() + first;  // one per job
+  for (size_t i = 0; i < mine.size(); ++i) {
+    results[i].input = mine[i].source.empty() ? fs::path(mine[i].id) : mine[i].source;
+    results[i].output = mine[i].output;
+  }
+  Progress progress(mine.size(), progress_mode(options.progress));
+
+  // Each thread takes `batch` jobs at a time; what is not started when a stop
+  // is asked for stays for the next run.
+  const size_t batch = size_t(std::max(1, options.batch));
+  std::atomic<size_t> next{0};
+  auto work = [&] {
+    for (size_t begin = next.fetch_add(batch); begin < mine.size(); begin = next.fetch_add(batch)) {
+      const size_t end = std::min(mine.size(), begin + batch);
+      if (stop_requested()) continue;  // results stay "not run"
+      run_batch(pipeline, mine, begin, end, options, results, progress);
+    }
+  };
+  const int threads = std::max(1, std::min<int>(options.threads, int(std::max<size_t>(mine.size(), 1))));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  progress.finish();
+
+  summary.report = options.output / (options.shard_count > 1 ? "run_report." +
+                                                                    shard_name(options.shard_index, options.shard_count) +
+                                                                    ".json"
+                                                              : std::string("run_report.json"));
+  nlohmann::json report = run_report(pipeline, options, threads, summary);
   report["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // File names are bytes, JSON strings UTF-8: a name that is not valid UTF-8
   // is written with U+FFFD in place of its bad bytes rather than losing the report.

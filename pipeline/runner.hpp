@@ -25,10 +25,15 @@ struct RunOptions {
   enum class Progress { Auto, Bar, Lines, Quiet } progress = Progress::Auto;
 };
 
+// What became of one input: "not run" until it is taken (and for good when
+// the run was stopped first).
+enum class InputStatus { NotRun, Ok, Skipped, Failed };
+const char* status_name(InputStatus status);  // "ok", "skipped", "failed", "not run": run_report.json's words
+
 struct InputResult {
   std::filesystem::path input;
   std::filesystem::path output;
-  std::string status;  // "ok", "skipped", "failed", "not run" (the run was stopped first)
+  InputStatus status = InputStatus::NotRun;
   double seconds = 0;
   std::string error;
   std::vector<std::string> warnings;
