@@ -95,28 +95,149 @@ void check_settings(const DrapeSettings& s) {
   require(s.thickness_cm >= 0 && s.friction >= 0 && s.damping_per_s >= 0, "thickness, friction, damping >= 0");
 }
 
-}  // namespace
-
-DrapeResult drape(const ClothMesh& cloth, const DistanceField& collider, const DrapeSettings& settings) {
-  check_settings(settings);
-  const auto start = std::chrono::steady_clock::now();
-  const ClothConstraints constraints = build_constraints(cloth, settings.density_g_per_cm2);
-  const std::size_t n = static_cast<std::size_t>(cloth.positions.rows());
-  std::vector<Vec> x(n), previous(n), v(n, Vec::Zero());
-  std::vector<double> w(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    x[i] = cloth.positions.row(static_cast<Eigen::Index>(i)).transpose();
-    w[i] = constraints.mass[i] > 0 ? 1 / constraints.mass[i] : 0;
+// The cloth's state while it drapes: positions, velocities, the constraints
+// with their weights, and the collider.
+class Simulation {
+ public:
+  Simulation(const ClothMesh& cloth, const DistanceField& collider, const DrapeSettings& settings)
+      : cloth_(cloth), collider_(collider), s_(settings),
+        constraints_(build_constraints(cloth, settings.density_g_per_cm2)),
+        n_(static_cast<std::size_t>(cloth.positions.rows())), x_(n_), previous_(n_), v_(n_, Vec::Zero()), w_(n_),
+        clearance_(n_, -1), h_(settings.frame_s / settings.substeps) {
+    for (std::size_t i = 0; i < n_; ++i) {
+      x_[i] = cloth.positions.row(static_cast<Eigen::Index>(i)).transpose();
+      w_[i] = constraints_.mass[i] > 0 ? 1 / constraints_.mass[i] : 0;
+    }
+    stretch_ = independent_groups(links(constraints_.stretch, w_, s_.stretch_compliance / (h_ * h_)), n_);
+    bend_ = independent_groups(links(constraints_.bend, w_, s_.bend_compliance / (h_ * h_)), n_);
+    std::vector<ClothConstraints::Pair> stitch_pairs;
+    for (const auto& [a, b] : cloth.stitches) stitch_pairs.push_back({a, b, (x_[a] - x_[b]).norm()});
+    stitches_ = links(stitch_pairs, w_, 0);
+    for (const Vec& p : x_) initial_top_ = std::max(initial_top_, p.y());
   }
-  const double h = settings.frame_s / settings.substeps;
-  const std::vector<Link> stretch =
-      independent_groups(links(constraints.stretch, w, settings.stretch_compliance / (h * h)), n);
-  const std::vector<Link> bend = independent_groups(links(constraints.bend, w, settings.bend_compliance / (h * h)), n);
-  std::vector<ClothConstraints::Pair> stitch_pairs;
-  for (const auto& [a, b] : cloth.stitches) stitch_pairs.push_back({a, b, (x[a] - x[b]).norm()});
-  const std::vector<Link> stitches = links(stitch_pairs, w, 0);
-  double initial_top = -1e30;
-  for (const Vec& p : x) initial_top = std::max(initial_top, p.y());
+
+  // Before the dynamics: rigid stretch, bending and collision on positions
+  // only, so that strain or overlap in the placement does not become velocity.
+  void relax() {
+    const std::vector<Link> rigid_stretch = independent_groups(links(constraints_.stretch, w_, 0), n_);
+    for (int k = 0; k < s_.relax_iterations; ++k) {
+      previous_ = x_;
+      project_all(x_, rigid_stretch, k % 2 == 1);
+      project_all(x_, bend_, false);
+      collide(previous_, s_.friction);
+    }
+  }
+
+  // Sewing first, without gravity and friction: the panels wrap around the
+  // body as the seams pull them together, instead of hanging from the first
+  // seam that closes and dragging the others open, or sticking to the body
+  // halfway. Gravity fades in once every seam is closed (or sew_max_s is up).
+  // Frames until the cloth is at rest or max_frames.
+  void run(DrapeResult& result) {
+    const int sew_max_frames = static_cast<int>(std::ceil(s_.sew_max_s / s_.frame_s));
+    int sewn_frame = cloth_.stitches.empty() ? 0 : -1;  // the first frame with gravity
+    std::vector<Vec> frame_start(n_);
+    for (int frame = 0; frame < s_.max_frames; ++frame) {
+      frame_start = x_;
+      if (sewn_frame < 0 && frame > 0 && (frame >= sew_max_frames || largest_gap() < s_.sewn_gap_cm)) sewn_frame = frame;
+      const bool sewing = sewn_frame < 0;
+      for (int sub = 0; sub < s_.substeps; ++sub) substep(sewing);
+      result.frames = frame + 1;
+      const std::size_t moving = frame_motion(frame_start, result);
+      if (!std::isfinite(result.max_speed_cm_s)) break;
+      // At rest only with gravity fully on and the seams closed: a garment
+      // held still by a seam stuck open is not done.
+      const int gravity_frames = static_cast<int>(std::ceil(s_.gravity_ramp_s / s_.frame_s));
+      if (sewn_frame >= 0 && frame >= sewn_frame + gravity_frames + s_.min_frames &&
+          double(moving) <= s_.rest_moving_fraction * double(n_) && result.max_speed_cm_s < s_.rest_max_speed_cm_s &&
+          largest_gap() <= s_.max_stitch_gap_cm) {
+        result.at_rest = true;
+        break;
+      }
+    }
+    result.substeps = result.frames * s_.substeps;
+    result.sewing_frames = sewn_frame < 0 ? result.frames : sewn_frame;
+  }
+
+  // What the gates look at, measured on the final positions.
+  void measure(DrapeResult& result) const {
+    result.positions.resize(static_cast<Eigen::Index>(n_), 3);
+    Vec lo = Vec::Constant(1e30), hi = Vec::Constant(-1e30);
+    int deep = 0;
+    for (std::size_t i = 0; i < n_; ++i) {
+      result.positions.row(static_cast<Eigen::Index>(i)) = x_[i].transpose();
+      result.finite &= x_[i].allFinite();
+      if (!x_[i].allFinite()) continue;
+      lo = lo.cwiseMin(x_[i]), hi = hi.cwiseMax(x_[i]);
+      if (collider_.distance(x_[i]) < -s_.penetration_depth_cm) ++deep;
+    }
+    result.penetrating_fraction = double(deep) / double(n_);
+    for (std::size_t k = 0; k < cloth_.stitches.size(); ++k) {
+      const double gap = (x_[cloth_.stitches[k][0]] - x_[cloth_.stitches[k][1]]).norm();
+      if (gap > result.max_stitch_gap_cm) result.max_stitch_gap_cm = gap, result.widest_stitch = static_cast<int>(k);
+    }
+    for (const auto& e : constraints_.stretch) {
+      const double strain = (x_[e.a] - x_[e.b]).norm() / e.rest - 1;
+      result.max_stretch = std::max(result.max_stretch, strain);
+      result.mean_strain += std::abs(strain) / static_cast<double>(constraints_.stretch.size());
+    }
+    result.top_sink_cm = initial_top_ - hi.y();
+    result.lowest_y_cm = lo.y();
+    const auto& body = collider_.mesh_bounds();
+    result.fell = lo.y() < body(0, 1) + 1;
+    result.left_bounds = (lo.array() < body.row(0).transpose().array() - s_.bounds_slack_cm).any() ||
+                         (hi.array() > body.row(1).transpose().array() + s_.bounds_slack_cm).any();
+  }
+
+ private:
+  // One substep: gravity (ramped in after sewing), stretch with the seams
+  // pulling each pair no farther apart than a shrinking fraction of its start
+  // distance, bending, collision, and the velocities from the positions.
+  void substep(bool sewing) {
+    time_ += h_;
+    if (!sewing) gravity_time_ += h_;
+    const double g = s_.gravity_cm_s2 * std::min(1.0, gravity_time_ / std::max(s_.gravity_ramp_s, 1e-9));
+    const Vec gravity_step(0, -g * h_, 0);
+    const double decay = std::exp(-s_.damping_per_s * h_);
+    for (std::size_t i = 0; i < n_; ++i) {
+      v_[i] = (v_[i] + gravity_step) * decay;
+      previous_[i] = x_[i];
+      x_[i] += h_ * v_[i];
+    }
+    const double closing = std::max(0.0, 1 - time_ / std::max(s_.stitch_ramp_s, 1e-9));
+    for (int k = 0; k < s_.stretch_iterations; ++k) {
+      project_all(x_, stretch_, k % 2 == 1);  // the same order every substep: alternating it between substeps resonates
+      for (const Link& st : stitches_) project(x_, st, closing * st.rest, true);
+    }
+    project_all(x_, bend_, false);
+    collide(previous_, sewing ? 0.0 : s_.friction);
+    // The seams have the last word: where the body pinches them (armpits,
+    // crotch) collision alone would hold a pair apart by twice the thickness.
+    for (const Link& st : stitches_) project(x_, st, closing * st.rest, true);
+    const double inverse_h = 1 / h_, max_speed2 = s_.max_speed_cm_s * s_.max_speed_cm_s;
+    for (std::size_t i = 0; i < n_; ++i) {
+      v_[i] = (x_[i] - previous_[i]) * inverse_h;
+      const double speed2 = v_[i].squaredNorm();
+      if (speed2 > max_speed2) v_[i] *= std::sqrt(max_speed2 / speed2);
+    }
+  }
+
+  // Speed over the whole frame (a vertex jittering between a stitch and the
+  // body in place is at rest) into `result`; returns how many vertices moved
+  // faster than the rest speed.
+  std::size_t frame_motion(const std::vector<Vec>& frame_start, DrapeResult& result) const {
+    double frame_speed2 = 0;
+    const double rest_move2 = std::pow(s_.rest_speed_cm_s * s_.frame_s, 2);
+    std::size_t moving = 0;
+    for (std::size_t i = 0; i < n_; ++i) {
+      const double moved2 = (x_[i] - frame_start[i]).squaredNorm();
+      if (moved2 > frame_speed2) frame_speed2 = moved2, result.fastest_vertex = static_cast<int>(i);
+      moving += moved2 >= rest_move2;
+    }
+    frame_speed2 /= s_.frame_s * s_.frame_s;
+    result.max_speed_cm_s = std::sqrt(frame_speed2);
+    return moving;
+  }
 
   // Collision: out to the thickness along the field's normal; friction
   // removes the tangential motion since `from` (static while it is within
@@ -124,158 +245,77 @@ DrapeResult drape(const ClothMesh& cloth, const DistanceField& collider, const D
   // most the L1 length of a step (its gradient's components are at most 1),
   // so a vertex whose last distance exceeds the thickness by more than it has
   // moved since cannot touch and is skipped.
-  std::vector<double> clearance(n, -1);
-  auto collide = [&](const std::vector<Vec>& from, double friction) {
-    for (std::size_t i = 0; i < n; ++i) {
-      clearance[i] -= (x[i] - from[i]).cwiseAbs().sum();
-      if (clearance[i] > 0) continue;
+  void collide(const std::vector<Vec>& from, double friction) {
+    for (std::size_t i = 0; i < n_; ++i) {
+      clearance_[i] -= (x_[i] - from[i]).cwiseAbs().sum();
+      if (clearance_[i] > 0) continue;
       Vec normal;
-      const double d = collider.distance(x[i], normal);
-      clearance[i] = d - settings.thickness_cm;
-      if (d >= settings.thickness_cm) continue;
-      const double push = settings.thickness_cm - d;
-      x[i] += push * normal;
-      const Vec moved = x[i] - from[i];
+      const double d = collider_.distance(x_[i], normal);
+      clearance_[i] = d - s_.thickness_cm;
+      if (d >= s_.thickness_cm) continue;
+      const double push = s_.thickness_cm - d;
+      x_[i] += push * normal;
+      const Vec moved = x_[i] - from[i];
       const Vec tangential = moved - moved.dot(normal) * normal;
       const double slide = tangential.norm();
       const double limit = friction * push;
-      x[i] -= slide <= limit ? tangential : Vec(tangential * (limit / slide));
-      clearance[i] = 0;
+      x_[i] -= slide <= limit ? tangential : Vec(tangential * (limit / slide));
+      clearance_[i] = 0;
     }
-  };
-  const std::vector<Link> rigid_stretch = independent_groups(links(constraints.stretch, w, 0), n);
-  for (int k = 0; k < settings.relax_iterations; ++k) {
-    previous = x;
-    project_all(x, rigid_stretch, k % 2 == 1);
-    project_all(x, bend, false);
-    collide(previous, settings.friction);
   }
 
-  DrapeResult result;
-  const double max_speed2 = settings.max_speed_cm_s * settings.max_speed_cm_s;
-  const double decay = std::exp(-settings.damping_per_s * h);
-  auto largest_gap = [&] {
+  double largest_gap() const {
     double gap2 = 0;
-    for (const auto& [a, b] : cloth.stitches) gap2 = std::max(gap2, (x[a] - x[b]).squaredNorm());
+    for (const auto& [a, b] : cloth_.stitches) gap2 = std::max(gap2, (x_[a] - x_[b]).squaredNorm());
     return std::sqrt(gap2);
-  };
-  // Sewing first, without gravity and friction: the panels wrap around the
-  // body as the seams pull them together, instead of hanging from the first
-  // seam that closes and dragging the others open, or sticking to the body
-  // halfway. Gravity fades in once every seam is closed (or sew_max_s is up).
-  const int sew_max_frames = static_cast<int>(std::ceil(settings.sew_max_s / settings.frame_s));
-  int sewn_frame = cloth.stitches.empty() ? 0 : -1;  // the first frame with gravity
-  double time = 0, gravity_time = 0;
-  long step = 0;
-  std::vector<Vec> frame_start(n);
-  for (int frame = 0; frame < settings.max_frames; ++frame) {
-    frame_start = x;
-    if (sewn_frame < 0 && frame > 0 && (frame >= sew_max_frames || largest_gap() < settings.sewn_gap_cm)) sewn_frame = frame;
-    const bool sewing = sewn_frame < 0;
-    const double friction = sewing ? 0.0 : settings.friction;
-    for (int sub = 0; sub < settings.substeps; ++sub, ++step) {
-      time += h;
-      if (!sewing) gravity_time += h;
-      const double g = settings.gravity_cm_s2 * std::min(1.0, gravity_time / std::max(settings.gravity_ramp_s, 1e-9));
-      const Vec gravity_step(0, -g * h, 0);
-      for (std::size_t i = 0; i < n; ++i) {
-        v[i] = (v[i] + gravity_step) * decay;
-        previous[i] = x[i];
-        x[i] += h * v[i];
-      }
-      // Seams: each stitch pulls its pair no farther apart than a shrinking
-      // fraction of the start distance; solved with the stretch, pass by pass.
-      const double closing = std::max(0.0, 1 - time / std::max(settings.stitch_ramp_s, 1e-9));
-      for (int k = 0; k < settings.stretch_iterations; ++k) {
-        project_all(x, stretch, k % 2 == 1);  // the same order every substep: alternating it between substeps resonates
-        for (const Link& s : stitches) project(x, s, closing * s.rest, true);
-      }
-      project_all(x, bend, false);
-      collide(previous, friction);
-      // The seams have the last word: where the body pinches them (armpits,
-      // crotch) collision alone would hold a pair apart by twice the thickness.
-      for (const Link& s : stitches) project(x, s, closing * s.rest, true);
-      const double inverse_h = 1 / h;
-      for (std::size_t i = 0; i < n; ++i) {
-        v[i] = (x[i] - previous[i]) * inverse_h;
-        const double speed2 = v[i].squaredNorm();
-        if (speed2 > max_speed2) v[i] *= std::sqrt(max_speed2 / speed2);
-      }
-    }
-    // Speed over the whole frame: a vertex jittering between a stitch and the
-    // body in place is at rest.
-    double frame_speed2 = 0;
-    const double rest_move2 = std::pow(settings.rest_speed_cm_s * settings.frame_s, 2);
-    std::size_t moving = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double moved2 = (x[i] - frame_start[i]).squaredNorm();
-      if (moved2 > frame_speed2) frame_speed2 = moved2, result.fastest_vertex = static_cast<int>(i);
-      moving += moved2 >= rest_move2;
-    }
-    frame_speed2 /= settings.frame_s * settings.frame_s;
-    result.frames = frame + 1;
-    result.max_speed_cm_s = std::sqrt(frame_speed2);
-    if (!std::isfinite(frame_speed2)) break;
-    // At rest only with gravity fully on and the seams closed: a garment
-    // held still by a seam stuck open is not done.
-    const int gravity_frames = static_cast<int>(std::ceil(settings.gravity_ramp_s / settings.frame_s));
-    if (sewn_frame >= 0 && frame >= sewn_frame + gravity_frames + settings.min_frames &&
-        double(moving) <= settings.rest_moving_fraction * double(n) &&
-        result.max_speed_cm_s < settings.rest_max_speed_cm_s && largest_gap() <= settings.max_stitch_gap_cm) {
-      result.at_rest = true;
-      break;
-    }
   }
-  result.substeps = result.frames * settings.substeps;
-  result.sewing_frames = sewn_frame < 0 ? result.frames : sewn_frame;
 
-  // Gates.
-  result.positions.resize(static_cast<Eigen::Index>(n), 3);
-  Vec lo = Vec::Constant(1e30), hi = Vec::Constant(-1e30);
-  int deep = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    result.positions.row(static_cast<Eigen::Index>(i)) = x[i].transpose();
-    result.finite &= x[i].allFinite();
-    if (!x[i].allFinite()) continue;
-    lo = lo.cwiseMin(x[i]), hi = hi.cwiseMax(x[i]);
-    if (collider.distance(x[i]) < -settings.penetration_depth_cm) ++deep;
-  }
-  result.penetrating_fraction = double(deep) / double(n);
-  for (std::size_t k = 0; k < cloth.stitches.size(); ++k) {
-    const double gap = (x[cloth.stitches[k][0]] - x[cloth.stitches[k][1]]).norm();
-    if (gap > result.max_stitch_gap_cm) result.max_stitch_gap_cm = gap, result.widest_stitch = static_cast<int>(k);
-  }
-  for (const auto& e : constraints.stretch) {
-    const double strain = (x[e.a] - x[e.b]).norm() / e.rest - 1;
-    result.max_stretch = std::max(result.max_stretch, strain);
-    result.mean_strain += std::abs(strain) / static_cast<double>(constraints.stretch.size());
-  }
-  result.top_sink_cm = initial_top - hi.y();
-  const auto& body = collider.mesh_bounds();
-  const double slack = 50;
-  const bool fell = lo.y() < body(0, 1) + 1;  // reached the floor the collider stands on
-  const bool flew = (lo.array() < body.row(0).transpose().array() - slack).any() ||
-                    (hi.array() > body.row(1).transpose().array() + slack).any();
-  result.on_body = result.finite && !fell && !flew && result.top_sink_cm <= settings.max_sink_cm;
+  const ClothMesh& cloth_;
+  const DistanceField& collider_;
+  const DrapeSettings& s_;
+  const ClothConstraints constraints_;
+  const std::size_t n_;
+  std::vector<Vec> x_, previous_, v_;
+  std::vector<double> w_, clearance_;
+  const double h_;  // substep, s
+  std::vector<Link> stretch_, bend_, stitches_;
+  double initial_top_ = -1e30, time_ = 0, gravity_time_ = 0;
+};
 
+}  // namespace
+
+void apply_gates(DrapeResult& result, const DrapeSettings& settings, const std::vector<std::string>& stitch_labels) {
+  result.on_body = result.finite && !result.fell && !result.left_bounds && result.top_sink_cm <= settings.max_sink_cm;
   std::ostringstream why;
   if (!result.finite) why << "positions are not finite; ";
   if (result.max_stitch_gap_cm > settings.max_stitch_gap_cm) {
     why << "stitch gap " << result.max_stitch_gap_cm << " cm > " << settings.max_stitch_gap_cm << " cm";
-    if (result.widest_stitch >= 0 && static_cast<std::size_t>(result.widest_stitch) < cloth.stitch_labels.size())
-      why << " (widest at " << cloth.stitch_labels[static_cast<std::size_t>(result.widest_stitch)] << ")";
+    if (result.widest_stitch >= 0 && static_cast<std::size_t>(result.widest_stitch) < stitch_labels.size())
+      why << " (widest at " << stitch_labels[static_cast<std::size_t>(result.widest_stitch)] << ")";
     why << "; ";
   }
   if (result.penetrating_fraction > settings.max_penetrating_fraction)
     why << 100 * result.penetrating_fraction << " % of vertices more than " << settings.penetration_depth_cm
         << " cm inside the body > " << 100 * settings.max_penetrating_fraction << " %; ";
-  if (result.finite && fell) why << "the garment fell to the floor (lowest y " << lo.y() << " cm); ";
-  if (result.finite && flew) why << "the garment left the body's bounding box by more than " << slack << " cm; ";
+  if (result.finite && result.fell) why << "the garment fell to the floor (lowest y " << result.lowest_y_cm << " cm); ";
+  if (result.finite && result.left_bounds)
+    why << "the garment left the body's bounding box by more than " << settings.bounds_slack_cm << " cm; ";
   if (result.finite && result.top_sink_cm > settings.max_sink_cm)
     why << "the garment slid down " << result.top_sink_cm << " cm > " << settings.max_sink_cm << " cm; ";
   result.failure = why.str();
   if (!result.failure.empty()) result.failure.resize(result.failure.size() - 2);
   result.passed = result.failure.empty();
+}
+
+DrapeResult drape(const ClothMesh& cloth, const DistanceField& collider, const DrapeSettings& settings) {
+  check_settings(settings);
+  const auto start = std::chrono::steady_clock::now();
+  Simulation simulation(cloth, collider, settings);
+  simulation.relax();
+  DrapeResult result;
+  simulation.run(result);
+  simulation.measure(result);
+  apply_gates(result, settings, cloth.stitch_labels);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
 }

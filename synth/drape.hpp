@@ -70,6 +70,7 @@ struct DrapeSettings {
   double penetration_depth_cm = 0.3;
   double max_penetrating_fraction = 0.01;
   double max_sink_cm = 25;  // the garment's top may not drop more than this
+  double bounds_slack_cm = 50;  // nor leave the body's bounding box by more than this
 };
 
 struct DrapeResult {
@@ -82,6 +83,9 @@ struct DrapeResult {
   int fastest_vertex = -1;          // the vertex that moved most over the last frame
   double mean_strain = 0;           // mean |edge length / rest length - 1| at the end
   double max_stretch = 0;           // largest edge length / rest length - 1 at the end
+  double lowest_y_cm = 0;           // of the finite vertices
+  bool fell = false;                // reached the floor the collider stands on
+  bool left_bounds = false;         // left the body's bounding box by more than bounds_slack_cm
   bool finite = true;
   bool at_rest = false;
   bool on_body = true;
@@ -94,5 +98,10 @@ struct DrapeResult {
 };
 
 DrapeResult drape(const ClothMesh& cloth, const DistanceField& collider, const DrapeSettings& settings = {});
+
+// The quality gates on a measured drape: sets on_body, failure (each gate that
+// failed and by how much, "; "-separated; `stitch_labels` name the widest
+// stitch) and passed.
+void apply_gates(DrapeResult& result, const DrapeSettings& settings, const std::vector<std::string>& stitch_labels = {});
 
 }  // namespace nt::synth

@@ -109,6 +109,45 @@ TEST(DrapeCloth, FailedGatesSayWhy) {
   EXPECT_THROW(drape(cloth, table(), s), std::invalid_argument);
 }
 
+// The gates alone, on measured numbers: each says which limit it crossed and
+// by how much; a garment off the body is not on_body; within every limit it passes.
+TEST(DrapeGates, EachFailedGateIsNamedWithItsNumbers) {
+  DrapeSettings s;
+  DrapeResult ok;
+  ok.max_stitch_gap_cm = 0.4, ok.penetrating_fraction = 0.005, ok.top_sink_cm = 10;
+  apply_gates(ok, s);
+  EXPECT_TRUE(ok.passed);
+  EXPECT_TRUE(ok.on_body);
+  EXPECT_EQ(ok.failure, "");
+
+  DrapeResult open = ok;
+  open.max_stitch_gap_cm = 2.5, open.widest_stitch = 1;
+  apply_gates(open, s, {"front.0:back.0", "front.1:back.3"});
+  EXPECT_FALSE(open.passed);
+  EXPECT_TRUE(open.on_body);  // an open seam is not a garment off the body
+  EXPECT_EQ(open.failure, "stitch gap 2.5 cm > 0.5 cm (widest at front.1:back.3)");
+
+  DrapeResult down = ok;
+  down.fell = true, down.lowest_y_cm = -3, down.top_sink_cm = 80, down.penetrating_fraction = 0.02;
+  apply_gates(down, s);
+  EXPECT_FALSE(down.on_body);
+  EXPECT_EQ(down.failure,
+            "2 % of vertices more than 0.3 cm inside the body > 1 %; the garment fell to the floor (lowest y -3 cm); "
+            "the garment slid down 80 cm > 25 cm");
+
+  DrapeResult away = ok;
+  away.left_bounds = true;
+  apply_gates(away, s);
+  EXPECT_FALSE(away.on_body);
+  EXPECT_EQ(away.failure, "the garment left the body's bounding box by more than 50 cm");
+
+  DrapeResult broken = ok;
+  broken.finite = false, broken.fell = true;
+  apply_gates(broken, s);
+  EXPECT_EQ(broken.failure, "positions are not finite");  // no position to say more about
+  EXPECT_FALSE(broken.on_body);
+}
+
 TEST(DrapeCloth, RejectsBrokenCloth) {
   ClothMesh cloth = horizontal_sheet(10, 10, 0, 8);
   cloth.stitches.push_back({0, 0});
