@@ -1,5 +1,6 @@
 add_library(neuraltailor_stages SHARED
   builtin.cpp
+  io/faux.cpp
   io/load_pattern.cpp
   io/load_scan.cpp
   io/write_cloud.cpp

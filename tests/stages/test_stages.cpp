@@ -15,6 +15,7 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <cmath>
 #include <csignal>
 
@@ -216,6 +217,81 @@ TEST(Stages, CropBoxPluginRunsFromYaml) {
   // Of 9 rings at heights 60, 65, ..., 100, those up to 80 remain: 5 rings of 16.
   EXPECT_EQ(packet.cloud->size(), 80u);
   for (const auto& pt : *packet.cloud) EXPECT_LE(pt.y, 80.f);
+}
+
+// io.faux makes shapes whose numbers are known: every sphere vertex on the
+// ellipsoid, the box's extents exactly its size, the plane flat; the jitter is
+// the packet's (same seed and id: the same points) and the cloud is the mesh's vertices.
+TEST(Stages, FauxShapesAreWhatTheyClaim) {
+  Packet sphere;
+  sphere.id = "s";
+  pipeline("pipeline:\n  - stage: io.faux\n    with: {shape: sphere, size: [20, 20, 20], center: [1, 2, 3], cells: 8}\n")
+      .run(sphere);
+  ASSERT_TRUE(sphere.mesh.has_value());
+  EXPECT_EQ(sphere.mesh->faces.rows(), 2 * 16 * 16);
+  const Eigen::RowVector3f centre(1, 2, 3);
+  for (Eigen::Index i = 0; i < sphere.mesh->vertices.rows(); ++i)
+    ASSERT_NEAR((sphere.mesh->vertices.row(i) - centre).norm(), 10.f, 1e-4f);
+  EXPECT_LE(sphere.mesh->faces.maxCoeff(), sphere.mesh->vertices.rows() - 1);
+
+  Packet box;
+  box.id = "b";
+  pipeline("pipeline:\n  - stage: io.faux\n").run(box);
+  const Eigen::RowVector3f lo = box.mesh->vertices.colwise().minCoeff(), hi = box.mesh->vertices.colwise().maxCoeff();
+  EXPECT_TRUE((hi - lo).isApprox(Eigen::RowVector3f(40, 60, 20))) << hi - lo;
+  EXPECT_EQ(box.mesh->faces.rows(), 6 * 2 * 16 * 16);
+  // Closed and turned outwards: the faces' signed volume is the box's.
+  double volume = 0;
+  for (Eigen::Index f = 0; f < box.mesh->faces.rows(); ++f) {
+    const Eigen::Vector3d a = box.mesh->vertices.row(box.mesh->faces(f, 0)).cast<double>(),
+                          b = box.mesh->vertices.row(box.mesh->faces(f, 1)).cast<double>(),
+                          c = box.mesh->vertices.row(box.mesh->faces(f, 2)).cast<double>();
+    volume += a.dot(b.cross(c)) / 6;
+  }
+  EXPECT_NEAR(volume, 40.0 * 60 * 20, 1e-3 * 40 * 60 * 20);
+
+  const Pipeline jittered = pipeline("pipeline:\n  - stage: io.faux\n    with: {shape: plane, jitter: 0.5, seed: 4, output: cloud}\n");
+  auto points = [&](const std::string& id) {
+    Packet p;
+    p.id = id;
+    jittered.run(p);
+    EXPECT_FALSE(p.mesh.has_value());
+    return cloud_points(*p.cloud);
+  };
+  const Eigen::MatrixX3f a = points("one"), again = points("one"), other = points("two");
+  EXPECT_EQ(a.rows(), 17 * 17);
+  EXPECT_TRUE(a == again);
+  EXPECT_FALSE(a == other);
+  const double sigma = std::sqrt(a.col(2).cast<double>().squaredNorm() / double(a.rows()));
+  EXPECT_GT(sigma, 0.4);
+  EXPECT_LT(sigma, 0.6);
+}
+
+// post.symmetry as a stage: a seam found on one side only is sewn on the other
+// too, and says so; with stitches: false it is left as it was.
+TEST(Stages, SymmetryAddsTheSeamOfTheOtherSide) {
+  const fs::path tee = data.parent_path().parent_path() / "examples/tee/specification.json";
+  auto run = [&](const std::string& with) {
+    Packet packet;
+    packet.id = "tee";
+    packet.pattern = read_specification(tee);
+    auto& st = packet.pattern->stitches;
+    const auto left = std::find_if(st.begin(), st.end(), [](const Stitch& s) { return s.a.panel == "sleeve_lf" && s.b.panel == "sleeve_lb"; });
+    EXPECT_NE(left, st.end());
+    st.erase(left);
+    pipeline("pipeline:\n  - stage: post.symmetry\n    with: {" + with + "}\n", Data::Panels | Data::Stitches).run(packet);
+    return packet;
+  };
+  const size_t all = read_specification(tee).stitches.size();
+  const Packet fixed = run("");
+  EXPECT_EQ(fixed.pattern->stitches.size(), all);
+  EXPECT_EQ(fixed.metadata.at("symmetry.stitches_added"), "1");
+  int sleeve_seams = 0;
+  for (const Stitch& s : fixed.pattern->stitches) sleeve_seams += s.a.panel == "sleeve_lf" && s.b.panel == "sleeve_lb";
+  EXPECT_EQ(sleeve_seams, 2);
+  const Packet kept = run("stitches: false");
+  EXPECT_EQ(kept.pattern->stitches.size(), all - 1);
+  EXPECT_EQ(kept.metadata.at("symmetry.stitches_added"), "0");
 }
 
 }  // namespace
