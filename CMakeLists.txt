@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 cmake_minimum_required(VERSION 3.18)
 project(neuraltailor VERSION 0.1.0 LANGUAGES C CXX)
 
@@ -15,6 +16,10 @@ if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
   set(CMAKE_C_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
 endif()
+
+# Warnings, once for every target (the project's own code; system headers of
+# LibTorch, PCL and CGAL are included as such and stay quiet).
+add_compile_options($<$<AND:$<COMPILE_LANGUAGE:CXX>,$<CXX_COMPILER_ID:GNU,Clang>>:-Wall$<SEMICOLON>-Wextra>)
 
 option(NEURALTAILOR_BUILD_TESTS "Build the tests" ON)
 # libFuzzer targets under fuzz/ (clang only; scripts/fuzz.sh).
@@ -50,10 +55,12 @@ if(NEURALTAILOR_WITH_SYNTH AND EXISTS ${PROJECT_SOURCE_DIR}/synth/CMakeLists.txt
   add_subdirectory(synth)
 endif()
 
+# The framework needs neither PCL nor the networks.
+add_subdirectory(pipeline)
+
 if(NEURALTAILOR_WITH_PCL)
   find_package(PCL 1.12 REQUIRED COMPONENTS common io filters kdtree search sample_consensus surface)
   add_subdirectory(scan)
-  add_subdirectory(pipeline)
   add_subdirectory(stages)
   add_subdirectory(apps)
   add_subdirectory(plugins)

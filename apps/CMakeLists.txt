@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 find_package(CLI11 2 REQUIRED)
 add_executable(neuraltailor main.cpp)
 target_link_libraries(neuraltailor PRIVATE neuraltailor_stages neuraltailor_core CLI11::CLI11)
@@ -11,4 +12,3 @@ if(TARGET neuraltailor_synth)
   target_compile_definitions(neuraltailor PRIVATE NT_WITH_SYNTH)
   target_link_libraries(neuraltailor PRIVATE neuraltailor_synth nlohmann_json::nlohmann_json)
 endif()
-target_compile_options(neuraltailor PRIVATE -Wall -Wextra)

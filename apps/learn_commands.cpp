@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Training and evaluation from the command line.
 
 #include "apps/learn_commands.hpp"
@@ -51,7 +52,8 @@ struct TrainConfig {
     p.add("data", &data, fs::path(), "Dataset folder with split.json (relative to this file)");
     p.add_choice("input", &input, "sim", {"sim", "scan_imitation"}, "Which mesh of each sample the clouds come from");
     p.add("points", &points, 2000, "Points per cloud the network sees, drawn afresh every epoch").min(16);
-    p.add("dense_points", &dense_points, 0, "Points sampled by area and cached per garment to draw from (0: 8 x points)")
+    p.add("dense_points", &dense_points, 0,
+          "Points sampled by area and cached per garment to draw from (0: 8 x points)")
         .min(0);
     p.add("jitter_cm", &jitter_cm, 0.1, "Gaussian jitter of the training points, cm").range(0, 10);
     p.add("stitch_noise_cm", &stitch_noise_cm, 0.3,
@@ -65,7 +67,8 @@ struct TrainConfig {
     p.add("batch", &batch, 30, "Garments per batch, balanced across types").min(1);
     p.add("max_lr", &max_lr, 0.002, "Peak learning rate of the one-cycle schedule").range(1e-6, 1);
     p.add("patience", &patience, 50, "Stop after this many epochs without validation improvement").min(1);
-    p.add("max_hours", &max_hours, 0.0, "Stop the shape training after this many hours (0: no limit); resumable").min(0);
+    p.add("max_hours", &max_hours, 0.0, "Stop the shape training after this many hours (0: no limit); resumable")
+        .min(0);
     p.add("seed", &seed, 1, "Random seed").min(0);
     p.add("threads", &threads, 2, "Torch threads").range(1, 256);
     p.add("stitch_epochs", &stitch_epochs, 60, "Epochs of the stitch model at most").min(1);
@@ -97,12 +100,23 @@ void scale_sizes(Options& o, const std::string& sizes) {
 
 std::string recipe(const TrainConfig& c, const std::string& config_file, size_t train_count, size_t validation_count,
                    int processes) {
-  nlohmann::json j = {{"config", fs::absolute(config_file).string()}, {"data", fs::absolute(c.data).string()},
-                      {"input", c.input}, {"points", c.points}, {"architecture", c.architecture}, {"sizes", c.sizes},
-                      {"epochs", c.epochs}, {"batch", c.batch}, {"max_lr", c.max_lr}, {"patience", c.patience},
-                      {"seed", c.seed}, {"threads", c.threads}, {"train_samples", train_count},
-                      {"validation_samples", validation_count}, {"processes", processes},
-                      {"jitter_cm", c.jitter_cm}, {"dense_points", c.dense_points},
+  nlohmann::json j = {{"config", fs::absolute(config_file).string()},
+                      {"data", fs::absolute(c.data).string()},
+                      {"input", c.input},
+                      {"points", c.points},
+                      {"architecture", c.architecture},
+                      {"sizes", c.sizes},
+                      {"epochs", c.epochs},
+                      {"batch", c.batch},
+                      {"max_lr", c.max_lr},
+                      {"patience", c.patience},
+                      {"seed", c.seed},
+                      {"threads", c.threads},
+                      {"train_samples", train_count},
+                      {"validation_samples", validation_count},
+                      {"processes", processes},
+                      {"jitter_cm", c.jitter_cm},
+                      {"dense_points", c.dense_points},
                       {"machine", std::to_string(std::thread::hardware_concurrency()) + " CPU threads"}};
   return j.dump();
 }
@@ -123,7 +137,8 @@ int train_command(const std::string& config, const std::string& output, const st
   const ConfigValue* block = &assign_block(root, "train", "training options", c, params);
   for (const auto& text : overrides) {
     const Override o = parse_override(text);
-    if (o.target != "train") throw ConfigError({"--set " + text}, "", "", "training options are set as train.<option>=value");
+    if (o.target != "train")
+      throw ConfigError({"--set " + text}, "", "", "training options are set as train.<option>=value");
     ConfigValue v = parse_yaml(o.value, "--set", fs::current_path().string());
     v.where = SourceLocation{"--set " + text};
     params.assign(o.option, v, "train", v.where);
@@ -184,18 +199,26 @@ int train_command(const std::string& config, const std::string& output, const st
   so.parallel = parallel.get();
   so.progress = writer;
   const fs::path out(output);
-  if (writer) std::fprintf(stderr, "training the %s shape model (%s sizes)\n", so.architecture.c_str(), c.sizes.c_str());
-  const nn::ShapeTrainingResult shape = nn::train_shape_model(so, train, validation, data.classes, out / "training" / "shape");
+  if (writer)
+    std::fprintf(stderr, "training the %s shape model (%s sizes)\n", so.architecture.c_str(), c.sizes.c_str());
+  const nn::ShapeTrainingResult shape =
+      nn::train_shape_model(so, train, validation, data.classes, out / "training" / "shape");
   if (!writer) return 0;  // the other ranks' work ends with the shape model
   if (nn::wait_for_workers(workers) > 0) throw std::runtime_error("a data-parallel training process failed");
   replace_folder(out / "training" / "shape" / "model", out / "shape");
   std::fprintf(stderr, "shape model: best validation loss %.4f at epoch %d of %d (%.2f h)%s\n", shape.best_validation,
                shape.best_epoch + 1, shape.epochs_run, shape.hours,
-               shape.out_of_time ? ", stopped by max_hours (run again to resume)" : shape.stopped_early ? ", stopped early" : "");
+               shape.out_of_time     ? ", stopped by max_hours (run again to resume)"
+               : shape.stopped_early ? ", stopped early"
+                                     : "");
 
-  nlohmann::json summary = {{"shape", {{"epochs_run", shape.epochs_run}, {"best_epoch", shape.best_epoch},
-                                       {"best_validation_loss", shape.best_validation}, {"hours", shape.hours},
-                                       {"stopped_early", shape.stopped_early}, {"out_of_time", shape.out_of_time}}}};
+  nlohmann::json summary = {{"shape",
+                             {{"epochs_run", shape.epochs_run},
+                              {"best_epoch", shape.best_epoch},
+                              {"best_validation_loss", shape.best_validation},
+                              {"hours", shape.hours},
+                              {"stopped_early", shape.stopped_early},
+                              {"out_of_time", shape.out_of_time}}}};
   if (!shape.out_of_time) {
     nn::ShapeModelInfo info;
     nn::ShapeModel model = nn::ShapeModel::load(out / "shape", &info);
@@ -217,8 +240,8 @@ int train_command(const std::string& config, const std::string& output, const st
         }
         const auto predictions = nn::predict_patterns(model, info, clouds);
         for (size_t i = 0; i < samples.size(); ++i)
-          out_examples.push_back(nn::label_prediction(samples[i].truth, predictions[i].pattern.pattern,
-                                                      samples[i].type));
+          out_examples.push_back(
+              nn::label_prediction(samples[i].truth, predictions[i].pattern.pattern, samples[i].type));
       }
       return out_examples;
     };
@@ -231,8 +254,10 @@ int train_command(const std::string& config, const std::string& output, const st
     const nn::StitchTrainingResult stitch =
         nn::train_stitch_model(st, examples(train, true), examples(validation, false), out / "training" / "stitch");
     replace_folder(out / "training" / "stitch" / "model", out / "stitch");
-    summary["stitch"] = {{"epochs_run", stitch.epochs_run}, {"best_epoch", stitch.best_epoch},
-                         {"validation_precision", stitch.best.precision}, {"validation_recall", stitch.best.recall},
+    summary["stitch"] = {{"epochs_run", stitch.epochs_run},
+                         {"best_epoch", stitch.best_epoch},
+                         {"validation_precision", stitch.best.precision},
+                         {"validation_recall", stitch.best.recall},
                          {"threshold", stitch.threshold},
                          {"hours", stitch.hours}};
   }
@@ -266,8 +291,10 @@ struct EvalSample {
 std::vector<EvalSample> eval_samples(const EvalPlan& plan) {
   const DatasetSplit split = nn::read_dataset_split(plan.dataset);
   std::vector<std::pair<std::string, const std::vector<std::string>*>> sets;
-  if (plan.validation) sets.emplace_back("validation", &split.validation);
-  else sets = {{"seen", &split.test}, {"unseen", &split.unseen}};
+  if (plan.validation)
+    sets.emplace_back("validation", &split.validation);
+  else
+    sets = {{"seen", &split.test}, {"unseen", &split.unseen}};
   std::vector<EvalSample> out;
   for (const auto& [name, ids] : sets)
     for (const std::string& id : *ids) {
@@ -396,7 +423,8 @@ EvalResult evaluate_through_pipeline(const EvalPlan& plan) {
     }
     by_set[s.set].add(s.type, evaluate_pattern(truth, predicted, info.classes, open));
   }
-  if (run.failed) std::fprintf(stderr, "eval: %d of %zu inputs failed (counted as empty predictions)\n", run.failed, samples.size());
+  if (run.failed)
+    std::fprintf(stderr, "eval: %d of %zu inputs failed (counted as empty predictions)\n", run.failed, samples.size());
   out.evaluation.model = fs::absolute(plan.model).string();
   out.evaluation.stitches = std::any_of(pipeline.stages().begin(), pipeline.stages().end(),
                                         [](const StageSlot& s) { return s.stage->name() == "nn.classify_stitches"; });
@@ -416,7 +444,8 @@ EvalResult evaluate_through_pipeline(const EvalPlan& plan) {
   for (const auto& name : set_order) {
     // Unseen types: stitches only where the panel count is right (the paper's rule).
     const bool only_right_count = name == "unseen";
-    out.evaluation.sets.push_back({name, by_set[name].overall(only_right_count), by_set[name].per_type(only_right_count)});
+    out.evaluation.sets.push_back(
+        {name, by_set[name].overall(only_right_count), by_set[name].per_type(only_right_count)});
   }
 
   if (plan.drape) {
@@ -425,8 +454,11 @@ EvalResult evaluate_through_pipeline(const EvalPlan& plan) {
     std::vector<Job> drape_jobs;
     for (const auto& s : samples)
       if (fs::exists(predictions / s.id / "specification.json"))
-        drape_jobs.push_back({s.id + "/specification.json", predictions / s.id / "specification.json",
-                              plan.output / "draped" / s.id, {}, {}});
+        drape_jobs.push_back({s.id + "/specification.json",
+                              predictions / s.id / "specification.json",
+                              plan.output / "draped" / s.id,
+                              {},
+                              {}});
     std::fprintf(stderr, "eval: draping %zu predicted patterns with %s\n", drape_jobs.size(), drape_config.c_str());
     const RunSummary draped = run_jobs(drape, drape_jobs, eval_run_options(plan, plan.output / "draped"));
     std::map<std::string, InputStatus> status;
@@ -479,8 +511,9 @@ struct SweepConfig {
 
   void declare(Params& p) {
     p.add("model", &model, fs::path(), "Model folder (relative to this file)");
-    p.add("pipeline", &pipeline, fs::path("neuraltailor.yaml"),
-          "The pipeline to measure, as `run` runs it (relative to this file); noise.gaussian goes in after pcl.resample");
+    p.add(
+        "pipeline", &pipeline, fs::path("neuraltailor.yaml"),
+        "The pipeline to measure, as `run` runs it (relative to this file); noise.gaussian goes in after pcl.resample");
     p.add_choice("mesh", &mesh, "sim", {"sim", "scan_imitation"}, "Which mesh of each sample the clouds come from");
     p.add("noise_sigma_cm", &sigmas, {0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0},
           "Gaussian noise levels (sigma, cm) to evaluate at");
@@ -489,7 +522,8 @@ struct SweepConfig {
 };
 
 // Panel L2 and #Panels against sigma, one line per set.
-std::string sweep_svg(const std::vector<double>& sigmas, const std::vector<nn::Evaluation>& runs, const std::string& title) {
+std::string sweep_svg(const std::vector<double>& sigmas, const std::vector<nn::Evaluation>& runs,
+                      const std::string& title) {
   const double W = 420, H = 320, left = 60, right = 15, top = 40, bottom = 45;
   const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c"};
   std::ostringstream s;
@@ -510,10 +544,12 @@ std::string sweep_svg(const std::vector<double>& sigmas, const std::vector<nn::E
     for (int t = 0; t <= 4; ++t) {
       const double v = hi * t / 4;
       s << "<line x1=\"" << x(0) << "\" x2=\"" << x(x_max) << "\" y1=\"" << y(v) << "\" y2=\"" << y(v)
-        << "\" stroke=\"#ddd\"/><text x=\"" << x(0) - 6 << "\" y=\"" << y(v) + 4 << "\" text-anchor=\"end\">" << v << "</text>\n";
+        << "\" stroke=\"#ddd\"/><text x=\"" << x(0) - 6 << "\" y=\"" << y(v) + 4 << "\" text-anchor=\"end\">" << v
+        << "</text>\n";
     }
     for (double v : sigmas)
-      s << "<text x=\"" << x(v) << "\" y=\"" << H - bottom + 16 << "\" text-anchor=\"middle\" font-size=\"10\">" << v << "</text>\n";
+      s << "<text x=\"" << x(v) << "\" y=\"" << H - bottom + 16 << "\" text-anchor=\"middle\" font-size=\"10\">" << v
+        << "</text>\n";
     s << "<text x=\"" << x(x_max / 2) << "\" y=\"" << H - 8 << "\" text-anchor=\"middle\">noise sigma (cm)</text>\n";
     for (size_t k = 0; k < runs.front().sets.size(); ++k) {
       const char* colour = colours[k % 3];
@@ -545,16 +581,20 @@ int eval_command(const EvalArgs& a) {
   plan.drape = a.drape;
   plan.overrides = a.overrides;
   const bool keep = !a.output.empty();
-  plan.output = keep ? fs::path(a.output) : fs::temp_directory_path() / ("neuraltailor_eval_" + std::to_string(::getpid()));
+  plan.output =
+      keep ? fs::path(a.output) : fs::temp_directory_path() / ("neuraltailor_eval_" + std::to_string(::getpid()));
   const EvalResult r = evaluate_through_pipeline(plan);
   const std::string markdown = nn::evaluation_markdown(r.evaluation) + drape_markdown(r) + refit_markdown(r);
   std::fputs(markdown.c_str(), stdout);
   if (keep) {
     write_file_atomic(plan.output / "evaluation.md", markdown);
     nlohmann::json j = nlohmann::json::parse(nn::evaluation_json(r.evaluation));
-    for (const auto& [set, counts] : r.draped) j["sets"][set]["draped"] = {{"ok", counts.first}, {"patterns", counts.second}};
+    for (const auto& [set, counts] : r.draped)
+      j["sets"][set]["draped"] = {{"ok", counts.first}, {"patterns", counts.second}};
     for (const auto& [set, f] : r.refit)
-      j["sets"][set]["refit"] = {{"sewn", f.sewn}, {"patterns", f.patterns}, {"chamfer_cm", f.chamfer_cm},
+      j["sets"][set]["refit"] = {{"sewn", f.sewn},
+                                 {"patterns", f.patterns},
+                                 {"chamfer_cm", f.chamfer_cm},
                                  {"chamfer_median_cm", median_of(f.chamfer_cm)}};
     j["config"] = fs::absolute(plan.config).string();
     write_file_atomic(plan.output / "evaluation.json", j.dump(2) + "\n");
@@ -573,19 +613,22 @@ int sweep_command(const std::string& config, const std::string& dataset, const s
   const ConfigValue* block = &assign_block(root, "sweep", "sweep options", c, params);
   if (c.model.empty()) throw ConfigError(block->where, "sweep", "model", "the model folder is required");
   if (!fs::is_directory(c.model))
-    throw ConfigError(block->get("model")->where, "sweep", "model", "model folder \"" + c.model.string() + "\" does not exist");
+    throw ConfigError(block->get("model")->where, "sweep", "model",
+                      "model folder \"" + c.model.string() + "\" does not exist");
   if (!fs::exists(c.pipeline))
     throw ConfigError(block->get("pipeline") ? block->get("pipeline")->where : block->where, "sweep", "pipeline",
                       "pipeline config \"" + c.pipeline.string() + "\" does not exist");
   if (c.sigmas.empty()) throw ConfigError(block->where, "sweep", "noise_sigma_cm", "needs at least one noise level");
   for (double v : c.sigmas)
-    if (!(v >= 0)) throw ConfigError(block->get("noise_sigma_cm")->where, "sweep", "noise_sigma_cm", "noise levels must be >= 0");
+    if (!(v >= 0))
+      throw ConfigError(block->get("noise_sigma_cm")->where, "sweep", "noise_sigma_cm", "noise levels must be >= 0");
   configure_inference_threads();
   std::vector<nn::Evaluation> runs;
   std::ostringstream csv, md;
   csv << "sigma_cm,set,patterns,panel_l2_cm,panels_pct,edges_pct,rotation_l2,translation_l2_cm,stitch_precision_pct,"
          "stitch_recall_pct\n";
-  md << "| sigma (cm) | set | patterns | Panel L2 (cm) | #Panels | #Edges | Rot L2 | Transl L2 (cm) | stitch P | stitch R |\n"
+  md << "| sigma (cm) | set | patterns | Panel L2 (cm) | #Panels | #Edges | Rot L2 | Transl L2 (cm) | stitch P | "
+        "stitch R |\n"
         "|---|---|---|---|---|---|---|---|---|---|\n";
   const auto start = std::chrono::steady_clock::now();
   const fs::path out(output);
@@ -609,8 +652,9 @@ int sweep_command(const std::string& config, const std::string& dataset, const s
                     s.patterns, s.panel_l2_cm, 100 * s.panel_count_accuracy, 100 * s.edge_count_accuracy, s.rotation_l2,
                     s.translation_l2_cm, 100 * s.stitch_precision, 100 * s.stitch_recall);
       csv << line;
-      std::snprintf(line, sizeof line, "| %g | %s | %d | %.2f | %.1f %% | %.1f %% | %.3f | %.2f | %.1f %% | %.1f %% |\n",
-                    c.sigmas[i], set.name.c_str(), s.patterns, s.panel_l2_cm, 100 * s.panel_count_accuracy,
+      std::snprintf(line, sizeof line,
+                    "| %g | %s | %d | %.2f | %.1f %% | %.1f %% | %.3f | %.2f | %.1f %% | %.1f %% |\n", c.sigmas[i],
+                    set.name.c_str(), s.patterns, s.panel_l2_cm, 100 * s.panel_count_accuracy,
                     100 * s.edge_count_accuracy, s.rotation_l2, s.translation_l2_cm, 100 * s.stitch_precision,
                     100 * s.stitch_recall);
       md << line;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 #include <string>
 #include <vector>
@@ -18,8 +19,8 @@ struct EvalArgs {
   std::string input_kind = "sim";                    // sim or scan_imitation
   int threads = 1, batch = 1;
   double noise_sigma_cm = 0;
-  bool validation = false;  // measure the validation split instead of test and unseen
-  bool drape = false;       // also drape every prediction (configs/drape_patterns.yaml beside the config)
+  bool validation = false;             // measure the validation split instead of test and unseen
+  bool drape = false;                  // also drape every prediction (configs/drape_patterns.yaml beside the config)
   std::vector<std::string> overrides;  // --set, applied to the pipeline
 };
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The neuraltailor command: run a pipeline over scans, check a configuration,
 // list the stages.
 
@@ -289,7 +290,8 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
       const std::string usage = command_usage(command);
       if (usage.empty()) {
-        std::fprintf(stderr, "neuraltailor: unknown command \"%s\"\n(neuraltailor --help for usage)\n", command.c_str());
+        std::fprintf(stderr, "neuraltailor: unknown command \"%s\"\n(neuraltailor --help for usage)\n",
+                     command.c_str());
         return 2;
       }
       std::fputs(usage.c_str(), stdout);
@@ -331,7 +333,8 @@ int main(int argc, char** argv) {
     if (command == "run") return run(a);
 #ifdef NT_WITH_NN
     if (command == "train")
-      return nt::train_command(a.positional[0], a.output, a.overrides, a.nproc, std::vector<std::string>(argv, argv + argc));
+      return nt::train_command(a.positional[0], a.output, a.overrides, a.nproc,
+                               std::vector<std::string>(argv, argv + argc));
     if (command == "eval") {
       nt::EvalArgs e;
       e.model_dir = a.positional[0];
@@ -355,8 +358,8 @@ int main(int argc, char** argv) {
     if (command == "render") return nt::render_command(a.samples, a.output, a.size);
     if (command == "synth") {
       const nt::Shard shard = choose_shard_or_usage(a.shard);
-      nt::SynthArgs s{a.positional[0], a.output, shard.index, shard.count, a.overrides, a.threads, a.per_type,
-                      a.overwrite, a.quiet};
+      nt::SynthArgs s{a.positional[0], a.output,   shard.index, shard.count, a.overrides,
+                      a.threads,       a.per_type, a.overwrite, a.quiet};
       return nt::synth_command(s);
     }
 #endif

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "apps/render_command.hpp"
 
 #include "garment/dataset.hpp"
@@ -85,8 +86,9 @@ int render_command(const std::vector<std::string>& samples, const std::string& o
   const int columns = std::min<int>(int(sheet.size()), 4), cell_w = sheet[0].width, cell_h = sheet[0].height + 24;
   const int rows = int((sheet.size() + size_t(columns) - 1) / size_t(columns));
   std::ostringstream svg;
-  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\"" << columns * cell_w
-      << "\" height=\"" << rows * cell_h << "\" font-family=\"sans-serif\" font-size=\"16\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\""
+      << columns * cell_w << "\" height=\"" << rows * cell_h
+      << "\" font-family=\"sans-serif\" font-size=\"16\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   for (size_t i = 0; i < sheet.size(); ++i) {
     const fs::path png = fs::path(output) / (".sheet_" + std::to_string(i) + ".png");
     synth::write_png(sheet[i], png);
@@ -94,7 +96,8 @@ int render_command(const std::vector<std::string>& samples, const std::string& o
     const std::string bytes((std::istreambuf_iterator<char>(in)), {});
     fs::remove(png);
     const int x = int(i % size_t(columns)) * cell_w, y = int(i / size_t(columns)) * cell_h;
-    svg << "<text x=\"" << x + cell_w / 2 << "\" y=\"" << y + 18 << "\" text-anchor=\"middle\">" << names[i] << "</text>\n"
+    svg << "<text x=\"" << x + cell_w / 2 << "\" y=\"" << y + 18 << "\" text-anchor=\"middle\">" << names[i]
+        << "</text>\n"
         << "<image x=\"" << x << "\" y=\"" << y + 24 << "\" width=\"" << cell_w << "\" height=\"" << cell_h - 24
         << "\" xlink:href=\"data:image/png;base64," << base64(bytes) << "\"/>\n";
   }

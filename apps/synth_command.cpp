@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // `neuraltailor synth CONFIG --output DIR`: every garment type of the config's
 // `dataset:` block sampled, draped and written as a dataset, one job per sample,
 // resumable (finished samples are kept), with dataset_properties.json per type
@@ -46,21 +47,31 @@ DatasetPlan read_plan(const fs::path& config) {
     throw ConfigError(root.where, "", "", "no 'dataset:' map (seed, types, seen_split, unseen_count)");
   DatasetPlan plan;
   for (const auto& f : d->fields) {
-    if (f.key == "seed") plan.seed = std::uint64_t(integer(f.value, "seed", 0));
-    else if (f.key == "types") plan.types_dir = fs::path(d->base_dir) / f.value.scalar;
-    else if (f.key == "unseen_count") plan.unseen = integer(f.value, "unseen_count", 0);
+    if (f.key == "seed")
+      plan.seed = std::uint64_t(integer(f.value, "seed", 0));
+    else if (f.key == "types")
+      plan.types_dir = fs::path(d->base_dir) / f.value.scalar;
+    else if (f.key == "unseen_count")
+      plan.unseen = integer(f.value, "unseen_count", 0);
     else if (f.key == "seen_split") {
       for (const auto& s : f.value.fields) {
-        if (s.key == "train") plan.train = integer(s.value, "seen_split.train", 0);
-        else if (s.key == "validation") plan.validation = integer(s.value, "seen_split.validation", 0);
-        else if (s.key == "test") plan.test = integer(s.value, "seen_split.test", 0);
-        else throw ConfigError(s.key_where, "", "", "unknown key \"" + s.key + "\" in dataset.seen_split (train, validation, test)");
+        if (s.key == "train")
+          plan.train = integer(s.value, "seen_split.train", 0);
+        else if (s.key == "validation")
+          plan.validation = integer(s.value, "seen_split.validation", 0);
+        else if (s.key == "test")
+          plan.test = integer(s.value, "seen_split.test", 0);
+        else
+          throw ConfigError(s.key_where, "", "",
+                            "unknown key \"" + s.key + "\" in dataset.seen_split (train, validation, test)");
       }
     } else {
-      throw ConfigError(f.key_where, "", "", "unknown key \"" + f.key + "\" in dataset (seed, types, seen_split, unseen_count)");
+      throw ConfigError(f.key_where, "", "",
+                        "unknown key \"" + f.key + "\" in dataset (seed, types, seen_split, unseen_count)");
     }
   }
-  if (plan.types_dir.empty()) throw ConfigError(d->where, "", "", "dataset.types: the folder of garment type files is missing");
+  if (plan.types_dir.empty())
+    throw ConfigError(d->where, "", "", "dataset.types: the folder of garment type files is missing");
   return plan;
 }
 
@@ -151,9 +162,10 @@ int synth_command(const SynthArgs& a) {
         drape_seconds.push_back(std::stod(r->second->metadata.at("drape_seconds")));
       if (!fs::exists(fs::path(a.output) / id / "specification.json")) continue;
       ++present;
-      auto& list = p.split == "unseen" ? split.unseen
-                   : i < p.train ? split.train
-                   : i < p.train + p.validation ? split.validation : split.test;
+      auto& list = p.split == "unseen"          ? split.unseen
+                   : i < p.train                ? split.train
+                   : i < p.train + p.validation ? split.validation
+                                                : split.test;
       list.push_back(id);
     }
     props["generated"] = present;
@@ -167,11 +179,12 @@ int synth_command(const SynthArgs& a) {
     write_file_atomic(fs::path(a.output) / p.folder / "dataset_properties.json", props.dump(2) + "\n");
   }
   write_split(split, fs::path(a.output) / "split.json");
-  std::fprintf(stderr, "%d ok, %d skipped, %d failed; %zu train, %zu validation, %zu test, %zu unseen in %s\n", summary.ok,
-               summary.skipped, summary.failed, split.train.size(), split.validation.size(), split.test.size(),
-               split.unseen.size(), a.output.c_str());
+  std::fprintf(stderr, "%d ok, %d skipped, %d failed; %zu train, %zu validation, %zu test, %zu unseen in %s\n",
+               summary.ok, summary.skipped, summary.failed, split.train.size(), split.validation.size(),
+               split.test.size(), split.unseen.size(), a.output.c_str());
   if (summary.not_run) {
-    std::fprintf(stderr, "stopped before %d samples; the same command goes on where this run stopped\n", summary.not_run);
+    std::fprintf(stderr, "stopped before %d samples; the same command goes on where this run stopped\n",
+                 summary.not_run);
     return 130;
   }
   return 0;

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Benchmarks (Google Benchmark). bench_nn: the paper-size NeuralTailor on the CPU.
 find_package(benchmark QUIET)
 if(NOT benchmark_FOUND)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Draping time on one core, on the MakeHuman default body: a tube skirt and a
 // two-panel sleeveless top (shoulder and side seams) at ~2,000 and ~4,000
 // vertices, and one garment of every type of configs/synth/types (seeds 1-5,
@@ -61,11 +62,16 @@ void BM_DrapeTwoPanelTop(benchmark::State& state) {
 void register_garment_types() {
   const auto folder = std::filesystem::path(NT_SOURCE_DIR) / "configs" / "synth" / "types";
   for (const GarmentType& type : load_garment_types(folder)) {
-    benchmark::RegisterBenchmark(("BM_DrapeType/" + type.name).c_str(), [type](benchmark::State& state) {
-      static std::map<std::string, int> seed;
-      const nt::Pattern pattern = sample_pattern(type, std::uint64_t(++seed[type.name]), scene().landmarks);
-      run(state, cloth_mesh(mesh_pattern(pattern)));
-    })->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5);
+    benchmark::RegisterBenchmark(("BM_DrapeType/" + type.name).c_str(),
+                                 [type](benchmark::State& state) {
+                                   static std::map<std::string, int> seed;
+                                   const nt::Pattern pattern =
+                                       sample_pattern(type, std::uint64_t(++seed[type.name]), scene().landmarks);
+                                   run(state, cloth_mesh(mesh_pattern(pattern)));
+                                 })
+        ->Unit(benchmark::kMillisecond)
+        ->Iterations(1)
+        ->Repetitions(5);
   }
 }
 

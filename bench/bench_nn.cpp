@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The paper-size NeuralTailor on the CPU, 2 torch threads, single-threaded BLAS:
 // inference per garment at batch 1 and 16 (2000 points), training samples per
 // second (forward + backward + Adam step), and the two EdgeConv implementations.

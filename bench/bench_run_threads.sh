@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # `run` throughput over a folder of scans with 1 and 2 runner threads, at
 # --batch 1 and 16, in one run, as a table of scans/s (model loading included:
 # it is what a user waits for).

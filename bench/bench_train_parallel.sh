@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Data-parallel training throughput: the same training epochs with 1 and with 2
 # processes (one torch thread each), in one run, as a table of samples/s.
 #

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # neuraltailor_add_stage_plugin(<name> SOURCES <files...> [OUTPUT_DIRECTORY <dir>])
 #
 # Builds libneuraltailor_stage_<name>.so, a module the neuraltailor command loads

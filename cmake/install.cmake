@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Installation: libraries, the command, headers, and a CMake package with which
 # outside authors build plugins (find_package(neuraltailor) +
 # neuraltailor_add_stage_plugin).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # libFuzzer targets for every reader (scripts/fuzz.sh builds and runs them).
 # Configure with clang: CC=clang CXX=clang++ cmake -DNEURALTAILOR_FUZZ=ON
 # (scripts/fuzz.sh does), which also instruments the libraries they read with.

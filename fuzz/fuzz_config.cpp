@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: pipeline YAML (the reader's alias and depth limits, then
 // the pipeline built from it: stages, options, the chain).
 #include "pipeline/config.hpp"

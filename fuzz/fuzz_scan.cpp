@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: the scan readers (PLY, OBJ, PCD, XYZ/TXT through PCL and
 // our checks). The first byte picks the format; the rest is the file.
 #include "scan/scan_io.hpp"

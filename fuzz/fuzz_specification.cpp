@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // libFuzzer target: specification.json (parse and validate a sewing pattern),
 // and writing back what was read.
 #include "garment/specification.hpp"

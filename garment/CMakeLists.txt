@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The garment domain library: patterns, placement math, panel classes,
 # specification.json read/write, SVG drawing. Eigen and nlohmann-json only.
 add_library(neuraltailor_garment SHARED
@@ -21,8 +22,6 @@ add_library(neuraltailor_garment SHARED
 add_library(neuraltailor::garment ALIAS neuraltailor_garment)
 
 target_compile_features(neuraltailor_garment PUBLIC cxx_std_17)
-target_compile_options(neuraltailor_garment PRIVATE
-  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic -Wshadow>)
 target_include_directories(neuraltailor_garment PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/neuraltailor>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Bringing a scan into the networks' frame: units from an option or guessed
 // from the garment's size; up and facing direction from options, or estimated;
 // the centroid moved where the training garments sit.
@@ -91,8 +92,8 @@ Alignment estimate_alignment(const Eigen::MatrixX3d& points, const AlignOptions&
   if (o.front == "auto") {
     // The sign: towards where the shortest turn that brings up to +y takes +z
     // from (+z for Y-up scans, -y for Z-up ones).
-    const Eigen::Vector3d facing = Eigen::Quaterniond::FromTwoVectors(up, Eigen::Vector3d::UnitY()).inverse() *
-                                   Eigen::Vector3d::UnitZ();
+    const Eigen::Vector3d facing =
+        Eigen::Quaterniond::FromTwoVectors(up, Eigen::Vector3d::UnitY()).inverse() * Eigen::Vector3d::UnitZ();
     if (front.dot(facing) < 0) front = -front;
     a.notes.push_back("facing direction estimated from the shape as (" + std::to_string(front.x()) + ", " +
                       std::to_string(front.y()) + ", " + std::to_string(front.z()) + "); set front if wrong");

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Bringing a scan into the networks' frame (cm, Y up, facing +Z, the surface's
 // centroid at the origin) and back: the math of pcl.align, on plain points.
@@ -11,17 +12,17 @@
 namespace nt {
 
 struct AlignOptions {
-  std::string units = "auto";  // auto, keep, cm, mm, m, in
-  std::string up = "+y";       // +x -x +y -y +z -z, or auto
-  std::string front = "+z";    // the same, or auto
-  std::string center = "xyz";  // xyz, xz, none
+  std::string units = "auto";       // auto, keep, cm, mm, m, in
+  std::string up = "+y";            // +x -x +y -y +z -z, or auto
+  std::string front = "+z";         // the same, or auto
+  std::string center = "xyz";       // xyz, xz, none
   Eigen::Vector3d target{0, 0, 0};  // where the centroid goes (the axes `center` names)
 };
 
 struct Alignment {
   Eigen::Affine3d to_training = Eigen::Affine3d::Identity();  // scan frame -> training frame
-  double scale = 1;                    // the unit conversion inside to_training
-  std::vector<std::string> notes;      // guesses made, for the packet's warnings
+  double scale = 1;                                           // the unit conversion inside to_training
+  std::vector<std::string> notes;                             // guesses made, for the packet's warnings
 };
 
 // Thrown for options that cannot make a frame (e.g. up and front parallel).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/atomic_file.hpp"
 
 #include "garment/errors.hpp"
@@ -19,8 +20,8 @@ namespace {
 // A name no other writer (thread or process) uses at the same time.
 std::filesystem::path temporary_name(const std::filesystem::path& path) {
   static std::atomic<unsigned long> counter{0};
-  const std::string name = "." + path.filename().string() + ".tmp." + std::to_string(::getpid()) + "." +
-                           std::to_string(counter++);
+  const std::string name =
+      "." + path.filename().string() + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(counter++);
   return path.parent_path() / name;
 }
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Writing a file so that readers see either the old content or the complete
 // new content, never a half-written file: write a temporary file in the same

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/dataset.hpp"
 
 #include "garment/atomic_file.hpp"
@@ -85,7 +86,8 @@ std::vector<DatasetSample> list_dataset(const fs::path& root) {
 
 DatasetSplit read_split(const fs::path& file) {
   const nlohmann::json j = read_json(file);
-  if (!j.is_object()) throw PatternError(file.string() + ": expected an object with train/validation/test/unseen lists");
+  if (!j.is_object())
+    throw PatternError(file.string() + ": expected an object with train/validation/test/unseen lists");
   DatasetSplit split;
   auto take = [&](const char* key, std::vector<std::string>& into) {
     if (!j.contains(key)) return;

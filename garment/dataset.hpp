@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The dataset layout of NeuralTailor's garments, which the project's generator
 // writes and which the original dataset uses too:
@@ -46,7 +47,7 @@ std::vector<DatasetSample> list_dataset(const std::filesystem::path& root);
 struct DatasetSplit {
   std::vector<std::string> train, validation, test, unseen;
 };
-DatasetSplit read_split(const std::filesystem::path& file);       // errors name file and key
+DatasetSplit read_split(const std::filesystem::path& file);                      // errors name file and key
 void write_split(const DatasetSplit& split, const std::filesystem::path& file);  // atomic
 
 }  // namespace nt

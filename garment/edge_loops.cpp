@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/edge_loops.hpp"
 
 #include "garment/errors.hpp"

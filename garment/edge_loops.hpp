@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The dataset's edge-loop convention: a panel's loop runs counter-clockwise and
 // starts at the vertex nearest the low-left corner of the panel's bounding box

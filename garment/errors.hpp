@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The exceptions garment/ throws. Each message says where the problem is
 // (file, and the location inside it) and what is wrong.

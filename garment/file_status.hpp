@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Why a path cannot be used as an existing file or folder, in words, for the
 // messages of every reader and of the runner.

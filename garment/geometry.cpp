@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/geometry.hpp"
 
 #include <cmath>
@@ -13,14 +14,13 @@ double cross(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() 
 
 const Edge& checked_edge(const Panel& panel, int edge) {
   if (edge < 0 || edge >= static_cast<int>(panel.edges.size()))
-    throw std::out_of_range("panel '" + panel.name + "': edge " + std::to_string(edge) +
-                            " does not exist (panel has " + std::to_string(panel.edges.size()) + " edges)");
+    throw std::out_of_range("panel '" + panel.name + "': edge " + std::to_string(edge) + " does not exist (panel has " +
+                            std::to_string(panel.edges.size()) + " edges)");
   const Edge& e = panel.edges[edge];
   const int n = static_cast<int>(panel.vertices.size());
   if (e.start < 0 || e.start >= n || e.end < 0 || e.end >= n)
     throw std::out_of_range("panel '" + panel.name + "': edge " + std::to_string(edge) +
-                            " refers to a vertex that does not exist (panel has " + std::to_string(n) +
-                            " vertices)");
+                            " refers to a vertex that does not exist (panel has " + std::to_string(n) + " vertices)");
   return e;
 }
 
@@ -37,10 +37,9 @@ Bezier bezier_of(const Panel& panel, int edge) {
 
 // 5-point Gauss-Legendre on [a, b]: exact for polynomials up to degree 9.
 double gauss_legendre(const Bezier& b, double t0, double t1) {
-  static const double x[5] = {0.0, 0.5384693101056831, -0.5384693101056831, 0.9061798459386640,
-                              -0.9061798459386640};
-  static const double w[5] = {0.5688888888888889, 0.4786286704993665, 0.4786286704993665,
-                              0.2369268850561891, 0.2369268850561891};
+  static const double x[5] = {0.0, 0.5384693101056831, -0.5384693101056831, 0.9061798459386640, -0.9061798459386640};
+  static const double w[5] = {0.5688888888888889, 0.4786286704993665, 0.4786286704993665, 0.2369268850561891,
+                              0.2369268850561891};
   const double mid = 0.5 * (t0 + t1), half = 0.5 * (t1 - t0);
   double sum = 0;
   for (int i = 0; i < 5; ++i) sum += w[i] * b.speed(mid + half * x[i]);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Panel-space geometry of edges: control points, points along an edge, edge
 // lengths and the area enclosed by a panel's loop. Lengths in cm.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/json_io.hpp"
 #include "garment/text.hpp"
 
@@ -9,9 +10,7 @@
 namespace nt::json_io {
 namespace {
 
-std::string scalar_text(const Json& value) {
-  return value.dump(-1, ' ', false, Json::error_handler_t::replace);
-}
+std::string scalar_text(const Json& value) { return value.dump(-1, ' ', false, Json::error_handler_t::replace); }
 
 std::string one_line(const Json& value) {
   if (value.is_object()) {
@@ -172,7 +171,8 @@ int Cursor::integer() const {
   if (!value_->is_number_integer()) fail("expected an integer, got " + kind());
   if (value_->is_number_unsigned()) {
     const auto v = value_->get<std::uint64_t>();
-    if (v > static_cast<std::uint64_t>(std::numeric_limits<int>::max())) fail("integer " + value_->dump() + " is too large");
+    if (v > static_cast<std::uint64_t>(std::numeric_limits<int>::max()))
+      fail("integer " + value_->dump() + " is too large");
     return static_cast<int>(v);
   }
   const auto v = value_->get<std::int64_t>();

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Private to garment/ (not installed: it exposes nlohmann-json). Reading JSON
 // documents with errors that point at the offending spot, and writing them in
@@ -17,7 +18,7 @@
 
 namespace nt::json_io {
 
-using Json = nlohmann::ordered_json;  // keeps the file's key order
+using Json = nlohmann::ordered_json;                 // keeps the file's key order
 using Raise = void (*)(const std::string& message);  // throws the caller's error type
 
 // Syntax errors are raised as "source:LINE:COLUMN: JSON syntax error: ...".
@@ -42,7 +43,7 @@ class Cursor {
   [[noreturn]] void fail(const std::string& what) const;
 
   void require_object() const;
-  bool has(const std::string& key) const;  // requires an object
+  bool has(const std::string& key) const;       // requires an object
   Cursor member(const std::string& key) const;  // a required member
   std::vector<std::string> keys() const;
   // Fails on the first member not in `known`, listing the known ones.
@@ -55,7 +56,7 @@ class Cursor {
   int integer() const;
   bool boolean() const;
   std::string string() const;
-  std::vector<std::string> strings() const;  // array of strings
+  std::vector<std::string> strings() const;          // array of strings
   Eigen::VectorXd numbers(std::size_t count) const;  // array of exactly `count` numbers
 
  private:

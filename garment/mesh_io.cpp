@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/mesh_io.hpp"
 
 #include "garment/atomic_file.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Triangle meshes as the dataset stores them: Wavefront OBJ (v and f lines) and
 // a per-vertex segmentation file (one panel name, "stitch" or "None" a line).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Points on a mesh surface, uniformly by area (a triangle twice as large gets
 // twice the points): how the networks' input clouds are drawn from garments.

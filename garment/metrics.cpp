@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/metrics.hpp"
 
 #include "garment/geometry.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The paper's measures of a predicted sewing pattern against the true one
 // (FACTS.md "Metrics"). Panels are matched by panel class (Panel::panel_class,
@@ -39,7 +40,7 @@ double translation_l2_cm(const Panel& truth, const Panel& prediction);
 
 struct PatternMetrics {
   int true_panels = 0;
-  int predicted_panels = 0;        // with a class of the list
+  int predicted_panels = 0;  // with a class of the list
   bool panel_count_correct = false;
   double edge_count_accuracy = 0;  // fraction of true panels with a counterpart of the right, closed edge count
   int matched_panels = 0;          // true panels with a predicted counterpart
@@ -67,9 +68,9 @@ struct MetricsSummary {
   double panel_l2_cm = 0;           // means over all matched panels
   double rotation_l2 = 0;
   double translation_l2_cm = 0;
-  double stitch_precision = 0;      // means over patterns where defined
+  double stitch_precision = 0;  // means over patterns where defined
   double stitch_recall = 0;
-  int stitch_patterns = 0;          // patterns that entered the stitch means
+  int stitch_patterns = 0;  // patterns that entered the stitch means
 };
 
 // Collects per-pattern metrics by garment type and summarizes them.

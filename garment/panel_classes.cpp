@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/panel_classes.hpp"
 #include "garment/pattern.hpp"
 
@@ -49,11 +50,10 @@ PanelClasses::PanelClasses(std::vector<Class> classes) : classes_(std::move(clas
 
 PanelClasses PanelClasses::defaults() {
   static const char* const names[] = {
-      "top_front",        "top_front_left",   "top_back",        "sleeve_lf",       "sleeve_lb",
-      "sleeve_rf",        "sleeve_rb",        "hood_left",       "hood_right",      "skirt_front",
-      "skirt_back",       "skirt_left",       "skirt_right",     "skirt_front_left", "skirt_front_right",
-      "skirt_back_left",  "skirt_back_right", "wb_front",        "wb_back",         "pant_front_left",
-      "pant_front_right", "pant_back_left",   "pant_back_right"};
+      "top_front",   "top_front_left",   "top_back",          "sleeve_lf",       "sleeve_lb",        "sleeve_rf",
+      "sleeve_rb",   "hood_left",        "hood_right",        "skirt_front",     "skirt_back",       "skirt_left",
+      "skirt_right", "skirt_front_left", "skirt_front_right", "skirt_back_left", "skirt_back_right", "wb_front",
+      "wb_back",     "pant_front_left",  "pant_front_right",  "pant_back_left",  "pant_back_right"};
   std::vector<Class> classes;
   for (const char* name : names) classes.push_back({name, {}});
   return PanelClasses(std::move(classes));

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The panel classes a model predicts: an ordered list (the order fixes each
 // class's slot in the network's output) with aliases, the panel names other

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/pattern.hpp"
 
 namespace nt {
@@ -19,17 +20,15 @@ bool operator==(const Edge& a, const Edge& b) {
 }
 
 bool operator==(const Panel& a, const Panel& b) {
-  return a.name == b.name && a.panel_class == b.panel_class && a.vertices == b.vertices &&
-         a.edges == b.edges && a.translation == b.translation && a.rotation_deg == b.rotation_deg &&
-         a.extra_json == b.extra_json;
+  return a.name == b.name && a.panel_class == b.panel_class && a.vertices == b.vertices && a.edges == b.edges &&
+         a.translation == b.translation && a.rotation_deg == b.rotation_deg && a.extra_json == b.extra_json;
 }
 
 bool operator==(const Stitch& a, const Stitch& b) { return a.a == b.a && a.b == b.b; }
 
 bool operator==(const Pattern& a, const Pattern& b) {
-  return a.name == b.name && a.panels == b.panels && a.stitches == b.stitches &&
-         a.panel_order == b.panel_order && a.extra_json == b.extra_json &&
-         a.extra_properties == b.extra_properties && a.extra_pattern == b.extra_pattern;
+  return a.name == b.name && a.panels == b.panels && a.stitches == b.stitches && a.panel_order == b.panel_order &&
+         a.extra_json == b.extra_json && a.extra_properties == b.extra_properties && a.extra_pattern == b.extra_pattern;
 }
 
 }  // namespace nt

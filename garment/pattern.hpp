@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The sewing-pattern domain model: panels (closed loops of straight and
 // quadratic-Bezier edges placed in 3D) and the stitches between their edges.
@@ -21,9 +22,9 @@ struct Edge {
 
 struct Panel {
   std::string name;
-  std::string panel_class;                  // one of the configured PanelClasses, or empty
-  std::vector<Eigen::Vector2d> vertices;    // panel space, cm
-  std::vector<Edge> edges;                  // ordered closed loop
+  std::string panel_class;                                 // one of the configured PanelClasses, or empty
+  std::vector<Eigen::Vector2d> vertices;                   // panel space, cm
+  std::vector<Edge> edges;                                 // ordered closed loop
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();   // cm, of the panel origin
   Eigen::Vector3d rotation_deg = Eigen::Vector3d::Zero();  // Euler XYZ degrees, R = Rz*Ry*Rx
   // Keys of the panel's specification.json object this model does not
@@ -49,9 +50,9 @@ struct Pattern {
   std::vector<std::string> panel_order;  // as read; empty = order of `panels`
   // Fields of specification.json this model does not interpret (e.g. design
   // parameters), kept as JSON text so that a read/write round trip loses nothing.
-  std::string extra_json;          // top-level keys other than "pattern" and "properties"
-  std::string extra_properties;    // keys of "properties" other than the three we own
-  std::string extra_pattern;       // keys of "pattern" other than panels/stitches/panel_order
+  std::string extra_json;        // top-level keys other than "pattern" and "properties"
+  std::string extra_properties;  // keys of "properties" other than the three we own
+  std::string extra_pattern;     // keys of "pattern" other than panels/stitches/panel_order
 
   const Panel* find(const std::string& panel_name) const;
   Panel* find(const std::string& panel_name);

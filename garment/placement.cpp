@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/placement.hpp"
 
 #include <cmath>
@@ -64,8 +65,8 @@ Eigen::Vector4d quaternion_xyzw(const Eigen::Quaterniond& q) { return {q.x(), q.
 Eigen::Quaterniond quaternion_from_xyzw(const Eigen::Vector4d& xyzw) {
   const double norm = xyzw.norm();
   if (!(norm > 0) || !std::isfinite(norm))
-    throw std::invalid_argument("quaternion_from_xyzw: the quaternion has no direction (norm " +
-                                std::to_string(norm) + ")");
+    throw std::invalid_argument("quaternion_from_xyzw: the quaternion has no direction (norm " + std::to_string(norm) +
+                                ")");
   Eigen::Quaterniond q(xyzw.w() / norm, xyzw.x() / norm, xyzw.y() / norm, xyzw.z() / norm);
   if (q.w() < 0) q.coeffs() = -q.coeffs();
   return q;
@@ -99,8 +100,7 @@ Eigen::Vector2d universal_anchor(const Panel& panel) {
 
 Eigen::Vector3d universal_translation(const Panel& panel) { return to_world(panel, universal_anchor(panel)); }
 
-Eigen::Vector3d origin_translation_from_universal(const Panel& shape_and_rotation,
-                                                  const Eigen::Vector3d& t_universal) {
+Eigen::Vector3d origin_translation_from_universal(const Panel& shape_and_rotation, const Eigen::Vector3d& t_universal) {
   const Eigen::Vector2d m = universal_anchor(shape_and_rotation);
   return t_universal - panel_rotation(shape_and_rotation) * Eigen::Vector3d(m.x(), m.y(), 0);
 }

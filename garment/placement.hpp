@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Where a panel sits in 3D, and the encodings of that placement the networks use.
 // A panel point (x, y) is at R * [x, y, 0] + T in the world (cm, Y up), with
@@ -46,7 +47,6 @@ Eigen::Vector3d universal_translation(const Panel& panel);
 void move_pattern(Pattern& pattern, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& translation);
 
 // The inverse: T_origin = T_univ - R * [m2d, 0] (the panel's own translation is ignored).
-Eigen::Vector3d origin_translation_from_universal(const Panel& shape_and_rotation,
-                                                  const Eigen::Vector3d& t_universal);
+Eigen::Vector3d origin_translation_from_universal(const Panel& shape_and_rotation, const Eigen::Vector3d& t_universal);
 
 }  // namespace nt

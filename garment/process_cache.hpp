@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // One object per file for the whole process: built the first time a thread
 // asks for it, then shared read-only by every thread (trained models, the body

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/specification.hpp"
 
 #include "garment/atomic_file.hpp"
@@ -136,14 +137,13 @@ void convert_to_model_conventions(Pattern& pattern, const FileConventions& file)
   if (file.absolute_curvature) {
     for (Panel& panel : pattern.panels)
       for (Edge& e : panel.edges)
-        if (e.curved)
-          e.curvature = relative_curvature(panel.vertices[e.start], panel.vertices[e.end], e.curvature);
+        if (e.curved) e.curvature = relative_curvature(panel.vertices[e.start], panel.vertices[e.end], e.curvature);
   }
   // A file may say its loops are normalized when one is not (a curve bulging
   // so far that the loop turns the other way): what it says is checked.
-  const bool normalized = file.normalized_edge_loops &&
-                          std::all_of(pattern.panels.begin(), pattern.panels.end(),
-                                      [](const Panel& p) { return edge_loop_is_normalized(p); });
+  const bool normalized =
+      file.normalized_edge_loops && std::all_of(pattern.panels.begin(), pattern.panels.end(),
+                                                [](const Panel& p) { return edge_loop_is_normalized(p); });
   if (!normalized) normalize_edge_loops(pattern);
 }
 

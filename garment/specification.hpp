@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Reading and writing the dataset's `specification.json` (format: FACTS.md).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/svg.hpp"
 
 #include "garment/atomic_file.hpp"
@@ -12,8 +13,8 @@
 namespace nt {
 namespace {
 
-constexpr double kMarginCm = 3.0;      // free space around each panel's box
-constexpr double kScaleBandCm = 8.0;   // strip at the bottom holding the scale bar
+constexpr double kMarginCm = 3.0;     // free space around each panel's box
+constexpr double kScaleBandCm = 8.0;  // strip at the bottom holding the scale bar
 constexpr double kScaleBarCm = 10.0;
 constexpr double kLabelInsetCm = 1.2;  // stitch numbers sit this far inside the edge
 
@@ -32,12 +33,23 @@ std::string escaped(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -130,7 +142,8 @@ Layout lay_out(const Pattern& pattern) {
   return layout;
 }
 
-void draw_panel(const Placement& placed, const std::map<std::pair<std::string, int>, int>& stitch_of_edge, std::string& svg) {
+void draw_panel(const Placement& placed, const std::map<std::pair<std::string, int>, int>& stitch_of_edge,
+                std::string& svg) {
   const Panel& panel = *placed.panel;
   const Box& box = placed.box;
   // Panel space has y up, the page y down: flip inside the box.

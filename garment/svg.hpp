@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A drawing of a sewing pattern for people: the panels laid out flat side by
 // side (upright, not overlapping), curves as SVG quadratic Beziers, panel names,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/symmetry.hpp"
 
 #include "garment/edge_loops.hpp"
@@ -48,7 +49,8 @@ bool usable(const Panel& p) {
 
 // Sets `target`'s loop (in loop order) to `shape` relative to its first vertex;
 // `flip` mirrors the shape back (x -> -x) for a panel that was compared mirrored.
-void set_loop(Panel& target, const std::vector<int>& loop_vertices, const std::vector<Eigen::Vector2d>& shape, bool flip) {
+void set_loop(Panel& target, const std::vector<int>& loop_vertices, const std::vector<Eigen::Vector2d>& shape,
+              bool flip) {
   const Eigen::Vector2d first = target.vertices[size_t(loop_vertices[0])];
   for (size_t k = 0; k < shape.size(); ++k) {
     const Eigen::Vector2d d = flip ? Eigen::Vector2d(-shape[k].x(), shape[k].y()) : shape[k];
@@ -84,7 +86,8 @@ void average_pair(Panel& a, Panel& b, const Panel& b_mirrored, const std::vector
   for (size_t j = 0; j < b.edges.size(); ++j) {
     const size_t k = size_t(edge_map[j]);
     b.edges[j].curved = curved[k];
-    b.edges[j].curvature = curved[k] ? Eigen::Vector2d(1 - curvature[k].x(), curvature[k].y()) : Eigen::Vector2d::Zero();
+    b.edges[j].curvature =
+        curved[k] ? Eigen::Vector2d(1 - curvature[k].x(), curvature[k].y()) : Eigen::Vector2d::Zero();
   }
 }
 
@@ -132,10 +135,11 @@ std::string mirror_class(const std::string& c) {
   if (c == "top_front") return "top_front_left";
   if (c == "top_front_left") return "top_front";
   const std::pair<const char*, const char*> swaps[] = {{"_left", "_right"}, {"_right", "_left"}, {"_lf", "_rf"},
-                                                       {"_rf", "_lf"},     {"_lb", "_rb"},       {"_rb", "_lb"}};
+                                                       {"_rf", "_lf"},      {"_lb", "_rb"},      {"_rb", "_lb"}};
   for (const auto& [from, to] : swaps) {
     const std::string f(from);
-    if (c.size() > f.size() && c.compare(c.size() - f.size(), f.size(), f) == 0) return c.substr(0, c.size() - f.size()) + to;
+    if (c.size() > f.size() && c.compare(c.size() - f.size(), f.size(), f) == 0)
+      return c.substr(0, c.size() - f.size()) + to;
   }
   return "";
 }

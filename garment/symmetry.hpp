@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Left-right symmetry of a sewing pattern: the post-processing of predicted
 // patterns. Garments are (nearly) symmetric about the body's mid-plane x = 0,
@@ -15,10 +16,10 @@
 namespace nt {
 
 struct SymmetryOptions {
-  bool pairs = true;           // mirror-average left-right pairs of panels
-  bool self = true;            // make panels that are their own mirror image symmetric
-  bool stitches = true;        // add the mirror image of a stitch where both its edges are free
-  bool stitch_lengths = true;  // make the two edges of every stitch equally long
+  bool pairs = true;             // mirror-average left-right pairs of panels
+  bool self = true;              // make panels that are their own mirror image symmetric
+  bool stitches = true;          // add the mirror image of a stitch where both its edges are free
+  bool stitch_lengths = true;    // make the two edges of every stitch equally long
   double pair_distance_cm = 15;  // a pair's 3D centres must mirror each other within this
   double self_distance_cm = 3;   // a panel is "nearly symmetric" within this mean vertex distance
 };
@@ -26,7 +27,7 @@ struct SymmetryOptions {
 struct SymmetryReport {
   std::vector<std::pair<std::string, std::string>> pairs;  // panels averaged as mirror images
   std::vector<std::string> self;                           // panels made symmetric
-  std::vector<Stitch> stitches_added;  // mirror images of stitches, appended to the pattern's
+  std::vector<Stitch> stitches_added;                      // mirror images of stitches, appended to the pattern's
   int stitches_equalized = 0;
 };
 

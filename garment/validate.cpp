@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/validate.hpp"
 
 #include "garment/errors.hpp"
@@ -36,7 +37,7 @@ std::string coordinate_problem(const Eigen::MatrixBase<Derived>& m) {
   if (!finite(m)) return "not a finite number";
   const double largest = m.cwiseAbs().maxCoeff();
   if (largest <= kMaxCoordinateCm) return "";
-  char text[64];
+  char text[96];
   std::snprintf(text, sizeof text, "%g cm is out of range (at most %g cm from the origin)", largest, kMaxCoordinateCm);
   return text;
 }
@@ -67,16 +68,15 @@ void check_edges(const Panel& panel, std::vector<std::string>& problems) {
   for (std::size_t i = 0; i < panel.edges.size(); ++i) {
     const Edge& e = panel.edges[i];
     if (e.start == e.end)
-      problems.push_back(edge_location(panel, i) + ".endpoints: starts and ends at vertex " +
-                         std::to_string(e.start));
+      problems.push_back(edge_location(panel, i) + ".endpoints: starts and ends at vertex " + std::to_string(e.start));
     else if (panel.vertices[e.start] == panel.vertices[e.end])
-      problems.push_back(edge_location(panel, i) + ": has zero length (vertices " + std::to_string(e.start) +
-                         " and " + std::to_string(e.end) + " are at the same position)");
+      problems.push_back(edge_location(panel, i) + ": has zero length (vertices " + std::to_string(e.start) + " and " +
+                         std::to_string(e.end) + " are at the same position)");
     const std::size_t next = (i + 1) % panel.edges.size();
     if (panel.edges[next].start != e.end)
-      problems.push_back(edge_location(panel, next) + ": starts at vertex " +
-                         std::to_string(panel.edges[next].start) + ", but edges[" + std::to_string(i) +
-                         "] ends at vertex " + std::to_string(e.end) + " (the loop is not closed)");
+      problems.push_back(edge_location(panel, next) + ": starts at vertex " + std::to_string(panel.edges[next].start) +
+                         ", but edges[" + std::to_string(i) + "] ends at vertex " + std::to_string(e.end) +
+                         " (the loop is not closed)");
   }
 }
 
@@ -85,8 +85,7 @@ void check_panels(const Pattern& pattern, std::vector<std::string>& problems) {
   std::map<std::string, std::string> panel_of_class;
   for (const Panel& panel : pattern.panels) {
     if (panel.name.empty()) problems.push_back("pattern.panels: a panel has an empty name");
-    if (!names.insert(panel.name).second)
-      problems.push_back(panel_location(panel) + ": two panels have this name");
+    if (!names.insert(panel.name).second) problems.push_back(panel_location(panel) + ": two panels have this name");
     if (panel.vertices.empty()) problems.push_back(panel_location(panel) + ".vertices: panel has no vertices");
     for (std::size_t v = 0; v < panel.vertices.size(); ++v)
       if (const std::string why = coordinate_problem(panel.vertices[v]); !why.empty())
@@ -117,15 +116,14 @@ void check_stitches(const Pattern& pattern, std::vector<std::string>& problems) 
         sides_ok = false;
       } else if (ref.edge < 0 || ref.edge >= static_cast<int>(panel->edges.size())) {
         problems.push_back(stitch_location(s, side) + ".edge: panel '" + ref.panel + "' has no edge " +
-                           std::to_string(ref.edge) + " (it has " + std::to_string(panel->edges.size()) +
-                           " edges)");
+                           std::to_string(ref.edge) + " (it has " + std::to_string(panel->edges.size()) + " edges)");
         sides_ok = false;
       }
     }
     if (!sides_ok) continue;
     if (stitch.a == stitch.b) {
-      problems.push_back("pattern.stitches[" + std::to_string(s) + "]: stitches edge " +
-                         std::to_string(stitch.a.edge) + " of panel '" + stitch.a.panel + "' to itself");
+      problems.push_back("pattern.stitches[" + std::to_string(s) + "]: stitches edge " + std::to_string(stitch.a.edge) +
+                         " of panel '" + stitch.a.panel + "' to itself");
       continue;
     }
     for (const EdgeRef* ref : {&stitch.a, &stitch.b}) {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The rules a sewing pattern must follow before anything is computed from it.
 // Each problem is one line that starts with its location in specification.json

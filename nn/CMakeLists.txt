@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # The networks (LibTorch): EdgeConv encoder, SparseMax attention, panel LSTM
 # decoder, LSTM baseline, stitch MLP, pattern <-> tensor conversion, losses and
 # model files. Torch appears in nn/ headers only; nothing outside nn/ and
@@ -16,7 +17,6 @@ add_library(neuraltailor_nn SHARED
 add_library(neuraltailor::nn ALIAS neuraltailor_nn)
 
 target_compile_features(neuraltailor_nn PUBLIC cxx_std_17)
-target_compile_options(neuraltailor_nn PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra>)
 target_include_directories(neuraltailor_nn PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/neuraltailor>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "nn/distributed.hpp"
 
 #include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
@@ -28,7 +29,8 @@ int integer_variable(const char* name, int lowest) {
   char* end = nullptr;
   const long v = std::strtol(text, &end, 10);
   if (*end || v < lowest || v > 1 << 30)
-    throw std::runtime_error(std::string(name) + "=\"" + text + "\" is not a whole number >= " + std::to_string(lowest));
+    throw std::runtime_error(std::string(name) + "=\"" + text +
+                             "\" is not a whole number >= " + std::to_string(lowest));
   return int(v);
 }
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Data-parallel training over LibTorch's c10d with the Gloo backend: every
 // process trains the same model on its share of each batch, and the gradients

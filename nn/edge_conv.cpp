@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "nn/edge_conv.hpp"
 
 #include "nn/threads.hpp"
@@ -34,10 +35,10 @@ torch::Tensor EdgeConvImpl::forward_direct(const torch::Tensor& x) {
   const int64_t b = x.size(0), n = x.size(1), c = x.size(2), k = options_.k;
   std::vector<torch::Tensor> neighbours;
   for (int64_t i = 0; i < b; ++i) neighbours.push_back(nearest_neighbours(x[i], x[i], k) + i * n);
-  const torch::Tensor index = torch::stack(neighbours).reshape({-1});              // [B*N*k]
+  const torch::Tensor index = torch::stack(neighbours).reshape({-1});  // [B*N*k]
   const torch::Tensor x_j = x.reshape({b * n, c}).index_select(0, index).reshape({b, n, k, c});
   const torch::Tensor x_i = x.unsqueeze(2).expand({b, n, k, c});
-  const torch::Tensor messages = message_(torch::cat({x_i, x_j - x_i}, -1));       // [B, N, k, out]
+  const torch::Tensor messages = message_(torch::cat({x_i, x_j - x_i}, -1));  // [B, N, k, out]
   return std::get<0>(messages.max(2));
 }
 
@@ -46,7 +47,7 @@ torch::Tensor EdgeConvImpl::forward_efficient(const torch::Tensor& x) {
   torch::nn::Linear& first = message_->layer(0);
   const torch::Tensor w_a = first->weight.narrow(1, 0, c), w_b = first->weight.narrow(1, c, c);
   const torch::Tensor self_part = torch::addmm(first->bias, x.reshape({b * n, c}), (w_a - w_b).t()).reshape({b, n, -1});
-  const torch::Tensor neighbour_part = x.matmul(w_b.t());                          // [B, N, H]
+  const torch::Tensor neighbour_part = x.matmul(w_b.t());  // [B, N, H]
 
   // Work items are blocks of points of one cloud; each needs that whole cloud for its neighbours.
   const int64_t blocks_per_cloud = std::max<int64_t>(1, (item_parallelism() + b - 1) / b);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Dynamic EdgeConv (Wang et al. 2019): each point's k nearest neighbours are
 // found in the layer's input feature space (the point itself among them), each

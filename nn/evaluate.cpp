@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "nn/evaluate.hpp"
 
 #include <nlohmann/json.hpp>
@@ -24,10 +25,15 @@ std::string stitch_row(const std::string& label, const MetricsSummary& m) {
 }
 
 nlohmann::json summary_json(const MetricsSummary& m) {
-  return {{"patterns", m.patterns}, {"panel_l2_cm", m.panel_l2_cm}, {"panel_count_accuracy", m.panel_count_accuracy},
-          {"edge_count_accuracy", m.edge_count_accuracy}, {"rotation_l2", m.rotation_l2},
-          {"translation_l2_cm", m.translation_l2_cm}, {"stitch_precision", m.stitch_precision},
-          {"stitch_recall", m.stitch_recall}, {"stitch_patterns", m.stitch_patterns}};
+  return {{"patterns", m.patterns},
+          {"panel_l2_cm", m.panel_l2_cm},
+          {"panel_count_accuracy", m.panel_count_accuracy},
+          {"edge_count_accuracy", m.edge_count_accuracy},
+          {"rotation_l2", m.rotation_l2},
+          {"translation_l2_cm", m.translation_l2_cm},
+          {"stitch_precision", m.stitch_precision},
+          {"stitch_recall", m.stitch_recall},
+          {"stitch_patterns", m.stitch_patterns}};
 }
 
 }  // namespace
@@ -41,7 +47,8 @@ int training_points(const ShapeModelInfo& info, int fallback) {
 std::string evaluation_markdown(const Evaluation& e) {
   std::ostringstream s;
   s << "Model: `" << e.model << "`\n\n### Table 1: sewing pattern shape\n\n"
-    << "| set | patterns | Panel L2 (cm) | #Panels | #Edges | Rot L2 | Transl L2 (cm) |\n|---|---|---|---|---|---|---|\n";
+    << "| set | patterns | Panel L2 (cm) | #Panels | #Edges | Rot L2 | Transl L2 (cm) "
+       "|\n|---|---|---|---|---|---|---|\n";
   for (const auto& set : e.sets) s << row("**" + set.name + "**", set.overall);
   for (const auto& set : e.sets)
     for (const auto& [type, m] : set.per_type) s << row(set.name + " / " + type, m);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The paper's tables for a trained model, as `neuraltailor eval` fills them from
 // the patterns its pipeline writes for the test samples of the seen types and for

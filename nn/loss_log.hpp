@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The training log: one CSV row per epoch, and the loss curves drawn as SVG.
 

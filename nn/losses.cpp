@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "nn/losses.hpp"
 
 #include <algorithm>
@@ -26,7 +27,8 @@ ShapeTargets make_targets(const std::vector<PatternTensors>& patterns, const Sta
     // An absent class is all zero in standardized space: min-max scaling would
     // otherwise put its zeros far outside [0, 1] (e.g. at -105 for a height).
     const torch::Tensor present = (p.edge_counts > 0).to(torch::kFloat64).unsqueeze(-1);
-    placement.push_back(stats.standardize_placement(stats.canonical_placement(p.placement.to(torch::kFloat64))) * present);
+    placement.push_back(stats.standardize_placement(stats.canonical_placement(p.placement.to(torch::kFloat64))) *
+                        present);
     counts.push_back(p.edge_counts);
     t.stitches.push_back(p.stitches.defined() ? p.stitches : torch::zeros({0, 4}, torch::kInt64));
   }
@@ -36,7 +38,8 @@ ShapeTargets make_targets(const std::vector<PatternTensors>& patterns, const Sta
   t.present = (t.edge_counts > 0).to(dtype);
   const int64_t e = t.edges.size(2);
   t.real_rows = (torch::arange(e, t.edge_counts.options()) < t.edge_counts.unsqueeze(-1)).to(dtype);
-  t.placement_min = torch::tensor(std::vector<double>(stats.placement_min.begin(), stats.placement_min.end())).to(dtype);
+  t.placement_min =
+      torch::tensor(std::vector<double>(stats.placement_min.begin(), stats.placement_min.end())).to(dtype);
   t.placement_range =
       torch::tensor(std::vector<double>(stats.placement_range.begin(), stats.placement_range.end())).to(dtype);
   t.scale = scale ? *scale : LossScale::of(patterns);

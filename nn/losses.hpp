@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The shape model's training losses (FACTS.md "Losses"), in standardized space:
 // L = L_edge + L_loop + L_placement + L_presence + L_rows, plus for the baseline
@@ -46,7 +47,7 @@ struct ShapeTargets {
   torch::Tensor present;      // [B, P] 1 where the class is in the pattern
   torch::Tensor real_rows;    // [B, P, E] 1 for the real edge rows
   torch::Tensor placement_min, placement_range;  // [7]: to take quaternions back to their own units
-  std::vector<torch::Tensor> stitches;  // per garment [S, 4] (slot_a, edge_a, slot_b, edge_b)
+  std::vector<torch::Tensor> stitches;           // per garment [S, 4] (slot_a, edge_a, slot_b, edge_b)
   LossScale scale;
 };
 
@@ -69,11 +70,13 @@ torch::Tensor rows_loss(const torch::Tensor& row_logits, const ShapeTargets& tar
 
 struct StitchTagLosses {
   torch::Tensor similarity;  // sum over stitches of |t_a - t_b|^2, mean over garments
-  torch::Tensor separation;  // sum over non-stitched pairs of stitched edges of max(0, delta - |t_i - t_j|^2), mean over garments
+  torch::Tensor
+      separation;  // sum over non-stitched pairs of stitched edges of max(0, delta - |t_i - t_j|^2), mean over garments
   torch::Tensor free_class;  // BCE of the stitched logit over the real edges
 };
 // predicted_edges [B, P, E, 8]: features 4..6 are the tag, 7 the stitched logit.
-StitchTagLosses stitch_tag_losses(const torch::Tensor& predicted_edges, const ShapeTargets& targets, double delta = 0.3);
+StitchTagLosses stitch_tag_losses(const torch::Tensor& predicted_edges, const ShapeTargets& targets,
+                                  double delta = 0.3);
 
 struct ShapeLossOptions {
   int tag_losses_from_epoch = 40;  // the tag losses join from this (0-based) epoch on

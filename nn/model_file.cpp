@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "nn/model_file.hpp"
 
 #include "garment/atomic_file.hpp"
@@ -22,8 +23,12 @@ Json encoder_json(const PointEncoderOptions& o) {
   return {{"hidden", o.hidden}, {"features", o.features}, {"k", o.k}, {"xyz_skip", o.xyz_skip}};
 }
 Json decoder_json(const PanelDecoderOptions& o) {
-  return {{"code", o.code}, {"hidden", o.hidden}, {"layers", o.layers}, {"max_edges", o.max_edges},
-          {"edge_features", o.edge_features}, {"placement", o.placement}};
+  return {{"code", o.code},
+          {"hidden", o.hidden},
+          {"layers", o.layers},
+          {"max_edges", o.max_edges},
+          {"edge_features", o.edge_features},
+          {"placement", o.placement}};
 }
 
 // Reads model.json's keys with errors that name the file and the key.
@@ -208,12 +213,9 @@ void save_model(const fs::path& folder, StitchMlp& model, const StitchModelInfo&
   if (static_cast<int64_t>(info.feature_min.size()) != o.in || static_cast<int64_t>(info.feature_range.size()) != o.in)
     throw std::invalid_argument("save_model: the stitch model takes " + std::to_string(o.in) +
                                 " features; the statistics must have as many");
-  Json d = {{"architecture", "stitch_mlp"},
-            {"sizes", {{"in", o.in}, {"hidden", o.hidden}}},
-            {"feature_min", info.feature_min},
-            {"feature_range", info.feature_range},
-            {"threshold", info.threshold},
-            {"training", Json::parse(info.training_json)}};
+  Json d = {{"architecture", "stitch_mlp"},    {"sizes", {{"in", o.in}, {"hidden", o.hidden}}},
+            {"feature_min", info.feature_min}, {"feature_range", info.feature_range},
+            {"threshold", info.threshold},     {"training", Json::parse(info.training_json)}};
   if (!info.seams.empty()) {
     d["seams"] = Json::array();
     for (const SeamKind& k : info.seams)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A model on disk is a folder: `weights.pt` (LibTorch archive of the module's
 // parameters) and `model.json` (architecture name and sizes, the panel class

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "nn/models.hpp"
 
 namespace nt::nn {
@@ -60,12 +61,12 @@ ShapePrediction NeuralTailorImpl::forward(const torch::Tensor& points) {
 LstmBaselineImpl::LstmBaselineImpl(const LstmBaselineOptions& options) : options_(options) {
   options_.decoder.edge_features = options.stitch_tags ? 8 : 4;
   encoder_ = register_module("encoder", PointEncoder(options.encoder));
-  to_garment_code_ = register_module("to_garment_code",
-                                     torch::nn::Linear(options.encoder.out_features(), options.decoder.code));
-  pattern_lstm_ = register_module(
-      "pattern_lstm", torch::nn::LSTM(torch::nn::LSTMOptions(options.decoder.code, options.decoder.code)
-                                          .num_layers(options.pattern_lstm_layers)
-                                          .batch_first(true)));
+  to_garment_code_ =
+      register_module("to_garment_code", torch::nn::Linear(options.encoder.out_features(), options.decoder.code));
+  pattern_lstm_ =
+      register_module("pattern_lstm", torch::nn::LSTM(torch::nn::LSTMOptions(options.decoder.code, options.decoder.code)
+                                                          .num_layers(options.pattern_lstm_layers)
+                                                          .batch_first(true)));
   decoder_ = register_module("decoder", PanelDecoder(options_.decoder));
 }
 

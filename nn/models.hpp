@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The shape models: point cloud (standardized, [B, N, 3]) -> per panel class
 // slot an edge sequence and a 3D placement, in standardized units.

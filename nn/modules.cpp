@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "nn/modules.hpp"
 
 #include "nn/sparsemax.hpp"
@@ -72,7 +73,8 @@ std::pair<torch::Tensor, torch::Tensor> AttentionPoolingImpl::forward(const torc
 
 PanelDecoderImpl::PanelDecoderImpl(const PanelDecoderOptions& options) : options_(options) {
   lstm_ = register_module(
-      "lstm", torch::nn::LSTM(torch::nn::LSTMOptions(options.code, options.hidden).num_layers(options.layers).batch_first(true)));
+      "lstm", torch::nn::LSTM(
+                  torch::nn::LSTMOptions(options.code, options.hidden).num_layers(options.layers).batch_first(true)));
   to_edge_ = register_module("to_edge", torch::nn::Linear(options.hidden, options.edge_features + 1));
   to_placement_ = register_module("to_placement", torch::nn::Linear(options.code, options.placement));
   to_presence_ = register_module("to_presence", torch::nn::Linear(options.code, 1));

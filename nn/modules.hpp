@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The building blocks of the shape and stitch models (torch::nn style modules,
 // sizes from nn/options.hpp). No ReLU or BatchNorm follows the last Linear of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The one-cycle learning-rate schedule of the paper's training: from max/25 up
 // to max over the first `warmup` fraction of the steps (cosine), then down to

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The sizes of the networks, as plain structs whose defaults are the paper's
 // (FACTS.md "NeuralTailor (attention model)", "Baseline", "Stitch model").

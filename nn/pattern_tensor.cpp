@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "nn/pattern_tensor.hpp"
 
 #include "garment/errors.hpp"
@@ -85,8 +86,8 @@ PatternTensors pattern_to_tensors(const Pattern& pattern, const PanelClasses& cl
                          "' (a pattern holds at most one panel per class)");
     const int64_t n = static_cast<int64_t>(panel.edges.size());
     if (n == 0 || n > max_edges)
-      throw PatternError(where + ": panel '" + panel.name + "' has " + std::to_string(n) + " edges; the model takes 1 to " +
-                         std::to_string(max_edges));
+      throw PatternError(where + ": panel '" + panel.name + "' has " + std::to_string(n) +
+                         " edges; the model takes 1 to " + std::to_string(max_edges));
     for (int64_t i = 0; i < n; ++i) {
       const Edge& e = panel.edges[static_cast<std::size_t>(i)];
       const Edge& next = panel.edges[static_cast<std::size_t>((i + 1) % n)];
@@ -94,8 +95,8 @@ PatternTensors pattern_to_tensors(const Pattern& pattern, const PanelClasses& cl
         throw PatternError(where + ": panel '" + panel.name + "' edges[" + std::to_string(i) + "] ends at vertex " +
                            std::to_string(e.end) + " but the next edge starts at " + std::to_string(next.start) +
                            " (the loop is not closed)");
-      const Eigen::Vector2d d = panel.vertices.at(static_cast<std::size_t>(e.end)) -
-                                panel.vertices.at(static_cast<std::size_t>(e.start));
+      const Eigen::Vector2d d =
+          panel.vertices.at(static_cast<std::size_t>(e.end)) - panel.vertices.at(static_cast<std::size_t>(e.start));
       edges[slot][i][0] = d.x();
       edges[slot][i][1] = d.y();
       edges[slot][i][2] = e.curved ? e.curvature.x() : 0.5;  // a straight edge's control point is its midpoint
@@ -179,7 +180,8 @@ PredictedPattern pattern_from_prediction(const GarmentOutput& output, const Stan
                                          const PredictionReading& reading) {
   const torch::Tensor standardized = output.edges.detach().narrow(-1, 0, 4).to(torch::kFloat64).cpu();
   const torch::Tensor raw = stats.unstandardize_edges(standardized).contiguous();
-  const torch::Tensor place_raw = stats.unstandardize_placement(output.placement.detach().to(torch::kFloat64).cpu()).contiguous();
+  const torch::Tensor place_raw =
+      stats.unstandardize_placement(output.placement.detach().to(torch::kFloat64).cpu()).contiguous();
   const torch::Tensor row_p = torch::sigmoid(output.rows.detach().to(torch::kFloat64).cpu()).contiguous();
   const torch::Tensor presence_p = torch::sigmoid(output.presence.detach().to(torch::kFloat64).cpu()).contiguous();
   const auto rows_a = raw.accessor<double, 3>();

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Sewing patterns as the networks see them (FACTS.md "Network-side
 // representation"): one slot per panel class; a panel is up to max_edges rows

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "nn/predict.hpp"
 
 namespace nt::nn {
@@ -13,11 +14,13 @@ std::vector<Prediction> predict_patterns(ShapeModel& model, const ShapeModelInfo
   model.module().eval();
   std::vector<Prediction> out;
   for (size_t i = 0; i < clouds.size(); i += size_t(batch)) {
-    std::vector<torch::Tensor> chunk(clouds.begin() + long(i), clouds.begin() + long(std::min(clouds.size(), i + size_t(batch))));
+    std::vector<torch::Tensor> chunk(clouds.begin() + long(i),
+                                     clouds.begin() + long(std::min(clouds.size(), i + size_t(batch))));
     const ShapePrediction p = model.forward(info.stats.standardize_points(torch::stack(chunk).to(torch::kFloat32)));
     for (size_t b = 0; b < chunk.size(); ++b) {
       Prediction pr;
-      pr.pattern = pattern_from_prediction(garment_output(p, long(b)), info.stats, info.classes, info.presence_groups, reading);
+      pr.pattern =
+          pattern_from_prediction(garment_output(p, long(b)), info.stats, info.classes, info.presence_groups, reading);
       if (p.attention.defined()) pr.attention = p.attention[long(b)];
       out.push_back(std::move(pr));
     }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Patterns predicted by a shape model from point clouds, in batches.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "nn/shape_model.hpp"
 
 #include <stdexcept>
@@ -21,8 +22,10 @@ ShapeModel ShapeModel::load(const std::filesystem::path& folder, ShapeModelInfo*
 }
 
 void ShapeModel::save(const std::filesystem::path& folder, const ShapeModelInfo& info) {
-  if (neuraltailor_) save_model(folder, neuraltailor_, info);
-  else save_model(folder, baseline_, info);
+  if (neuraltailor_)
+    save_model(folder, neuraltailor_, info);
+  else
+    save_model(folder, baseline_, info);
 }
 
 // The holders share their modules (ptr()), as LibTorch's module holders do.

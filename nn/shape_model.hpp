@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Either shape model (NeuralTailor or the LSTM baseline) behind one handle, for
 // the code that trains, evaluates and runs them alike.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // SparseMax (Martins & Astudillo 2016): the Euclidean projection of a score
 // vector onto the probability simplex. Like softmax its outputs are >= 0 and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "nn/standardization.hpp"
 
 #include <nlohmann/json.hpp>
@@ -40,10 +41,18 @@ void read_array(const nlohmann::json& object, const char* key, std::array<double
 
 }  // namespace
 
-torch::Tensor Standardization::standardize_points(const torch::Tensor& p) const { return apply(p, point_mean, point_std, true); }
-torch::Tensor Standardization::unstandardize_points(const torch::Tensor& p) const { return apply(p, point_mean, point_std, false); }
-torch::Tensor Standardization::standardize_edges(const torch::Tensor& e) const { return apply(e, edge_mean, edge_std, true); }
-torch::Tensor Standardization::unstandardize_edges(const torch::Tensor& e) const { return apply(e, edge_mean, edge_std, false); }
+torch::Tensor Standardization::standardize_points(const torch::Tensor& p) const {
+  return apply(p, point_mean, point_std, true);
+}
+torch::Tensor Standardization::unstandardize_points(const torch::Tensor& p) const {
+  return apply(p, point_mean, point_std, false);
+}
+torch::Tensor Standardization::standardize_edges(const torch::Tensor& e) const {
+  return apply(e, edge_mean, edge_std, true);
+}
+torch::Tensor Standardization::unstandardize_edges(const torch::Tensor& e) const {
+  return apply(e, edge_mean, edge_std, false);
+}
 torch::Tensor Standardization::standardize_placement(const torch::Tensor& p) const {
   return apply(p, placement_min, placement_range, true);
 }
@@ -106,7 +115,8 @@ std::vector<std::array<double, 4>> fit_rotation_references(const std::vector<Pat
 
 }  // namespace
 
-Standardization fit_standardization(const std::vector<PatternTensors>& patterns, const std::vector<torch::Tensor>& clouds) {
+Standardization fit_standardization(const std::vector<PatternTensors>& patterns,
+                                    const std::vector<torch::Tensor>& clouds) {
   Standardization s;
   s.rotation_reference = fit_rotation_references(patterns);
   std::vector<torch::Tensor> rows, placements;

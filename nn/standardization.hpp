@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Standardization of the networks' inputs and targets (FACTS.md): points per
 // axis mean/std; edge features mean/std over real (non-padding) rows with the

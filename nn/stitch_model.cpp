@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "nn/stitch_model.hpp"
 
 #include "garment/placement.hpp"
@@ -54,7 +55,8 @@ SeamKind seam_kind(const Pattern& pattern, const EdgeRef& a, const EdgeRef& b) {
   auto side = [&](const EdgeRef& r) {
     const Panel* p = pattern.find(r.panel);
     if (!p) throw std::invalid_argument("seam_kind: no panel '" + r.panel + "'");
-    return std::make_tuple(p->panel_class.empty() ? p->name : p->panel_class, r.edge, static_cast<int>(p->edges.size()));
+    return std::make_tuple(p->panel_class.empty() ? p->name : p->panel_class, r.edge,
+                           static_cast<int>(p->edges.size()));
   };
   auto x = side(a), y = side(b);
   if (y < x) std::swap(x, y);
@@ -73,7 +75,8 @@ std::vector<Stitch> predict_stitches(const StitchMlp& model, const StitchModelIn
   const std::vector<EdgePair> pairs = cross_panel_pairs(pattern);
   if (pairs.empty()) return {};
   torch::NoGradGuard no_grad;
-  const torch::Tensor p = model.ptr()->probability(pair_features(pattern, pairs, info)).reshape({-1}).to(torch::kFloat64);
+  const torch::Tensor p =
+      model.ptr()->probability(pair_features(pattern, pairs, info)).reshape({-1}).to(torch::kFloat64);
   auto acc = p.accessor<double, 1>();
   std::vector<ScoredPair> scored;
   for (size_t k = 0; k < pairs.size(); ++k) scored.push_back({pairs[k], acc[long(k)]});
@@ -83,7 +86,8 @@ std::vector<Stitch> predict_stitches(const StitchMlp& model, const StitchModelIn
 
 std::vector<Stitch> select_stitches(const Pattern& pattern, const StitchModelInfo& info, std::vector<ScoredPair> scored,
                                     double threshold) {
-  std::stable_sort(scored.begin(), scored.end(), [](const ScoredPair& x, const ScoredPair& y) { return x.probability > y.probability; });
+  std::stable_sort(scored.begin(), scored.end(),
+                   [](const ScoredPair& x, const ScoredPair& y) { return x.probability > y.probability; });
   // Two panel shapes the training garments sew together are sewn only as they
   // are there; two panels of classes they never sew together not at all; two
   // of those classes in shapes they never show together are left to the model.
@@ -105,7 +109,8 @@ std::vector<Stitch> select_stitches(const Pattern& pattern, const StitchModelInf
   std::set<EdgeKey> used;
   std::vector<Stitch> out;
   auto take = [&](const EdgePair& pair) {
-    if (used.count(key(pair.a)) || used.count(key(pair.b))) return false;  // an edge joins one stitch: the most probable
+    if (used.count(key(pair.a)) || used.count(key(pair.b)))
+      return false;  // an edge joins one stitch: the most probable
     used.insert(key(pair.a));
     used.insert(key(pair.b));
     out.push_back({pair.a, pair.b});

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Stitches from the stitch MLP: every pair of edges of different panels is
 // scored; pairs above the threshold are taken most probable first, each edge

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Threads of the networks. LibTorch here calls OpenBLAS built with pthreads:
 // its own pool would fight torch's for the cores, so BLAS stays on one thread

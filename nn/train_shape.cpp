@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "nn/train_shape.hpp"
 
 #include "garment/atomic_file.hpp"
@@ -35,7 +36,7 @@ struct State {  // what a checkpoint remembers besides the weights
 };
 
 void save_state(const fs::path& file, const State& s) {
-  nlohmann::json j = {{"next_epoch", s.next_epoch}, {"best_epoch", s.best_epoch}, {"stale", s.stale},
+  nlohmann::json j = {{"next_epoch", s.next_epoch},           {"best_epoch", s.best_epoch},       {"stale", s.stale},
                       {"best_validation", s.best_validation}, {"train_seconds", s.train_seconds}, {"step", s.step}};
   write_file_atomic(file, j.dump(2) + "\n");
 }
@@ -77,8 +78,8 @@ ShapeLosses evaluate_losses(ShapeModel& model, const std::vector<TrainingSample>
   for (size_t i = 0; i < mine.size(); i += size_t(batch)) {
     const std::vector<int> idx(mine.begin() + long(i), mine.begin() + long(std::min(mine.size(), i + size_t(batch))));
     const ShapeTargets targets = make_targets(batch_tensors(samples, idx), stats, torch::kFloat32, scale);
-    const ShapeLosses l =
-        shape_losses(model.forward(batch_points(samples, idx, stats, PointDraw{points, 0, nullptr})), targets, epoch, loss);
+    const ShapeLosses l = shape_losses(model.forward(batch_points(samples, idx, stats, PointDraw{points, 0, nullptr})),
+                                       targets, epoch, loss);
     const double w = double(idx.size());
     acc[0] += w * value(l.total), acc[1] += w * value(l.edge), acc[2] += w * value(l.loop);
     acc[3] += w * value(l.placement), acc[4] += w * extra(l), acc[5] += w;
@@ -92,9 +93,9 @@ ShapeLosses evaluate_losses(ShapeModel& model, const std::vector<TrainingSample>
   return mean;
 }
 
-ShapeLosses batch_gradients(ShapeModel& model, const std::vector<TrainingSample>& samples, const std::vector<int>& batch,
-                            const Standardization& stats, const LossScale& scale, const PointDraw& draw, int epoch,
-                            const ShapeLossOptions& loss, DataParallel* parallel) {
+ShapeLosses batch_gradients(ShapeModel& model, const std::vector<TrainingSample>& samples,
+                            const std::vector<int>& batch, const Standardization& stats, const LossScale& scale,
+                            const PointDraw& draw, int epoch, const ShapeLossOptions& loss, DataParallel* parallel) {
   const std::vector<int> mine = parallel ? shard_of_batch(batch, parallel->rank(), parallel->world()) : batch;
   ShapeLosses l;
   if (!mine.empty()) {
@@ -114,8 +115,10 @@ ShapeLosses batch_gradients(ShapeModel& model, const std::vector<TrainingSample>
   int64_t offset = 0;
   for (auto& p : model.module().parameters()) {
     const torch::Tensor g = flat.narrow(0, offset, p.numel()).view(p.sizes());
-    if (p.grad().defined()) p.mutable_grad().copy_(g);
-    else p.mutable_grad() = g.clone();
+    if (p.grad().defined())
+      p.mutable_grad().copy_(g);
+    else
+      p.mutable_grad() = g.clone();
     offset += p.numel();
   }
   return l;
@@ -140,7 +143,8 @@ ShapeTrainingResult train_shape_model(const ShapeTrainingOptions& o, const std::
     model = ShapeModel::load(checkpoint / "model", &info);
     state = load_state(checkpoint / "state.json");
     if (model.architecture() != o.architecture)
-      throw std::runtime_error(checkpoint.string() + ": holds a " + model.architecture() + " model, not " + o.architecture);
+      throw std::runtime_error(checkpoint.string() + ": holds a " + model.architecture() + " model, not " +
+                               o.architecture);
   }
   std::vector<PatternTensors> train_tensors;
   for (const auto& s : train) train_tensors.push_back(s.tensors);
@@ -197,7 +201,8 @@ ShapeTrainingResult train_shape_model(const ShapeTrainingOptions& o, const std::
       const ShapeLosses l = batch_gradients(model, train, idx, info.stats, scale,
                                             PointDraw{o.points, o.jitter_cm, &point_rng}, epoch, o.loss, parallel);
       optimizer.step();
-      const double w = parallel ? double(shard_of_batch(idx, parallel->rank(), parallel->world()).size()) : double(idx.size());
+      const double w =
+          parallel ? double(shard_of_batch(idx, parallel->rank(), parallel->world()).size()) : double(idx.size());
       acc[0] += w * value(l.total), acc[1] += w * value(l.edge), acc[2] += w * value(l.loop);
       acc[3] += w * value(l.placement), acc[4] += w * extra(l);
     }
@@ -205,8 +210,15 @@ ShapeTrainingResult train_shape_model(const ShapeTrainingOptions& o, const std::
     const ShapeLosses val = evaluate_losses(model, validation.empty() ? train : validation, info.stats, o.batch, epoch,
                                             o.points, scale, o.loss, parallel);
     const double n = double(train.size());
-    EpochRecord r{epoch, lr, sums[0].item<double>() / n, sums[1].item<double>() / n, sums[2].item<double>() / n,
-                  sums[3].item<double>() / n, sums[4].item<double>() / n, value(val.total), seconds_since(t0)};
+    EpochRecord r{epoch,
+                  lr,
+                  sums[0].item<double>() / n,
+                  sums[1].item<double>() / n,
+                  sums[2].item<double>() / n,
+                  sums[3].item<double>() / n,
+                  sums[4].item<double>() / n,
+                  value(val.total),
+                  seconds_since(t0)};
     state.train_seconds += r.seconds;
     state.next_epoch = epoch + 1;
     if (std::isfinite(r.validation_total) && r.validation_total < state.best_validation) {
@@ -217,7 +229,8 @@ ShapeTrainingResult train_shape_model(const ShapeTrainingOptions& o, const std::
     } else {
       ++state.stale;
     }
-    if (!std::isfinite(r.train_total)) throw std::runtime_error("training diverged at epoch " + std::to_string(epoch) + " (loss is not finite)");
+    if (!std::isfinite(r.train_total))
+      throw std::runtime_error("training diverged at epoch " + std::to_string(epoch) + " (loss is not finite)");
     if (writer) {
       model.save(checkpoint / "model", info);
       torch::save(optimizer, (checkpoint / "optimizer.pt").string());
@@ -226,10 +239,11 @@ ShapeTrainingResult train_shape_model(const ShapeTrainingOptions& o, const std::
     }
     if (o.progress && writer) {
       const double per_epoch = state.train_seconds / double(state.next_epoch);
-      std::fprintf(stderr, "epoch %d/%d  train %.4f (edge %.4f loop %.4f placement %.4f presence/rows %.4f)  validation %.4f  best %.4f @%d  lr %.2e  %.1f s  left %s\n",
+      std::fprintf(stderr,
+                   "epoch %d/%d  train %.4f (edge %.4f loop %.4f placement %.4f presence/rows %.4f)  validation %.4f  "
+                   "best %.4f @%d  lr %.2e  %.1f s  left %s\n",
                    epoch + 1, o.epochs, r.train_total, r.train_edge, r.train_loop, r.train_placement, r.train_extra,
-                   r.validation_total,
-                   state.best_validation, state.best_epoch + 1, lr, r.seconds,
+                   r.validation_total, state.best_validation, state.best_epoch + 1, lr, r.seconds,
                    clock_text(per_epoch * double(o.epochs - state.next_epoch)).c_str());
     }
     if (state.stale >= o.patience) {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Training a shape model (NeuralTailor or the LSTM baseline): Adam with the
 // one-cycle schedule, batches balanced across garment types, validation every
@@ -24,14 +25,14 @@ struct ShapeTrainingOptions {
   std::string architecture = "neuraltailor";  // or "lstm_baseline"
   NeuralTailorOptions neuraltailor{};
   LstmBaselineOptions baseline{};
-  int points = 2000;        // drawn afresh each epoch from every garment's dense cloud
-  double jitter_cm = 0.1;   // Gaussian jitter of the training points
+  int points = 2000;       // drawn afresh each epoch from every garment's dense cloud
+  double jitter_cm = 0.1;  // Gaussian jitter of the training points
   int epochs = 350;
   int batch = 30;
   double max_lr = 0.002;
   double warmup = 0.3;
-  int patience = 50;        // epochs without validation improvement before stopping
-  double max_hours = 0;     // stop after this much training time (0: no limit); resumable
+  int patience = 50;     // epochs without validation improvement before stopping
+  double max_hours = 0;  // stop after this much training time (0: no limit); resumable
   std::uint64_t seed = 1;
   ShapeLossOptions loss{};
   bool progress = true;
@@ -42,10 +43,10 @@ struct ShapeTrainingOptions {
 };
 
 struct ShapeTrainingResult {
-  int epochs_run = 0;     // in total, including those of earlier runs resumed from
+  int epochs_run = 0;  // in total, including those of earlier runs resumed from
   int best_epoch = -1;
   double best_validation = 0;
-  double hours = 0;       // training time in total
+  double hours = 0;  // training time in total
   bool stopped_early = false;
   bool out_of_time = false;
 };
@@ -65,8 +66,9 @@ ShapeLosses evaluate_losses(ShapeModel& model, const std::vector<TrainingSample>
 // should be zero) for the garments `batch` of `samples`, whose loss is returned:
 // with `parallel`, this process's share, summed over the processes so that the
 // gradient is that of the whole batch's mean loss.
-ShapeLosses batch_gradients(ShapeModel& model, const std::vector<TrainingSample>& samples, const std::vector<int>& batch,
-                            const Standardization& stats, const LossScale& scale, const PointDraw& draw, int epoch,
-                            const ShapeLossOptions& loss = {}, DataParallel* parallel = nullptr);
+ShapeLosses batch_gradients(ShapeModel& model, const std::vector<TrainingSample>& samples,
+                            const std::vector<int>& batch, const Standardization& stats, const LossScale& scale,
+                            const PointDraw& draw, int epoch, const ShapeLossOptions& loss = {},
+                            DataParallel* parallel = nullptr);
 
 }  // namespace nt::nn

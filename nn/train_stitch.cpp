@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "nn/train_stitch.hpp"
 
 #include "nn/loss_log.hpp"
@@ -72,8 +73,10 @@ void sample_pairs(const StitchExample& ex, const StitchModelInfo& info, int coun
     if (coin(rng)) a = flipped(a);  // edges have no preferred direction
     if (coin(rng)) b = flipped(b);
     if (coin(rng)) std::swap(a, b);  // nor a pair an order
-    for (int d = 0; d < 8; ++d) features.push_back(float((a[d] - info.feature_min[size_t(d)]) / info.feature_range[size_t(d)]));
-    for (int d = 0; d < 8; ++d) features.push_back(float((b[d] - info.feature_min[size_t(d + 8)]) / info.feature_range[size_t(d + 8)]));
+    for (int d = 0; d < 8; ++d)
+      features.push_back(float((a[d] - info.feature_min[size_t(d)]) / info.feature_range[size_t(d)]));
+    for (int d = 0; d < 8; ++d)
+      features.push_back(float((b[d] - info.feature_min[size_t(d + 8)]) / info.feature_range[size_t(d + 8)]));
     labels.push_back(label);
   };
   if (!pos.empty()) {
@@ -82,7 +85,8 @@ void sample_pairs(const StitchExample& ex, const StitchModelInfo& info, int coun
   }
   if (!neg.empty()) {
     std::uniform_int_distribution<size_t> pick(0, neg.size() - 1), pick_hard(0, hard.empty() ? 0 : hard.size() - 1);
-    for (int k = 0; k < count; ++k) emit(!hard.empty() && take_hard(rng) ? *hard[pick_hard(rng)] : *neg[pick(rng)], 0.f);
+    for (int k = 0; k < count; ++k)
+      emit(!hard.empty() && take_hard(rng) ? *hard[pick_hard(rng)] : *neg[pick(rng)], 0.f);
   }
 }
 
@@ -110,7 +114,8 @@ StitchScores score_stitches(StitchMlp& model, const StitchModelInfo& info, const
   for (const auto& ex : examples) {
     const auto found = predict_stitches(model, info, ex.predicted, threshold);
     int correct = 0;
-    for (const auto& st : found) correct += int(ex.stitched.count(ordered({st.a.panel, st.a.edge}, {st.b.panel, st.b.edge})));
+    for (const auto& st : found)
+      correct += int(ex.stitched.count(ordered({st.a.panel, st.a.edge}, {st.b.panel, st.b.edge})));
     precision += found.empty() ? (ex.stitched.empty() ? 1.0 : 0.0) : double(correct) / double(found.size());
     recall += ex.stitched.empty() ? 1.0 : double(correct) / double(ex.stitched.size());
     ++s.patterns;
@@ -128,7 +133,8 @@ double f1(const StitchScores& s) {
 }
 }  // namespace
 
-double tune_stitch_threshold(StitchMlp& model, const StitchModelInfo& info, const std::vector<StitchExample>& examples) {
+double tune_stitch_threshold(StitchMlp& model, const StitchModelInfo& info,
+                             const std::vector<StitchExample>& examples) {
   double best = 0.5, best_f1 = -1;
   for (int k = 1; k <= 19; ++k) {
     const double t = 0.05 * k;
@@ -139,7 +145,8 @@ double tune_stitch_threshold(StitchMlp& model, const StitchModelInfo& info, cons
 }
 
 StitchTrainingResult train_stitch_model(const StitchTrainingOptions& o, const std::vector<StitchExample>& train,
-                                        const std::vector<StitchExample>& validation, const std::filesystem::path& output) {
+                                        const std::vector<StitchExample>& validation,
+                                        const std::filesystem::path& output) {
   if (train.empty()) throw std::invalid_argument("no training patterns for the stitch model");
   std::filesystem::create_directories(output);
   torch::manual_seed(o.seed);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The second training step: the stitch MLP, trained on the edges of patterns
 // that the trained shape model predicts for the training set (read exactly as
@@ -58,6 +59,7 @@ struct StitchTrainingResult {
 
 // Writes <output>/model (best by validation F1), log.csv and loss.svg.
 StitchTrainingResult train_stitch_model(const StitchTrainingOptions& options, const std::vector<StitchExample>& train,
-                                        const std::vector<StitchExample>& validation, const std::filesystem::path& output);
+                                        const std::vector<StitchExample>& validation,
+                                        const std::filesystem::path& output);
 
 }  // namespace nt::nn

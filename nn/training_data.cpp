@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "nn/training_data.hpp"
 
 #include "garment/errors.hpp"
@@ -60,8 +61,8 @@ std::vector<TrainingSample> load_samples(const DataOptions& options, const std::
         surface.points.rowwise() - surface.centroid.transpose().cast<float>();
     s.points = torch::from_blob(row_major.data(), {row_major.rows(), 3}, torch::kFloat32).clone();
     // Universal translations relative to the centroid (absent classes stay zero).
-    const torch::Tensor shift = torch::tensor({surface.centroid.x(), surface.centroid.y(), surface.centroid.z()},
-                                              torch::kFloat64);
+    const torch::Tensor shift =
+        torch::tensor({surface.centroid.x(), surface.centroid.y(), surface.centroid.z()}, torch::kFloat64);
     const torch::Tensor present = (s.tensors.edge_counts > 0).to(torch::kFloat64).unsqueeze(-1);
     s.tensors.placement.narrow(-1, 4, 3).sub_(shift * present);
     out.push_back(std::move(s));

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Training samples read from a dataset in the NeuralTailor layout
 // (garment/dataset.hpp): each sample's pattern as tensors and a dense point
@@ -27,12 +28,12 @@
 namespace nt::nn {
 
 struct TrainingSample {
-  std::string id;    // "<type>_<N>/<sample>"
-  std::string type;  // garment type
-  Pattern truth;     // as in the dataset (the body's frame)
-  PatternTensors tensors;    // universal translations relative to `centroid`
-  torch::Tensor points;      // [dense, 3] float32, cm, relative to `centroid`
-  Eigen::Vector3d centroid;  // the mesh's area centroid, in the body's frame
+  std::string id;              // "<type>_<N>/<sample>"
+  std::string type;            // garment type
+  Pattern truth;               // as in the dataset (the body's frame)
+  PatternTensors tensors;      // universal translations relative to `centroid`
+  torch::Tensor points;        // [dense, 3] float32, cm, relative to `centroid`
+  Eigen::Vector3d centroid;    // the mesh's area centroid, in the body's frame
   std::filesystem::path mesh;  // the mesh the points come from
 };
 
@@ -44,7 +45,7 @@ struct DataOptions {
   std::filesystem::path cache_dir;  // where sampled clouds are kept (default: <root>/.point_cache)
   PanelClasses classes = PanelClasses::defaults();
   int64_t max_edges = 14;
-  bool progress = true;             // a line now and then while reading
+  bool progress = true;  // a line now and then while reading
 };
 
 // The samples named by `ids` (entries of split.json). Samples whose files are

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 configure_file(version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/pipeline/version.hpp @ONLY)
 
 add_library(neuraltailor_core SHARED
@@ -18,4 +19,3 @@ target_link_libraries(neuraltailor_core
   PUBLIC neuraltailor_garment Eigen3::Eigen
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS} Threads::Threads)
 set_target_properties(neuraltailor_core PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${NT_ABI_VERSION})
-target_compile_options(neuraltailor_core PRIVATE -Wall -Wextra)

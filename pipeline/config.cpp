@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pipeline/config.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -37,11 +38,12 @@ ConfigValue convert(const YAML::Node& node, Conversion& c) {
     if (ancestor.is(node))
       throw ConfigError(at(node.Mark(), file), "", "", "an alias refers to a value that contains it (a cycle)");
   if (int(c.open.size()) >= kMaxDepth)
-    throw ConfigError(at(node.Mark(), file), "", "", "values nest more than " + std::to_string(kMaxDepth) + " levels deep");
-  if (++c.values > kMaxValues)
     throw ConfigError(at(node.Mark(), file), "", "",
-                      "the file expands to more than " + std::to_string(kMaxValues) +
-                          " values (aliases repeating aliases?)");
+                      "values nest more than " + std::to_string(kMaxDepth) + " levels deep");
+  if (++c.values > kMaxValues)
+    throw ConfigError(
+        at(node.Mark(), file), "", "",
+        "the file expands to more than " + std::to_string(kMaxValues) + " values (aliases repeating aliases?)");
   c.open.push_back(node);
   ConfigValue v;
   v.where = at(node.Mark(), file);
@@ -60,8 +62,7 @@ ConfigValue convert(const YAML::Node& node, Conversion& c) {
       for (const auto& kv : node) {
         ConfigValue::Field field;
         field.key_where = at(kv.first.Mark(), file);
-        if (!kv.first.IsScalar())
-          throw ConfigError(field.key_where, "", "", "a map key must be a plain name");
+        if (!kv.first.IsScalar()) throw ConfigError(field.key_where, "", "", "a map key must be a plain name");
         field.key = kv.first.Scalar();
         for (const auto& earlier : v.fields)
           if (earlier.key == field.key)
@@ -95,14 +96,21 @@ ConfigError::ConfigError(const SourceLocation& where, const std::string& stage, 
         if (!option.empty()) s += "option '" + option + "': ";
         return s + message;
       }()),
-      where_(where), stage_(stage), option_(option), message_(message) {}
+      where_(where),
+      stage_(stage),
+      option_(option),
+      message_(message) {}
 
 const char* ConfigValue::kind_name() const {
   switch (kind) {
-    case Kind::Scalar: return "value";
-    case Kind::List: return "list";
-    case Kind::Map: return "map";
-    default: return "empty value";
+    case Kind::Scalar:
+      return "value";
+    case Kind::List:
+      return "list";
+    case Kind::Map:
+      return "map";
+    default:
+      return "empty value";
   }
 }
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Reading the pipeline YAML into ConfigValues that keep their file positions.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A YAML value reduced to what options need (scalars, lists, maps) with the
 // position it came from, so that option conversion never sees yaml-cpp.
@@ -15,8 +16,8 @@ struct ConfigValue {
   enum class Kind { Null, Scalar, List, Map };
   Kind kind = Kind::Null;
   std::string scalar;
-  std::vector<ConfigValue> items;                          // List
-  std::vector<Field> fields;        // Map, in file order
+  std::vector<ConfigValue> items;  // List
+  std::vector<Field> fields;       // Map, in file order
   SourceLocation where;
   std::string base_dir;  // folder that relative paths in this value are relative to
 

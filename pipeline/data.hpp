@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // What a stage needs from the packet and what it adds to it. The pipeline checks
 // the chain with these before any data moves.
@@ -8,7 +9,7 @@ namespace nt {
 
 enum class Data : unsigned {
   None = 0,
-  Geometry = 1u << 0,   // a mesh or a point cloud, whichever the input holds
+  Geometry = 1u << 0,  // a mesh or a point cloud, whichever the input holds
   Mesh = 1u << 1,
   Cloud = 1u << 2,
   Truth = 1u << 3,      // ground-truth pattern (present only for samples that have one)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Configuration errors point at the place the user has to fix: file:line:column,
 // the stage, the option, and what was expected.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // One garment travelling through the pipeline. Plain data only: stages that
 // need PCL include it themselves; the cloud is held through a forward declaration
@@ -38,8 +39,8 @@ struct Packet {
   std::optional<Eigen::Matrix4d> to_training;
 
   std::optional<Mesh> mesh;
-  std::shared_ptr<Cloud> cloud;  // cm
-  std::vector<int> cloud_labels; // optional, index mesh->label_names or truth panels
+  std::shared_ptr<Cloud> cloud;   // cm
+  std::vector<int> cloud_labels;  // optional, index mesh->label_names or truth panels
 
   std::optional<Pattern> truth;
   Eigen::MatrixXf codes;      // panel classes x code size

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pipeline/params.hpp"
 #include "garment/text.hpp"
 
@@ -55,10 +56,8 @@ struct Converter {
     int out = 0;
     const char* end = s.data() + s.size();
     auto [ptr, ec] = std::from_chars(s.data() + (s.size() && s[0] == '+' ? 1 : 0), end, out);
-    if (ec == std::errc::result_out_of_range)
-      fail(v, stage, option, "whole number " + s + " is out of range");
-    if (ec != std::errc() || ptr != end || s.empty())
-      fail(v, stage, option, "expected a whole number, got " + got(v));
+    if (ec == std::errc::result_out_of_range) fail(v, stage, option, "whole number " + s + " is out of range");
+    if (ec != std::errc() || ptr != end || s.empty()) fail(v, stage, option, "expected a whole number, got " + got(v));
     return out;
   }
 
@@ -66,8 +65,7 @@ struct Converter {
     const std::string& s = scalar(v, "a number");
     char* end = nullptr;
     const double x = std::strtod(s.c_str(), &end);
-    if (s.empty() || end != s.c_str() + s.size())
-      fail(v, stage, option, "expected a number, got " + got(v));
+    if (s.empty() || end != s.c_str() + s.size()) fail(v, stage, option, "expected a number, got " + got(v));
     if (!std::isfinite(x)) fail(v, stage, option, "expected a finite number, got " + got(v));
     return x;
   }
@@ -90,8 +88,7 @@ struct Converter {
       out.push_back(element(v));
       return out;
     }
-    if (v.kind != ConfigValue::Kind::List)
-      fail(v, stage, option, std::string("expected a list, got ") + got(v));
+    if (v.kind != ConfigValue::Kind::List) fail(v, stage, option, std::string("expected a list, got ") + got(v));
     for (const auto& item : v.items) out.push_back(element(item));
     return out;
   }
@@ -103,7 +100,6 @@ struct Overloaded : Ts... {
 };
 template <class... Ts>
 Overloaded(Ts...) -> Overloaded<Ts...>;
-
 
 template <class T, class F>
 std::string list_text(const std::vector<T>& xs, F f) {
@@ -117,44 +113,68 @@ std::string list_text(const std::vector<T>& xs, F f) {
 Option::Option(std::string name, Target target, std::string help)
     : name_(std::move(name)), help_(std::move(help)), target_(target) {}
 
-Option& Option::min(double lower) { min_ = lower; return *this; }
-Option& Option::max(double upper) { max_ = upper; return *this; }
-Option& Option::choices(std::vector<std::string> allowed) { choices_ = std::move(allowed); return *this; }
-Option& Option::must_exist() { must_exist_ = true; return *this; }
-Option& Option::length(size_t exact) { length_ = exact; return *this; }
-Option& Option::agree(std::string key) { agreement_key_ = std::move(key); return *this; }
+Option& Option::min(double lower) {
+  min_ = lower;
+  return *this;
+}
+Option& Option::max(double upper) {
+  max_ = upper;
+  return *this;
+}
+Option& Option::choices(std::vector<std::string> allowed) {
+  choices_ = std::move(allowed);
+  return *this;
+}
+Option& Option::must_exist() {
+  must_exist_ = true;
+  return *this;
+}
+Option& Option::length(size_t exact) {
+  length_ = exact;
+  return *this;
+}
+Option& Option::agree(std::string key) {
+  agreement_key_ = std::move(key);
+  return *this;
+}
 
 std::string Option::type_name() const {
   const bool choice = !choices_.empty();
-  return std::visit(Overloaded{
-      [](bool*) -> std::string { return "bool"; },
-      [](int*) -> std::string { return "int"; },
-      [](double*) -> std::string { return "double"; },
-      [&](std::string*) -> std::string { return choice ? "choice" : "string"; },
-      [](std::filesystem::path*) -> std::string { return "path"; },
-      [](std::vector<int>*) -> std::string { return "list of int"; },
-      [](std::vector<double>*) -> std::string { return "list of double"; },
-      [&](std::vector<std::string>*) -> std::string { return choice ? "list of choice" : "list of string"; },
-      [](std::vector<std::filesystem::path>*) -> std::string { return "list of path"; },
-  }, target_);
+  return std::visit(
+      Overloaded{
+          [](bool*) -> std::string { return "bool"; },
+          [](int*) -> std::string { return "int"; },
+          [](double*) -> std::string { return "double"; },
+          [&](std::string*) -> std::string { return choice ? "choice" : "string"; },
+          [](std::filesystem::path*) -> std::string { return "path"; },
+          [](std::vector<int>*) -> std::string { return "list of int"; },
+          [](std::vector<double>*) -> std::string { return "list of double"; },
+          [&](std::vector<std::string>*) -> std::string { return choice ? "list of choice" : "list of string"; },
+          [](std::vector<std::filesystem::path>*) -> std::string { return "list of path"; },
+      },
+      target_);
 }
 
 void Option::record_default() { default_text_ = value_text(); }
 
 std::string Option::value_text() const {
   return std::visit(Overloaded{
-      [](bool* b) -> std::string { return *b ? "true" : "false"; },
-      [](int* i) -> std::string { return std::to_string(*i); },
-      [](double* d) -> std::string { return format_number(*d); },
-      [](std::string* s) -> std::string { return quote_text(*s); },
-      [](std::filesystem::path* p) -> std::string { return quote_text(p->string()); },
-      [](std::vector<int>* v) -> std::string { return list_text(*v, [](int i) -> std::string { return std::to_string(i); }); },
-      [](std::vector<double>* v) -> std::string { return list_text(*v, format_number); },
-      [](std::vector<std::string>* v) -> std::string { return list_text(*v, quote_text); },
-      [](std::vector<std::filesystem::path>* v) -> std::string {
-        return list_text(*v, [](const std::filesystem::path& p) -> std::string { return quote_text(p.string()); });
-      },
-  }, target_);
+                        [](bool* b) -> std::string { return *b ? "true" : "false"; },
+                        [](int* i) -> std::string { return std::to_string(*i); },
+                        [](double* d) -> std::string { return format_number(*d); },
+                        [](std::string* s) -> std::string { return quote_text(*s); },
+                        [](std::filesystem::path* p) -> std::string { return quote_text(p->string()); },
+                        [](std::vector<int>* v) -> std::string {
+                          return list_text(*v, [](int i) -> std::string { return std::to_string(i); });
+                        },
+                        [](std::vector<double>* v) -> std::string { return list_text(*v, format_number); },
+                        [](std::vector<std::string>* v) -> std::string { return list_text(*v, quote_text); },
+                        [](std::vector<std::filesystem::path>* v) -> std::string {
+                          return list_text(
+                              *v, [](const std::filesystem::path& p) -> std::string { return quote_text(p.string()); });
+                        },
+                    },
+                    target_);
 }
 
 std::string Option::agreement_value() const {
@@ -187,8 +207,9 @@ void Option::assign(const ConfigValue& value, const std::string& stage) {
     for (const auto& a : choices_)
       if (a == s) return;
     const std::string near = nearest(s, choices_);
-    fail(v, stage, name_, "unknown value " + quote_text(s) + ", expected one of: " + join(choices_, ", ") +
-                              (near.empty() ? "" : " (did you mean " + quote_text(near) + "?)"));
+    fail(v, stage, name_,
+         "unknown value " + quote_text(s) + ", expected one of: " + join(choices_, ", ") +
+             (near.empty() ? "" : " (did you mean " + quote_text(near) + "?)"));
   };
   auto check_path = [&](const ConfigValue& v, const std::filesystem::path& p) {
     if (!must_exist_) return;
@@ -198,44 +219,68 @@ void Option::assign(const ConfigValue& value, const std::string& stage) {
   };
   auto check_length = [&](const ConfigValue& v, size_t n) {
     if (length_ && n != *length_)
-      fail(v, stage, name_, "expected a list of " + std::to_string(*length_) + " values, got " +
-                                std::to_string(n));
+      fail(v, stage, name_, "expected a list of " + std::to_string(*length_) + " values, got " + std::to_string(n));
   };
-  auto int_el = [&](const ConfigValue& v) { int x = c.to_int(v); check_number(v, x); return x; };
-  auto double_el = [&](const ConfigValue& v) { double x = c.to_double(v); check_number(v, x); return x; };
-  auto string_el = [&](const ConfigValue& v) { std::string s = c.to_string(v); check_choice(v, s); return s; };
-  auto path_el = [&](const ConfigValue& v) { auto p = c.to_path(v); check_path(v, p); return p; };
+  auto int_el = [&](const ConfigValue& v) {
+    int x = c.to_int(v);
+    check_number(v, x);
+    return x;
+  };
+  auto double_el = [&](const ConfigValue& v) {
+    double x = c.to_double(v);
+    check_number(v, x);
+    return x;
+  };
+  auto string_el = [&](const ConfigValue& v) {
+    std::string s = c.to_string(v);
+    check_choice(v, s);
+    return s;
+  };
+  auto path_el = [&](const ConfigValue& v) {
+    auto p = c.to_path(v);
+    check_path(v, p);
+    return p;
+  };
 
   std::visit(Overloaded{
-      [&](bool* b) { *b = c.to_bool(value); },
-      [&](int* i) { *i = int_el(value); },
-      [&](double* d) { *d = double_el(value); },
-      [&](std::string* s) { *s = string_el(value); },
-      [&](std::filesystem::path* p) { *p = path_el(value); },
-      [&](std::vector<int>* v) { *v = c.to_list<int>(value, int_el); check_length(value, v->size()); },
-      [&](std::vector<double>* v) { *v = c.to_list<double>(value, double_el); check_length(value, v->size()); },
-      [&](std::vector<std::string>* v) { *v = c.to_list<std::string>(value, string_el); check_length(value, v->size()); },
-      [&](std::vector<std::filesystem::path>* v) {
-        *v = c.to_list<std::filesystem::path>(value, path_el);
-        check_length(value, v->size());
-      },
-  }, target_);
+                 [&](bool* b) { *b = c.to_bool(value); },
+                 [&](int* i) { *i = int_el(value); },
+                 [&](double* d) { *d = double_el(value); },
+                 [&](std::string* s) { *s = string_el(value); },
+                 [&](std::filesystem::path* p) { *p = path_el(value); },
+                 [&](std::vector<int>* v) {
+                   *v = c.to_list<int>(value, int_el);
+                   check_length(value, v->size());
+                 },
+                 [&](std::vector<double>* v) {
+                   *v = c.to_list<double>(value, double_el);
+                   check_length(value, v->size());
+                 },
+                 [&](std::vector<std::string>* v) {
+                   *v = c.to_list<std::string>(value, string_el);
+                   check_length(value, v->size());
+                 },
+                 [&](std::vector<std::filesystem::path>* v) {
+                   *v = c.to_list<std::filesystem::path>(value, path_el);
+                   check_length(value, v->size());
+                 },
+             },
+             target_);
   set_ = true;
 }
 
 Option& Params::push(Option option) {
   for (const auto& o : options_)
-    if (o.name() == option.name())
-      throw std::logic_error("option '" + option.name() + "' is declared twice");
+    if (o.name() == option.name()) throw std::logic_error("option '" + option.name() + "' is declared twice");
   options_.push_back(std::move(option));
   options_.back().record_default();
   return options_.back();
 }
 
-#define NT_PARAMS_ADD(T, DEF_T)                                                              \
+#define NT_PARAMS_ADD(T, DEF_T)                                                                 \
   Option& Params::add(const std::string& name, T* target, DEF_T def, const std::string& help) { \
-    *target = def;                                                                           \
-    return push(Option(name, target, help));                                                 \
+    *target = def;                                                                              \
+    return push(Option(name, target, help));                                                    \
   }
 NT_PARAMS_ADD(bool, bool)
 NT_PARAMS_ADD(int, int)
@@ -274,9 +319,12 @@ void Params::assign(const std::string& option, const ConfigValue& value, const s
   if (!o) {
     std::string message = "unknown option \"" + option + "\"";
     const std::string near = nearest(option, names());
-    if (!near.empty()) message += "; did you mean \"" + near + "\"?";
-    else if (options_.empty()) message += "; this stage has no options";
-    else message += "; known options: " + join(names(), ", ");
+    if (!near.empty())
+      message += "; did you mean \"" + near + "\"?";
+    else if (options_.empty())
+      message += "; this stage has no options";
+    else
+      message += "; known options: " + join(names(), ", ");
     throw ConfigError(key_where, stage, "", message);
   }
   o->assign(value, stage);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Typed stage options. A stage declares each option once, bound to a member,
 // with its default, help text and bounds; the framework converts the YAML value,
@@ -21,13 +22,12 @@ namespace nt {
 
 class Option {
  public:
-  using Target = std::variant<bool*, int*, double*, std::string*, std::filesystem::path*,
-                              std::vector<int>*, std::vector<double>*, std::vector<std::string>*,
-                              std::vector<std::filesystem::path>*>;
+  using Target = std::variant<bool*, int*, double*, std::string*, std::filesystem::path*, std::vector<int>*,
+                              std::vector<double>*, std::vector<std::string>*, std::vector<std::filesystem::path>*>;
 
   Option(std::string name, Target target, std::string help);
 
-  Option& min(double lower);                          // numbers and every list element
+  Option& min(double lower);  // numbers and every list element
   Option& max(double upper);
   Option& range(double lower, double upper) { return min(lower).max(upper); }
   Option& choices(std::vector<std::string> allowed);  // strings and string lists
@@ -45,8 +45,8 @@ class Option {
   std::string bounds_text() const;   // "[0, 10]", "one of: a, b", "" when unconstrained
   bool was_set() const { return set_; }
   const std::string& agreement_key() const { return agreement_key_; }
-  std::string value_text() const;      // the current value as YAML would write it
-  std::string agreement_value() const; // what must be equal across stages (paths made canonical)
+  std::string value_text() const;       // the current value as YAML would write it
+  std::string agreement_value() const;  // what must be equal across stages (paths made canonical)
 
   // Convert `value` into the bound member; throws ConfigError naming `stage`.
   void assign(const ConfigValue& value, const std::string& stage);
@@ -69,16 +69,13 @@ class Params {
   Option& add(const std::string& name, bool* target, bool def, const std::string& help);
   Option& add(const std::string& name, int* target, int def, const std::string& help);
   Option& add(const std::string& name, double* target, double def, const std::string& help);
-  Option& add(const std::string& name, std::string* target, const std::string& def,
+  Option& add(const std::string& name, std::string* target, const std::string& def, const std::string& help);
+  Option& add(const std::string& name, std::filesystem::path* target, const std::filesystem::path& def,
               const std::string& help);
-  Option& add(const std::string& name, std::filesystem::path* target,
-              const std::filesystem::path& def, const std::string& help);
-  Option& add(const std::string& name, std::vector<int>* target, std::vector<int> def,
+  Option& add(const std::string& name, std::vector<int>* target, std::vector<int> def, const std::string& help);
+  Option& add(const std::string& name, std::vector<double>* target, std::vector<double> def, const std::string& help);
+  Option& add(const std::string& name, std::vector<std::string>* target, std::vector<std::string> def,
               const std::string& help);
-  Option& add(const std::string& name, std::vector<double>* target, std::vector<double> def,
-              const std::string& help);
-  Option& add(const std::string& name, std::vector<std::string>* target,
-              std::vector<std::string> def, const std::string& help);
   Option& add(const std::string& name, std::vector<std::filesystem::path>* target,
               std::vector<std::filesystem::path> def, const std::string& help);
   Option& add_choice(const std::string& name, std::string* target, const std::string& def,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pipeline/pipeline.hpp"
 #include "garment/text.hpp"
 
@@ -71,10 +72,17 @@ std::vector<const StageInfo*> providers_of(Data wanted) {
 
 std::string describe(Data d) {
   static const std::pair<Data, const char*> names[] = {
-      {Data::Geometry, "geometry (mesh or cloud)"}, {Data::Mesh, "mesh"}, {Data::Cloud, "cloud"},
-      {Data::Truth, "truth"}, {Data::Codes, "codes"}, {Data::Attention, "attention"},
-      {Data::Panels, "panels"}, {Data::Stitches, "stitches"}, {Data::Metrics, "metrics"},
-      {Data::Alignment, "alignment"}, {Data::Design, "design (a garment type and seed, from `neuraltailor synth`)"}};
+      {Data::Geometry, "geometry (mesh or cloud)"},
+      {Data::Mesh, "mesh"},
+      {Data::Cloud, "cloud"},
+      {Data::Truth, "truth"},
+      {Data::Codes, "codes"},
+      {Data::Attention, "attention"},
+      {Data::Panels, "panels"},
+      {Data::Stitches, "stitches"},
+      {Data::Metrics, "metrics"},
+      {Data::Alignment, "alignment"},
+      {Data::Design, "design (a garment type and seed, from `neuraltailor synth`)"}};
   std::vector<std::string> parts;
   for (const auto& [flag, name] : names)
     if (any(d & flag)) parts.push_back(name);
@@ -200,8 +208,8 @@ void Pipeline::check_agreements() const {
       const First& f = it->second;
       throw ConfigError(s.where, s.stage->name(), o.name(),
                         o.value_text() + " differs from " + f.option->value_text() + " given to " + f.slot->label +
-                            " (line " + std::to_string(f.slot->where.line) + "): the stages of one pipeline must share " +
-                            "one '" + o.agreement_key() + "'");
+                            " (line " + std::to_string(f.slot->where.line) +
+                            "): the stages of one pipeline must share " + "one '" + o.agreement_key() + "'");
     }
 }
 

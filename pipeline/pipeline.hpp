@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A chain of configured stages, built from YAML and checked before anything runs:
 //
@@ -23,8 +24,8 @@
 namespace nt {
 
 struct StageSlot {
-  std::string id;      // from `id:`, or the stage name
-  std::string label;   // "pipeline[2] noise.gaussian" for messages
+  std::string id;     // from `id:`, or the stage name
+  std::string label;  // "pipeline[2] noise.gaussian" for messages
   SourceLocation where;
   std::unique_ptr<Stage> stage;
   std::unique_ptr<Params> params;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pipeline/progress.hpp"
 
 #include <unistd.h>
@@ -12,8 +13,10 @@ std::string format_duration(double seconds) {
     std::snprintf(buf, sizeof buf, "%.1f s", seconds);
   } else {
     const long s = std::lround(seconds);
-    if (s >= 3600) std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
-    else std::snprintf(buf, sizeof buf, "%ld:%02ld", s / 60, s % 60);
+    if (s >= 3600)
+      std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+    else
+      std::snprintf(buf, sizeof buf, "%ld:%02ld", s / 60, s % 60);
   }
   return buf;
 }
@@ -26,9 +29,12 @@ Progress::Mode Progress::detect(std::FILE* out) { return isatty(fileno(out)) ? M
 void Progress::done(const std::string& item, const std::string& status, double seconds, const std::string& detail) {
   std::lock_guard lock(mutex_);
   ++finished_;
-  if (status == "ok") ++ok_;
-  else if (status == "skipped") ++skipped_;
-  else ++failed_;
+  if (status == "ok")
+    ++ok_;
+  else if (status == "skipped")
+    ++skipped_;
+  else
+    ++failed_;
   if (mode_ == Mode::Quiet) return;
   if (mode_ == Mode::Lines || status == "failed") {
     if (mode_ == Mode::Bar) std::fprintf(out_, "\r\033[K");

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pipeline/registry.hpp"
 #include "garment/text.hpp"
 
@@ -84,8 +85,7 @@ std::unique_ptr<Stage> Registry::create(const std::string& name, Params& params)
 void Registry::load_plugin(const std::filesystem::path& file) {
   std::lock_guard lock(mutex_);
   std::error_code ec;
-  if (!std::filesystem::exists(file, ec))
-    throw PluginError("plugin " + file.string() + ": file not found");
+  if (!std::filesystem::exists(file, ec)) throw PluginError("plugin " + file.string() + ": file not found");
   if (std::filesystem::is_directory(file, ec))
     throw PluginError("plugin " + file.string() + ": is a folder; name a .so file or use load_plugins");
   const std::string key = std::filesystem::canonical(file, ec).string();
@@ -115,9 +115,8 @@ void Registry::load_plugin(const std::filesystem::path& file) {
            " symbol; build it with neuraltailor_add_stage_plugin)");
   if (abi() != NT_ABI_VERSION) {
     std::ostringstream why;
-    why << "built for plugin ABI " << abi() << " (core " << (version ? version() : "?")
-        << "), this is ABI " << NT_ABI_VERSION << " (core " << NT_VERSION
-        << "); rebuild the plugin against this neuraltailor";
+    why << "built for plugin ABI " << abi() << " (core " << (version ? version() : "?") << "), this is ABI "
+        << NT_ABI_VERSION << " (core " << NT_VERSION << "); rebuild the plugin against this neuraltailor";
     reject(why.str());
   }
   if (!clashes_.empty()) {

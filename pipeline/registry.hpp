@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The stages known to this process: the built-in ones, registered by static
 // initialisers, and those of plugins loaded with load_plugin().
@@ -25,7 +26,7 @@ class Registry {
 
   void add(StageInfo info);
   const StageInfo* find(const std::string& name) const;
-  std::vector<std::string> names() const;  // sorted
+  std::vector<std::string> names() const;     // sorted
   std::vector<const StageInfo*> all() const;  // sorted by name
 
   // A new stage with its options declared (defaults set) and its name recorded.
@@ -43,7 +44,7 @@ class Registry {
   Registry() = default;
   std::map<std::string, StageInfo> stages_;
   std::vector<std::string> loaded_plugins_;
-  std::string loading_;            // plugin being loaded, "" = built-in
+  std::string loading_;               // plugin being loaded, "" = built-in
   std::vector<std::string> clashes_;  // names registered twice during the current load
   mutable std::recursive_mutex mutex_;
 };

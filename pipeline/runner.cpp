@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pipeline/runner.hpp"
 #include "garment/text.hpp"
 
@@ -42,14 +43,18 @@ bool matches(const std::string& name, const std::vector<std::string>& globs) {
 // What a path is when it is neither a folder nor a regular file.
 const char* special_kind(const fs::file_status& st) {
   switch (st.type()) {
-    case fs::file_type::fifo: return "a FIFO";
-    case fs::file_type::socket: return "a socket";
-    case fs::file_type::block: return "a block device";
-    case fs::file_type::character: return "a character device";
-    default: return "not a regular file";
+    case fs::file_type::fifo:
+      return "a FIFO";
+    case fs::file_type::socket:
+      return "a socket";
+    case fs::file_type::block:
+      return "a block device";
+    case fs::file_type::character:
+      return "a character device";
+    default:
+      return "not a regular file";
   }
 }
-
 
 std::atomic<bool> stop_flag{false};
 
@@ -127,7 +132,8 @@ class OutputLock {
       }
       // The file may have been removed by the run that held it between our
       // open and our lock: then the lock is on a file no one else will open.
-      struct stat mine {}, now {};
+      struct stat mine {
+      }, now{};
       if (::fstat(fd, &mine) == 0 && ::stat(file.c_str(), &now) == 0 && mine.st_ino == now.st_ino &&
           mine.st_dev == now.st_dev) {
         held.fd = fd;
@@ -207,7 +213,8 @@ void walk(const fs::path& folder, const InputSelection& selection, InputList& ou
       ++out.passed_over[ext.empty() ? "(no extension)" : ext];
       continue;
     }
-    if (fs::is_regular_file(st)) out.files.push_back(entry.path());
+    if (fs::is_regular_file(st))
+      out.files.push_back(entry.path());
     else  // reading a FIFO would wait forever, a device read without end
       out.unreadable.emplace_back(entry.path(), entry.path().string() + " is " + special_kind(st) + ", not a file");
   }
@@ -240,10 +247,11 @@ InputList list_inputs(const fs::path& input, const InputSelection& selection) {
     throw std::runtime_error(out.unreadable[0].second);
   if (out.files.empty() && out.unreadable.empty()) {
     std::string found;
-    for (const auto& [ext, n] : out.passed_over) found += (found.empty() ? "" : ", ") + ext + " (" + std::to_string(n) + ")";
+    for (const auto& [ext, n] : out.passed_over)
+      found += (found.empty() ? "" : ", ") + ext + " (" + std::to_string(n) + ")";
     throw std::runtime_error("no input files in " + input.string() + ": looked for " + join(selection.include) +
-                             (selection.exclude.empty() ? "" : " except " + join(selection.exclude)) +
-                             "; found " + (found.empty() ? "no files" : found));
+                             (selection.exclude.empty() ? "" : " except " + join(selection.exclude)) + "; found " +
+                             (found.empty() ? "no files" : found));
   }
   std::sort(out.files.begin(), out.files.end());
   return out;
@@ -350,7 +358,8 @@ RunSummary run_folder(const Pipeline& pipeline, const RunOptions& options) {
   const std::vector<fs::path>& all = listed.files;
   const std::vector<fs::path> all_outputs = output_folders(options.input, all, options.output);
   std::vector<Job> jobs;
-  for (size_t i = 0; i < all.size(); ++i) jobs.push_back(Job{relative_id(all[i], options.input), all[i], all_outputs[i], {}, {}});
+  for (size_t i = 0; i < all.size(); ++i)
+    jobs.push_back(Job{relative_id(all[i], options.input), all[i], all_outputs[i], {}, {}});
 
   std::vector<InputResult> unreadable;
   if (options.shard_index == 0)  // reported once, by the first shard
@@ -400,10 +409,14 @@ namespace {
 
 Progress::Mode progress_mode(RunOptions::Progress p) {
   switch (p) {
-    case RunOptions::Progress::Auto: return Progress::detect();
-    case RunOptions::Progress::Bar: return Progress::Mode::Bar;
-    case RunOptions::Progress::Lines: return Progress::Mode::Lines;
-    case RunOptions::Progress::Quiet: return Progress::Mode::Quiet;
+    case RunOptions::Progress::Auto:
+      return Progress::detect();
+    case RunOptions::Progress::Bar:
+      return Progress::Mode::Bar;
+    case RunOptions::Progress::Lines:
+      return Progress::Mode::Lines;
+    case RunOptions::Progress::Quiet:
+      return Progress::Mode::Quiet;
   }
   return Progress::Mode::Lines;
 }
@@ -478,7 +491,8 @@ void run_batch(const Pipeline& pipeline, const std::vector<Job>& jobs, size_t be
   for (size_t k = 0; k < todo.size(); ++k) {
     InputResult& r = results[todo[k]];
     finish_packet(packets[k], errors[k], seconds, r);
-    progress.done(jobs[todo[k]].id, status_name(r.status), r.seconds, r.error.empty() ? warnings_line(r.warnings) : r.error);
+    progress.done(jobs[todo[k]].id, status_name(r.status), r.seconds,
+                  r.error.empty() ? warnings_line(r.warnings) : r.error);
   }
 }
 
@@ -497,12 +511,22 @@ nlohmann::json run_report(const Pipeline& pipeline, const RunOptions& options, i
   report["inputs"] = nlohmann::json::array();
   for (const auto& r : summary.results) {
     switch (r.status) {
-      case InputStatus::Ok: ++summary.ok; break;
-      case InputStatus::Skipped: ++summary.skipped; break;
-      case InputStatus::NotRun: ++summary.not_run; break;
-      case InputStatus::Failed: ++summary.failed; break;
+      case InputStatus::Ok:
+        ++summary.ok;
+        break;
+      case InputStatus::Skipped:
+        ++summary.skipped;
+        break;
+      case InputStatus::NotRun:
+        ++summary.not_run;
+        break;
+      case InputStatus::Failed:
+        ++summary.failed;
+        break;
     }
-    nlohmann::json j = {{"input", r.input.string()}, {"output", r.output.string()}, {"status", status_name(r.status)},
+    nlohmann::json j = {{"input", r.input.string()},
+                        {"output", r.output.string()},
+                        {"status", status_name(r.status)},
                         {"seconds", r.seconds}};
     if (!r.error.empty()) j["error"] = r.error;
     if (!r.warnings.empty()) j["warnings"] = r.warnings;
@@ -524,10 +548,14 @@ nlohmann::json run_report(const Pipeline& pipeline, const RunOptions& options, i
 
 const char* status_name(InputStatus s) {
   switch (s) {
-    case InputStatus::Ok: return "ok";
-    case InputStatus::Skipped: return "skipped";
-    case InputStatus::Failed: return "failed";
-    case InputStatus::NotRun: return "not run";
+    case InputStatus::Ok:
+      return "ok";
+    case InputStatus::Skipped:
+      return "skipped";
+    case InputStatus::Failed:
+      return "failed";
+    case InputStatus::NotRun:
+      return "not run";
   }
   return "?";
 }
@@ -566,10 +594,10 @@ RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, cons
   for (auto& t : pool) t.join();
   progress.finish();
 
-  summary.report = options.output / (options.shard_count > 1 ? "run_report." +
-                                                                    shard_name(options.shard_index, options.shard_count) +
-                                                                    ".json"
-                                                              : std::string("run_report.json"));
+  summary.report =
+      options.output / (options.shard_count > 1
+                            ? "run_report." + shard_name(options.shard_index, options.shard_count) + ".json"
+                            : std::string("run_report.json"));
   nlohmann::json report = run_report(pipeline, options, threads, summary);
   report["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   // File names are bytes, JSON strings UTF-8: a name that is not valid UTF-8

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Running a pipeline over a folder of inputs: a sorted recursive walk, one output
 // folder per input written all at once (a staging folder renamed into place),
@@ -48,7 +49,7 @@ struct RunSummary {
 };
 
 struct InputList {
-  std::vector<std::filesystem::path> files;  // sorted
+  std::vector<std::filesystem::path> files;                               // sorted
   std::vector<std::pair<std::filesystem::path, std::string>> unreadable;  // entry, why
   std::map<std::string, int> passed_over;  // extension -> files that did not match the selection
 };
@@ -106,9 +107,9 @@ bool stop_requested();
 
 // One unit of work that is not (only) an input file: a synthetic sample, say.
 struct Job {
-  std::string id;                 // the packet id (seeds are derived from it)
-  std::filesystem::path source;   // may be empty
-  std::filesystem::path output;   // the output folder
+  std::string id;                               // the packet id (seeds are derived from it)
+  std::filesystem::path source;                 // may be empty
+  std::filesystem::path output;                 // the output folder
   std::map<std::string, std::string> metadata;  // copied into the packet
   std::optional<Design> design;                 // copied into the packet
 };

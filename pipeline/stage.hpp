@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A pipeline stage. One file per stage: options in declare(), the work in run().
 // run() may be called from several threads at once on different packets, so it
@@ -76,8 +77,9 @@ struct StageRegistration {
 
 }  // namespace nt
 
-#define NT_REGISTER_STAGE(Class, Name, Description)                                 \
-  namespace {                                                                       \
-  const ::nt::StageRegistration nt_stage_registration_##Class(                       \
-      Name, Description, [] { return std::unique_ptr<::nt::Stage>(new Class()); }); \
+#define NT_REGISTER_STAGE(Class, Name, Description)                                   \
+  namespace {                                                                         \
+  const ::nt::StageRegistration nt_stage_registration_##Class(Name, Description, [] { \
+    return std::unique_ptr<::nt::Stage>(new Class());                                 \
+  });                                                                                 \
   }

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Plugins are built exactly as an outside author builds them (see docs/PLUGINS.md).
 include(${PROJECT_SOURCE_DIR}/cmake/NeuraltailorPlugin.cmake)
 set(NEURALTAILOR_CORE_VERSION ${PROJECT_VERSION})

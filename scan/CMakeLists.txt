@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Scans through PCL: reading meshes and point clouds, sampling them, Chamfer
 # distances, PLY writing, and cutting panels into triangles.
 add_library(neuraltailor_scan SHARED
@@ -10,4 +11,3 @@ target_include_directories(neuraltailor_scan SYSTEM PUBLIC ${PCL_INCLUDE_DIRS})
 target_compile_definitions(neuraltailor_scan PUBLIC ${PCL_DEFINITIONS})
 target_link_libraries(neuraltailor_scan PUBLIC neuraltailor_garment ${PCL_LIBRARIES})
 set_target_properties(neuraltailor_scan PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${NT_ABI_VERSION})
-target_compile_options(neuraltailor_scan PRIVATE -Wall -Wextra)

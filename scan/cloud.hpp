@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The point cloud type every stage shares, declared without PCL's headers so
 // that the packet stays cheap to include; code that works on clouds includes

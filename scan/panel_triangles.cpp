@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "scan/panel_triangles.hpp"
 
 #include "garment/geometry.hpp"

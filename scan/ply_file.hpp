@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Writing a PCL cloud as PLY without leaving a half-written file: PCL writes a
 // temporary beside the target; its header is read back and the file's size

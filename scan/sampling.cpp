@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "scan/sampling.hpp"
 
 #include "scan/scan_io.hpp"
@@ -18,8 +19,8 @@ namespace {
 void check_count(const Cloud& cloud, int n, const char* method) {
   if (n < 1) throw std::invalid_argument("the number of points must be positive");
   if (size_t(n) > cloud.size())
-    throw std::runtime_error(std::string(method) + " sampling of " + std::to_string(n) + " points from a cloud of only " +
-                             std::to_string(cloud.size()));
+    throw std::runtime_error(std::string(method) + " sampling of " + std::to_string(n) +
+                             " points from a cloud of only " + std::to_string(cloud.size()));
 }
 
 template <class Sampler>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Random or farthest-point subsets of a cloud (PCL's samplers), exactly N points,
 // seeded, and the Chamfer distance between two point sets (PCL's kd-tree).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "scan/scan_io.hpp"
 #include "garment/text.hpp"
 
@@ -253,14 +254,16 @@ void check_ply(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   const PlyHeader h = read_ply_header(file, in);
   if (!h.ended) return;  // not a header we can read: PCL says what is wrong
-  if (std::none_of(h.elements.begin(), h.elements.end(), [](const PlyHeader::Element& e) { return e.name == "vertex"; }))
+  if (std::none_of(h.elements.begin(), h.elements.end(),
+                   [](const PlyHeader::Element& e) { return e.name == "vertex"; }))
     fail(file, "its PLY header declares no vertex element (elements: " +
                    (h.elements.empty() ? std::string("none") : declared_counts(h)) + ")");
   std::error_code ec;
   const unsigned long long size = fs::file_size(file, ec);
   if (ec) return;
   long double needed = 0;
-  for (const auto& e : h.elements) needed += static_cast<long double>(e.count) * static_cast<long double>(e.least_bytes);
+  for (const auto& e : h.elements)
+    needed += static_cast<long double>(e.count) * static_cast<long double>(e.least_bytes);
   if (needed + h.bytes > static_cast<long double>(size))
     fail(file, "its header declares " + declared_counts(h) + ": at least " +
                    std::to_string(static_cast<unsigned long long>(needed)) + " bytes, but the file has " +
@@ -297,23 +300,29 @@ bool check_obj(const fs::path& file) {
     if (!(words >> key) || key[0] == '#') continue;
     if (key.compare(0, 6, "mtllib") == 0) materials = true;
     std::size_t least = 0, most = 0;
-    if (key == "v") least = 3, most = 7;  // x y z [w], or x y z r g b [a]
-    else if (key == "vn") least = most = 3;
-    else if (key == "vt") least = 1, most = 3;
-    else if (key != "f") continue;  // o, g, s, usemtl, mtllib, l, ...: not read
+    if (key == "v")
+      least = 3, most = 7;  // x y z [w], or x y z r g b [a]
+    else if (key == "vn")
+      least = most = 3;
+    else if (key == "vt")
+      least = 1, most = 3;
+    else if (key != "f")
+      continue;  // o, g, s, usemtl, mtllib, l, ...: not read
     std::size_t n = 0;
     while (words >> token) {
       ++n;
-      const bool ok = key == "f" ? (token.find_first_of("0123456789") == (token[0] == '-' ? 1u : 0u))
-                                 : is_number(token);
+      const bool ok =
+          key == "f" ? (token.find_first_of("0123456789") == (token[0] == '-' ? 1u : 0u)) : is_number(token);
       if (!ok)
         fail(file, "line " + std::to_string(number) + ": \"" + shortened(token) + "\" is not " +
                        (key == "f" ? "a vertex reference" : "a number"));
     }
     if (key == "f" ? n < 3 : (n < least || n > most))
-      fail(file, "line " + std::to_string(number) + ": \"" + key + "\" with " + std::to_string(n) + " values, expected " +
-                     (key == "f" ? std::string("at least 3") : least == most ? std::to_string(least)
-                                                                            : std::to_string(least) + " to " + std::to_string(most)));
+      fail(file, "line " + std::to_string(number) + ": \"" + key + "\" with " + std::to_string(n) +
+                     " values, expected " +
+                     (key == "f"      ? std::string("at least 3")
+                      : least == most ? std::to_string(least)
+                                      : std::to_string(least) + " to " + std::to_string(most)));
   }
   return materials;
 }
@@ -369,16 +378,17 @@ void check_stl(const fs::path& file) {
   std::string first(head, std::size_t(in.gcount()));
   const auto word = first.find_first_not_of(" \t\r\n");
   // Binary files may begin with "solid" too; text has no control bytes.
-  const bool text = std::none_of(first.begin(), first.end(), [](char c) {
-    return (unsigned char)c < 32 && c != '\t' && c != '\n' && c != '\r';
-  });
+  const bool text = std::none_of(first.begin(), first.end(),
+                                 [](char c) { return (unsigned char)c < 32 && c != '\t' && c != '\n' && c != '\r'; });
   if (!text || word == std::string::npos || lower(first.substr(word, 5)) != "solid") {
-    if (size < 84) fail(file, "neither ASCII STL (it does not start with \"solid\") nor binary STL (" + std::to_string(size) +
-                                  " bytes, shorter than the 84-byte header)");
-    fail(file, std::string(text ? "neither ASCII STL (it does not start with \"solid\") nor binary STL" : "binary STL") +
-                   " (its header declares " +
-                   std::to_string(count) + " triangles, " + std::to_string(84 + 50 * std::uintmax_t(count)) +
-                   " bytes, but the file has " + std::to_string(size) + ": truncated, or a damaged header)");
+    if (size < 84)
+      fail(file, "neither ASCII STL (it does not start with \"solid\") nor binary STL (" + std::to_string(size) +
+                     " bytes, shorter than the 84-byte header)");
+    fail(file,
+         std::string(text ? "neither ASCII STL (it does not start with \"solid\") nor binary STL" : "binary STL") +
+             " (its header declares " + std::to_string(count) + " triangles, " +
+             std::to_string(84 + 50 * std::uintmax_t(count)) + " bytes, but the file has " + std::to_string(size) +
+             ": truncated, or a damaged header)");
   }
   // ASCII: the grammar, line by line (VTK's parser ran out of memory on a
   // file that only looked like it; found by fuzz/fuzz_scan). solid NAME,
@@ -494,8 +504,8 @@ void check_pcd(const fs::path& file) {
     std::istringstream words(line);
     std::string key, word;
     words >> key;
-    static const std::set<std::string> known{"VERSION", "FIELDS", "SIZE", "TYPE", "COUNT",
-                                             "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
+    static const std::set<std::string> known{"VERSION", "FIELDS", "SIZE",      "TYPE",   "COUNT",
+                                             "WIDTH",   "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
     if (!known.count(key)) fail(file, "not a PCD header: \"" + shortened(line) + "\"");
     while (words >> word) header[key].push_back(word);
     if (key == "DATA") break;
@@ -521,8 +531,10 @@ void check_pcd(const fs::path& file) {
     const unsigned long long size = whole(header["SIZE"][f], "SIZE", 8);
     const unsigned long long count = header["COUNT"].empty() ? 1 : whole(header["COUNT"][f], "COUNT", 1u << 20);
     const std::string& type = header["TYPE"][f];
-    if (type != "F" && type != "I" && type != "U") fail(file, "the PCD header's TYPE \"" + shortened(type) + "\" is not F, I or U");
-    if (size != 1 && size != 2 && size != 4 && size != 8) fail(file, "the PCD header's SIZE " + std::to_string(size) + " is not 1, 2, 4 or 8");
+    if (type != "F" && type != "I" && type != "U")
+      fail(file, "the PCD header's TYPE \"" + shortened(type) + "\" is not F, I or U");
+    if (size != 1 && size != 2 && size != 4 && size != 8)
+      fail(file, "the PCD header's SIZE " + std::to_string(size) + " is not 1, 2, 4 or 8");
     point_bytes += size * count;
     values += count;
   }
@@ -533,25 +545,32 @@ void check_pcd(const fs::path& file) {
     if (header[key].size() > 1)
       fail(file, "the PCD header's " + std::string(key) + " line has " + std::to_string(header[key].size()) +
                      " values, expected 1");
-  const unsigned long long points = whole(header["WIDTH"][0], "WIDTH", 1000000000ULL) *
-                                    whole(header["HEIGHT"][0], "HEIGHT", 1000000000ULL);
+  const unsigned long long points =
+      whole(header["WIDTH"][0], "WIDTH", 1000000000ULL) * whole(header["HEIGHT"][0], "HEIGHT", 1000000000ULL);
   // PCL bound a reference to the first of no points (UBSan; found by fuzz/fuzz_scan).
   if (points == 0) fail(file, "the PCD header declares no points (WIDTH x HEIGHT is 0)");
   if (!header["POINTS"].empty() && whole(header["POINTS"][0], "POINTS", 1000000000000000000ULL) != points)
-    fail(file, "the PCD header's POINTS " + header["POINTS"][0] + " is not WIDTH x HEIGHT (" + std::to_string(points) + ")");
+    fail(file,
+         "the PCD header's POINTS " + header["POINTS"][0] + " is not WIDTH x HEIGHT (" + std::to_string(points) + ")");
   const std::string& data = header["DATA"][0];
   std::error_code ec;
   const unsigned long long size = fs::file_size(file, ec);
   const long double left = ec ? 0.0L : static_cast<long double>(size) - static_cast<long double>(bytes);
   long double needed = 0;
-  if (data == "ascii") needed = static_cast<long double>(points) * static_cast<long double>(values) * 2;
-  else if (data == "binary") needed = static_cast<long double>(points) * static_cast<long double>(point_bytes);
-  else if (data == "binary_compressed") needed = 8;
-  else fail(file, "the PCD header's DATA \"" + shortened(data) + "\" is not ascii, binary or binary_compressed");
+  if (data == "ascii")
+    needed = static_cast<long double>(points) * static_cast<long double>(values) * 2;
+  else if (data == "binary")
+    needed = static_cast<long double>(points) * static_cast<long double>(point_bytes);
+  else if (data == "binary_compressed")
+    needed = 8;
+  else
+    fail(file, "the PCD header's DATA \"" + shortened(data) + "\" is not ascii, binary or binary_compressed");
   if (!ec && needed > left)
     fail(file, "its header declares " + std::to_string(points) + " points (" + data + "): at least " +
-                   std::to_string(static_cast<unsigned long long>(needed)) + " bytes after the header, but the file has " +
-                   std::to_string(static_cast<unsigned long long>(std::max(left, 0.0L))) + " (truncated, or a damaged header)");
+                   std::to_string(static_cast<unsigned long long>(needed)) +
+                   " bytes after the header, but the file has " +
+                   std::to_string(static_cast<unsigned long long>(std::max(left, 0.0L))) +
+                   " (truncated, or a damaged header)");
 }
 
 // Faces are checked against the vertices; messages count as the file does
@@ -560,9 +579,11 @@ Mesh to_mesh(const fs::path& file, const pcl::PointCloud<pcl::PointXYZ>& vertice
              const std::vector<pcl::Vertices>& polygons, bool obj) {
   Mesh mesh;
   mesh.vertices.resize(Eigen::Index(vertices.size()), 3);
-  for (size_t i = 0; i < vertices.size(); ++i) mesh.vertices.row(Eigen::Index(i)) << vertices[i].x, vertices[i].y, vertices[i].z;
+  for (size_t i = 0; i < vertices.size(); ++i)
+    mesh.vertices.row(Eigen::Index(i)) << vertices[i].x, vertices[i].y, vertices[i].z;
   auto face_fail = [&](size_t f, const std::string& why) {
-    if (obj) fail(file, "line " + std::to_string(obj_face_line(file, f)) + ": face " + std::to_string(f + 1) + " " + why);
+    if (obj)
+      fail(file, "line " + std::to_string(obj_face_line(file, f)) + ": face " + std::to_string(f + 1) + " " + why);
     fail(file, "face " + std::to_string(f) + " " + why);
   };
   std::vector<Eigen::Vector3i> triangles;
@@ -571,8 +592,9 @@ Mesh to_mesh(const fs::path& file, const pcl::PointCloud<pcl::PointXYZ>& vertice
     if (idx.size() < 3) face_fail(f, "has " + std::to_string(idx.size()) + " vertices, a face needs at least 3");
     for (auto v : idx)
       if (static_cast<long long>(v) < 0 || static_cast<size_t>(v) >= vertices.size())
-        face_fail(f, "references vertex " + std::to_string(static_cast<long long>(v) + (obj ? 1 : 0)) + ", but the file has " +
-                         std::to_string(vertices.size()) + " vertices" + (obj ? " (numbered from 1)" : " (numbered from 0)"));
+        face_fail(f, "references vertex " + std::to_string(static_cast<long long>(v) + (obj ? 1 : 0)) +
+                         ", but the file has " + std::to_string(vertices.size()) + " vertices" +
+                         (obj ? " (numbered from 1)" : " (numbered from 0)"));
     for (size_t k = 1; k + 1 < idx.size(); ++k)  // a fan splits polygons into triangles
       triangles.emplace_back(int(idx[0]), int(idx[k]), int(idx[k + 1]));
   }
@@ -604,8 +626,10 @@ Scan read_scan(const fs::path& file, double to_cm) {
   std::vector<pcl::Vertices> polygons;
   if (ext == ".ply" || ext == ".obj") {
     std::optional<ObjWithoutMaterials> copy;
-    if (ext == ".ply") check_ply(file);
-    else if (check_obj(file)) copy.emplace(file);
+    if (ext == ".ply")
+      check_ply(file);
+    else if (check_obj(file))
+      copy.emplace(file);
     pcl::PolygonMesh poly;
     const int rc = pcl_read(file, [&] {
       return ext == ".ply" ? pcl::io::loadPLYFile(file.string(), poly)
@@ -649,8 +673,10 @@ Scan read_scan(const fs::path& file, double to_cm) {
     p.z = float(p.z * to_cm);
   }
   Scan scan;
-  if (!polygons.empty()) scan.mesh = to_mesh(file, points, polygons, ext == ".obj");
-  else scan.cloud = std::make_shared<Cloud>(std::move(points));
+  if (!polygons.empty())
+    scan.mesh = to_mesh(file, points, polygons, ext == ".obj");
+  else
+    scan.cloud = std::make_shared<Cloud>(std::move(points));
   return scan;
 }
 
@@ -663,7 +689,8 @@ Eigen::MatrixX3f cloud_points(const Cloud& cloud) {
 std::shared_ptr<Cloud> make_cloud(const Eigen::MatrixX3f& points) {
   auto cloud = std::make_shared<Cloud>();
   cloud->resize(size_t(points.rows()));
-  for (Eigen::Index i = 0; i < points.rows(); ++i) (*cloud)[size_t(i)] = pcl::PointXYZ(points(i, 0), points(i, 1), points(i, 2));
+  for (Eigen::Index i = 0; i < points.rows(); ++i)
+    (*cloud)[size_t(i)] = pcl::PointXYZ(points(i, 0), points(i, 1), points(i, 2));
   return cloud;
 }
 

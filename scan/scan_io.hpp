@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Reading scans (meshes and point clouds) through PCL into the packet's plain types.
 //

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs the dependencies (scripts/setup.sh) and builds into build/ (or $BUILD_DIR).
 set -euo pipefail
 cd "$(dirname "$0")/.."

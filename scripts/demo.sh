@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs, builds, and runs the default job on the shipped examples into out/examples.
 set -euo pipefail
 cd "$(dirname "$0")/.."

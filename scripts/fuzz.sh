@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Builds the libFuzzer targets (fuzz/: the scan readers, specification.json,
 # pipeline YAML) with clang, AddressSanitizer and UBSan into build-fuzz/, and
 # runs each for SECONDS (default 30) from a seed corpus of the repository's

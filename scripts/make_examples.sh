@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Remakes examples/: one scan-imitation mesh per listed garment type, with its
 # ground truth, from the project's generator. The seed (7) differs from the
 # training set's (2026), so no example is a training garment.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Builds the libraries and the tests that need neither LibTorch nor the
 # synthetic generator (garment/, pipeline/, stages/, the command and the
 # plugins) with clang, AddressSanitizer and UBSan, into the fuzzers' build

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs every build and run dependency of neuraltailor from Debian 12 packages.
 # Idempotent: packages already present are left as they are.
 set -euo pipefail

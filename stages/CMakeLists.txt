@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 add_library(neuraltailor_stages SHARED
   builtin.cpp
   io/faux.cpp
@@ -22,7 +23,6 @@ if(TARGET neuraltailor_synth)
   target_link_libraries(neuraltailor_stages PRIVATE neuraltailor_synth)
 endif()
 set_target_properties(neuraltailor_stages PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${NT_ABI_VERSION})
-target_compile_options(neuraltailor_stages PRIVATE -Wall -Wextra)
 if(TARGET neuraltailor_nn)
   target_sources(neuraltailor_stages PRIVATE nn/model_option.cpp nn/encode.cpp nn/decode_panels.cpp nn/classify_stitches.cpp)
   target_link_libraries(neuraltailor_stages PRIVATE neuraltailor_nn)

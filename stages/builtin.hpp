@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 namespace nt {
 // Referencing this keeps the built-in stage library linked (its stages register

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # Synthetic garments: body, garment components and types, panel meshing, cloth
 # draping, scan imitation. No PCL, no torch.
 find_package(CGAL REQUIRED)
@@ -17,6 +18,16 @@ file(GLOB NT_SYNTH_DESIGN_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/panel_mesh*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/design*.cpp)
 
 set(NT_SYNTH_PARTS)
+# The body garments are draped on by default: the MakeHuman body of Debian's
+# assimp-testmodels, found under the system prefixes (or given with
+# -DNEURALTAILOR_BODY_MODEL=FILE).
+find_file(NEURALTAILOR_BODY_MODEL human.zae PATH_SUFFIXES share/assimp/models/Collada
+  DOC "Default body mesh for draping (assimp-testmodels' MakeHuman body)")
+if(NOT NEURALTAILOR_BODY_MODEL)
+  message(FATAL_ERROR "No default body mesh: install assimp-testmodels (scripts/setup.sh does) "
+                      "or configure with -DNEURALTAILOR_BODY_MODEL=/path/to/body.zae")
+endif()
+
 foreach(part drape design)
   string(TOUPPER ${part} PART)
   if(NT_SYNTH_${PART}_SOURCES)
@@ -25,8 +36,7 @@ foreach(part drape design)
     target_link_libraries(nt_synth_${part}
       PUBLIC neuraltailor_garment Eigen3::Eigen CGAL::CGAL assimp::assimp embree yaml-cpp
              nlohmann_json::nlohmann_json PNG::PNG Threads::Threads)
-    target_compile_definitions(nt_synth_${part} PRIVATE
-      NT_BODY_MODEL_DEFAULT="/usr/share/assimp/models/Collada/human.zae")
+    target_compile_definitions(nt_synth_${part} PRIVATE NT_BODY_MODEL_DEFAULT="${NEURALTAILOR_BODY_MODEL}")
     list(APPEND NT_SYNTH_PARTS nt_synth_${part})
   endif()
 endforeach()

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The human body garments are draped on: one closed triangle mesh in the world
 // frame of FACTS.md (cm, Y up, facing +Z, the body's left is +X).

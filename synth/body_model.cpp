@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "synth/body_model.hpp"
 
 #include "garment/process_cache.hpp"

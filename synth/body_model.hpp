@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The body every synthetic garment is made for and draped on, loaded once per
 // process: its mesh, its landmarks, and its distance field for collisions.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Horizontal cross-sections of a closed mesh: at height y, the cut is a set of
 // closed curves (the torso, each arm, each leg). Private to synth/.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "synth/cloth.hpp"
 
 #include <Eigen/Geometry>
@@ -18,7 +19,8 @@ void check_cloth(const ClothMesh& cloth) {
       if (cloth.faces(f, k) < 0 || cloth.faces(f, k) >= n)
         throw std::invalid_argument("cloth: face " + std::to_string(f) + " names vertex " +
                                     std::to_string(cloth.faces(f, k)) + " of " + std::to_string(n));
-    const Eigen::Vector3d a = cloth.rest_positions.row(cloth.faces(f, 0)), b = cloth.rest_positions.row(cloth.faces(f, 1)),
+    const Eigen::Vector3d a = cloth.rest_positions.row(cloth.faces(f, 0)),
+                          b = cloth.rest_positions.row(cloth.faces(f, 1)),
                           c = cloth.rest_positions.row(cloth.faces(f, 2));
     if ((b - a).cross(c - a).norm() < 1e-10)
       throw std::invalid_argument("cloth: face " + std::to_string(f) + " has no area in the rest shape");
@@ -70,7 +72,8 @@ ClothConstraints build_constraints(const ClothMesh& cloth, double density_g_per_
     std::size_t j = i;
     while (j < half.size() && half[j].lo == half[i].lo && half[j].hi == half[i].hi) ++j;
     out.stretch.push_back({half[i].lo, half[i].hi, rest(half[i].lo, half[i].hi)});
-    if (j - i == 2) out.bend.push_back({half[i].opposite, half[i + 1].opposite, rest(half[i].opposite, half[i + 1].opposite)});
+    if (j - i == 2)
+      out.bend.push_back({half[i].opposite, half[i + 1].opposite, rest(half[i].opposite, half[i + 1].opposite)});
     i = j;
   }
   return out;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A piece of cloth to drape: one triangle mesh holding all panels, placed in
 // 3D around the body, with each vertex's position in its flat panel (the rest

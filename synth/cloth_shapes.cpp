@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "synth/cloth_shapes.hpp"
 
 #include <algorithm>
@@ -97,9 +98,7 @@ double ellipse_angle_at(double a, double b, double fraction) {
 
 }  // namespace
 
-double ellipse_perimeter(double a, double b) {
-  return kPi * (3 * (a + b) - std::sqrt((3 * a + b) * (a + 3 * b)));
-}
+double ellipse_perimeter(double a, double b) { return kPi * (3 * (a + b) - std::sqrt((3 * a + b) * (a + 3 * b))); }
 
 ClothMesh sheet(double width_cm, double height_cm, double spacing_cm,
                 const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& place) {
@@ -122,7 +121,7 @@ ClothMesh tube_skirt(const Landmarks& body, double length_cm, double spacing_cm,
   const double aspect = body.hip_width / body.hip_depth;
   // Rest: the cone's development, an annular sector (a rectangle without
   // flare), so that the panel lies on the cone without strain.
-  const double sector = (bottom - top) / length_cm;  // sector angle
+  const double sector = (bottom - top) / length_cm;       // sector angle
   const double inner = sector > 1e-6 ? top / sector : 0;  // radius of the waist arc
   ClothMesh cloth;
   const Grid g = add_grid(
@@ -140,9 +139,12 @@ ClothMesh tube_skirt(const Landmarks& body, double length_cm, double spacing_cm,
         const double perimeter = top + flare * down;
         // The seam is at the back (angle 0 = -Z); the open gap spreads the panel.
         const Eigen::Vector2d axes = ellipse_with_perimeter(perimeter + gap_cm, aspect);
-        const double angle = ellipse_angle_at(axes.x(), axes.y(), (0.5 * gap_cm + u * perimeter) / (perimeter + gap_cm));
-        const double centre_z = body.waist_center_z + (body.hip_center_z - body.waist_center_z) * std::min(1.0, down / drop);
-        return Eigen::Vector3d(-axes.x() * std::sin(angle), body.waist_height - down, centre_z - axes.y() * std::cos(angle));
+        const double angle =
+            ellipse_angle_at(axes.x(), axes.y(), (0.5 * gap_cm + u * perimeter) / (perimeter + gap_cm));
+        const double centre_z =
+            body.waist_center_z + (body.hip_center_z - body.waist_center_z) * std::min(1.0, down / drop);
+        return Eigen::Vector3d(-axes.x() * std::sin(angle), body.waist_height - down,
+                               centre_z - axes.y() * std::cos(angle));
       },
       [&](double u, double v) {
         const double down = (1 - v) * length_cm;
@@ -167,7 +169,7 @@ ClothMesh two_panel_top(const Landmarks& body, double spacing_cm) {
   ClothMesh cloth;
   auto keep = [&](double s, double t) {
     const double x = a * std::sin(std::abs(angle_at(s)));
-    if (t > armhole_y && x > strap_end) return false;                           // armhole
+    if (t > armhole_y && x > strap_end) return false;                                        // armhole
     if (t > height - 8 && std::abs(s) < neck_half + 0.5 * (t - (height - 8))) return false;  // neck scoop
     return true;
   };

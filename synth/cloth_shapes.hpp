@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Simple cloth pieces for tests and benchmarks of the simulator (real
 // garments come from the garment components): a flat sheet, an A-line tube

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "synth/collision.hpp"
 
 #include "garment/atomic_file.hpp"
@@ -97,11 +98,10 @@ DistanceField DistanceField::build(const Vertices& vertices, const Triangles& fa
   field.mesh_bounds_ = bounds(vertices);
   field.h_ = settings.spacing_cm;
   field.origin_ = field.mesh_bounds_.row(0).transpose() - Eigen::Vector3d::Constant(settings.margin_cm);
-  const Eigen::Vector3d extent =
-      (field.mesh_bounds_.row(1) - field.mesh_bounds_.row(0)).transpose() + Eigen::Vector3d::Constant(2 * settings.margin_cm);
+  const Eigen::Vector3d extent = (field.mesh_bounds_.row(1) - field.mesh_bounds_.row(0)).transpose() +
+                                 Eigen::Vector3d::Constant(2 * settings.margin_cm);
   // Whole coarse cells, so that the coarse grid covers the fine one exactly.
-  for (int a = 0; a < 3; ++a)
-    field.n_[a] = kCoarse * static_cast<int>(std::ceil(extent[a] / (kCoarse * field.h_))) + 1;
+  for (int a = 0; a < 3; ++a) field.n_[a] = kCoarse * static_cast<int>(std::ceil(extent[a] / (kCoarse * field.h_))) + 1;
   const Eigen::Vector3i n = field.n_;
   const std::size_t total = static_cast<std::size_t>(n.x()) * n.y() * n.z();
 
@@ -140,8 +140,10 @@ DistanceField DistanceField::build(const Vertices& vertices, const Triangles& fa
         auto c = [&](int di, int dj, int dk) {
           return coarse[(static_cast<std::size_t>(ck + dk) * nc.y() + cj + dj) * nc.x() + ci + di];
         };
-        double d = (1 - fz) * ((1 - fy) * ((1 - fx) * c(0, 0, 0) + fx * c(1, 0, 0)) + fy * ((1 - fx) * c(0, 1, 0) + fx * c(1, 1, 0))) +
-                   fz * ((1 - fy) * ((1 - fx) * c(0, 0, 1) + fx * c(1, 0, 1)) + fy * ((1 - fx) * c(0, 1, 1) + fx * c(1, 1, 1)));
+        double d = (1 - fz) * ((1 - fy) * ((1 - fx) * c(0, 0, 0) + fx * c(1, 0, 0)) +
+                               fy * ((1 - fx) * c(0, 1, 0) + fx * c(1, 1, 0))) +
+                   fz * ((1 - fy) * ((1 - fx) * c(0, 0, 1) + fx * c(1, 0, 1)) +
+                         fy * ((1 - fx) * c(0, 1, 1) + fx * c(1, 1, 1)));
         if (d < settings.exact_band_cm) {
           const Kernel::Point_3 q(field.origin_.x() + i * field.h_, field.origin_.y() + j * field.h_,
                                   field.origin_.z() + k * field.h_);
@@ -230,7 +232,9 @@ DistanceField DistanceField::load(const std::filesystem::path& file) {
   if (!in) throw FileError(file.string() + ": cannot open distance field");
   char magic[sizeof kMagic];
   DistanceField field;
-  auto get = [&](void* data, std::size_t size) { in.read(static_cast<char*>(data), static_cast<std::streamsize>(size)); };
+  auto get = [&](void* data, std::size_t size) {
+    in.read(static_cast<char*>(data), static_cast<std::streamsize>(size));
+  };
   get(magic, sizeof magic);
   if (!in || std::memcmp(magic, kMagic, sizeof kMagic) != 0)
     throw FileError(file.string() + ": not a distance field file of this version");

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Signed distance to a closed triangle mesh (the body, or any collider), on a
 // regular grid, read by trilinear interpolation: O(1) per query.
@@ -37,8 +38,7 @@ class DistanceField {
                              const DistanceFieldSettings& settings = {});
   // As build(), but reads / writes `cache_dir/sdf_<hash of mesh and settings>.bin`.
   static DistanceField build_cached(const Vertices& vertices, const Triangles& faces,
-                                    const std::filesystem::path& cache_dir,
-                                    const DistanceFieldSettings& settings = {});
+                                    const std::filesystem::path& cache_dir, const DistanceFieldSettings& settings = {});
 
   double distance(const Eigen::Vector3d& p) const;
   // Also the unit gradient (the outward normal near the surface).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "synth/component.hpp"
 #include "garment/text.hpp"
 

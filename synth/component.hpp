@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Garment components: parametric pieces of a garment (bodice, sleeves, hood,
 // skirt, waistband, pants), each making its panels placed around the body,

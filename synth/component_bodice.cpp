@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The bodice: front and back of the torso, from the shoulders down to a hem or
 // to the waist seam. The front is whole (top_front) or open down the middle
 // (a jacket: top_front = right front, top_front_left = left front). Drawn in

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The hood: a left and a right side (hood_left, hood_right) sewn along the
 // back of the head, their lower edges sewn to the neckline halves of the
 // bodice. Drawn in side view of the left side: u towards the back, v up, the

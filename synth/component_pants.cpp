@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Pants: each leg a front and a back panel (pant_front_left, pant_back_left,
 // and the right-leg mirrors), sewn at the outer side (two edges: over the hip,
 // then down the leg), along the inseam, and at the crotch between the legs.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A gored skirt of 2, 4 or 8 identical panels around the body, each sewn to
 // its neighbours at the sides (two edges each: over the hip, then down to the
 // hem). Each gore is drawn upright with its top centre at the origin: x along

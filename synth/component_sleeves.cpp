@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Sleeves: each arm is a front and a back half (sleeve_lf / sleeve_lb on the
 // left arm, sleeve_rf / sleeve_rb on the right), sewn along the top and under
 // the arm, their caps sewn into the bodice armholes. Drawn along the arm: u

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The waistband: a front and a back band (wb_front, wb_back) sewn at the
 // sides. Its top is free or sewn to a bodice; its bottom holds a skirt
 // (front_back) or pants (quarters). Drawn in front view, x = world X, y = height.

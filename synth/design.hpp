@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A garment design: the values of its parameters, by "component.parameter"
 // name, in cm (or plain ratios where a name says so). A garment type (garment_type.hpp)

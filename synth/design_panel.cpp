@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "synth/design_panel.hpp"
 
 #include <Eigen/Geometry>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Drawing a panel in a design frame and placing it around the body. A
 // component draws each panel's outline edge by edge (straight, or a quadratic

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "synth/drape.hpp"
 
 #include <algorithm>
@@ -26,7 +27,8 @@ std::vector<Link> links(const std::vector<ClothConstraints::Pair>& pairs, const 
   for (const auto& p : pairs) {
     const double denominator = w[p.a] + w[p.b] + alpha_tilde;
     if (denominator <= 0) continue;
-    out.push_back({p.a, p.b, p.rest, w[p.a] / denominator, w[p.b] / denominator, p.rest > 0 ? 1 / (p.rest * p.rest) : 0});
+    out.push_back(
+        {p.a, p.b, p.rest, w[p.a] / denominator, w[p.b] / denominator, p.rest > 0 ? 1 / (p.rest * p.rest) : 0});
   }
   return out;
 }
@@ -100,10 +102,17 @@ void check_settings(const DrapeSettings& s) {
 class Simulation {
  public:
   Simulation(const ClothMesh& cloth, const DistanceField& collider, const DrapeSettings& settings)
-      : cloth_(cloth), collider_(collider), s_(settings),
+      : cloth_(cloth),
+        collider_(collider),
+        s_(settings),
         constraints_(build_constraints(cloth, settings.density_g_per_cm2)),
-        n_(static_cast<std::size_t>(cloth.positions.rows())), x_(n_), previous_(n_), v_(n_, Vec::Zero()), w_(n_),
-        clearance_(n_, -1), h_(settings.frame_s / settings.substeps) {
+        n_(static_cast<std::size_t>(cloth.positions.rows())),
+        x_(n_),
+        previous_(n_),
+        v_(n_, Vec::Zero()),
+        w_(n_),
+        clearance_(n_, -1),
+        h_(settings.frame_s / settings.substeps) {
     for (std::size_t i = 0; i < n_; ++i) {
       x_[i] = cloth.positions.row(static_cast<Eigen::Index>(i)).transpose();
       w_[i] = constraints_.mass[i] > 0 ? 1 / constraints_.mass[i] : 0;
@@ -139,7 +148,8 @@ class Simulation {
     std::vector<Vec> frame_start(n_);
     for (int frame = 0; frame < s_.max_frames; ++frame) {
       frame_start = x_;
-      if (sewn_frame < 0 && frame > 0 && (frame >= sew_max_frames || largest_gap() < s_.sewn_gap_cm)) sewn_frame = frame;
+      if (sewn_frame < 0 && frame > 0 && (frame >= sew_max_frames || largest_gap() < s_.sewn_gap_cm))
+        sewn_frame = frame;
       const bool sewing = sewn_frame < 0;
       for (int sub = 0; sub < s_.substeps; ++sub) substep(sewing);
       result.frames = frame + 1;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Draping cloth on a collider: extended position-based dynamics (XPBD) with
 // small substeps (Gauss-Seidel, multipliers restarted every substep), on one
@@ -33,7 +34,7 @@ namespace nt::synth {
 
 struct DrapeSettings {
   double frame_s = 1.0 / 60;  // rest is checked once per frame
-  int substeps = 30;  // small steps converge the stiff stretch better than more passes per step
+  int substeps = 30;          // small steps converge the stiff stretch better than more passes per step
   // Stretch passes per substep, alternately forward and backward: an even
   // count is symmetric; one forward pass alone leaves a drift that flutters.
   int stretch_iterations = 2;
@@ -44,7 +45,7 @@ struct DrapeSettings {
   // sewn_gap_cm or sew_max_s has passed.
   double sew_max_s = 1.5;
   double sewn_gap_cm = 0.25;
-  double gravity_ramp_s = 0.2; // gravity fades in after sewing, so that a garment does not hit the body at speed
+  double gravity_ramp_s = 0.2;  // gravity fades in after sewing, so that a garment does not hit the body at speed
   double gravity_cm_s2 = 981;
   double density_g_per_cm2 = 0.015;  // about a T-shirt jersey (150 g/m2)
   double stretch_compliance = 1e-8;  // XPBD compliance, cm / (g cm / s^2): ~inextensible
@@ -69,7 +70,7 @@ struct DrapeSettings {
   double max_stitch_gap_cm = 0.5;
   double penetration_depth_cm = 0.3;
   double max_penetrating_fraction = 0.01;
-  double max_sink_cm = 25;  // the garment's top may not drop more than this
+  double max_sink_cm = 25;      // the garment's top may not drop more than this
   double bounds_slack_cm = 50;  // nor leave the body's bounding box by more than this
 };
 
@@ -102,6 +103,7 @@ DrapeResult drape(const ClothMesh& cloth, const DistanceField& collider, const D
 // The quality gates on a measured drape: sets on_body, failure (each gate that
 // failed and by how much, "; "-separated; `stitch_labels` name the widest
 // stitch) and passed.
-void apply_gates(DrapeResult& result, const DrapeSettings& settings, const std::vector<std::string>& stitch_labels = {});
+void apply_gates(DrapeResult& result, const DrapeSettings& settings,
+                 const std::vector<std::string>& stitch_labels = {});
 
 }  // namespace nt::synth

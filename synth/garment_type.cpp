@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Reading garment type files: every problem is reported as "<file>:<line>: ..."
 // with what would be right.
 #include "synth/garment_type.hpp"

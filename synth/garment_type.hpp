@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Garment types: a garment as a combination of components with parameter
 // ranges, read from configs/synth/types/<type>.yaml (format: configs/synth/README.md).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Sampling a design of a garment type and building its sewing pattern.
 #include <cmath>
 #include <nlohmann/json.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "synth/landmarks.hpp"
 
 #include "garment/atomic_file.hpp"

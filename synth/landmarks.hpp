@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Body measurements that garment components are placed by. World frame: cm,
 // Y up, the body faces +Z, its left is +X. Measured from the body mesh
@@ -16,8 +17,8 @@ struct Landmarks {
   Eigen::Vector3d armpit_left{17, 130, 0};
   Eigen::Vector3d elbow_left{33, 112, -2};
   Eigen::Vector3d wrist_left{45, 90, 0};
-  Eigen::Vector3d arm_direction_left{0.55, -0.83, 0};  // unit, shoulder to wrist
-  double bust_height = 128, bust_width = 34, bust_depth = 24;     // full width / depth at the bust
+  Eigen::Vector3d arm_direction_left{0.55, -0.83, 0};          // unit, shoulder to wrist
+  double bust_height = 128, bust_width = 34, bust_depth = 24;  // full width / depth at the bust
   double waist_height = 108, waist_width = 28, waist_depth = 20;
   double hip_height = 92, hip_width = 36, hip_depth = 26;
   // Z of the middle of the torso section (front and back) at those heights.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Landmarks from horizontal slices of the body mesh (see body_slices.hpp).
 // Definitions, scanning the slices from the floor up:
 //   crotch: lowest slice whose cut crosses the midline above the legs;
@@ -121,15 +122,15 @@ Landmarks measure_landmarks(const Body& body) {
       return f(*s.torso());
     };
   };
-  const Slice* waist =
-      best_slice(slices, lm.crotch_height + 10, armpit_y - 10, torso_score([](const SliceLoop& l) { return l.perimeter; }));
+  const Slice* waist = best_slice(slices, lm.crotch_height + 10, armpit_y - 10,
+                                  torso_score([](const SliceLoop& l) { return l.perimeter; }));
   if (!waist) fail(body, "no torso between crotch and armpit");
   lm.waist_height = waist->y, lm.waist_width = waist->torso()->width(), lm.waist_depth = waist->torso()->depth();
   lm.waist_center_z = 0.5 * (waist->torso()->min_z + waist->torso()->max_z);
   const Slice* hip = best_slice(slices, lm.crotch_height + 2, lm.waist_height - 2,
                                 torso_score([](const SliceLoop& l) { return l.min_z; }));
-  const Slice* bust = best_slice(slices, lm.waist_height + 2, armpit_y - 1,
-                                 torso_score([](const SliceLoop& l) { return -l.max_z; }));
+  const Slice* bust =
+      best_slice(slices, lm.waist_height + 2, armpit_y - 1, torso_score([](const SliceLoop& l) { return -l.max_z; }));
   if (!hip || !bust) fail(body, "no torso sections for hip or bust");
   lm.hip_height = hip->y, lm.hip_width = hip->torso()->width(), lm.hip_depth = hip->torso()->depth();
   lm.bust_height = bust->y, lm.bust_width = bust->torso()->width(), lm.bust_depth = bust->torso()->depth();
@@ -137,8 +138,8 @@ Landmarks measure_landmarks(const Body& body) {
   lm.bust_center_z = 0.5 * (bust->torso()->min_z + bust->torso()->max_z);
 
   // Neck: narrowest section between the armpits and the lower head.
-  const Slice* neck = best_slice(slices, armpit_y, top - 0.1 * height,
-                                 torso_score([](const SliceLoop& l) { return l.width(); }));
+  const Slice* neck =
+      best_slice(slices, armpit_y, top - 0.1 * height, torso_score([](const SliceLoop& l) { return l.width(); }));
   if (!neck) fail(body, "no neck section");
   const double neck_width = neck->torso()->width();
   const Slice* neck_base = nullptr;
@@ -166,8 +167,8 @@ Landmarks measure_landmarks(const Body& body) {
   for (Eigen::Index v = 0; v < body.vertices.rows(); ++v) {
     const double x = body.vertices(v, 0), y = body.vertices(v, 1);
     if (y > neck_base->y + 2 || y < armpit_y - 20) continue;
-    for (int c = std::max(0, static_cast<int>(std::ceil((x - 1 - x0) / kStep)));
-         c < columns && x0 + c * kStep <= x + 1; ++c)
+    for (int c = std::max(0, static_cast<int>(std::ceil((x - 1 - x0) / kStep))); c < columns && x0 + c * kStep <= x + 1;
+         ++c)
       column_top[c] = std::max(column_top[c], y);
   }
   std::vector<Eigen::Vector2d> outline;
@@ -196,9 +197,8 @@ Landmarks measure_landmarks(const Body& body) {
   }
   if (arm_line.size() < 10) fail(body, "the left arm's sections are too few");
   const std::size_t wrist_begin = arm_line.size() * 6 / 10;
-  const std::size_t wrist =
-      wrist_begin + (std::min_element(arm_perimeter.begin() + wrist_begin, arm_perimeter.end()) - arm_perimeter.begin() -
-                     static_cast<std::ptrdiff_t>(wrist_begin));
+  const std::size_t wrist = wrist_begin + (std::min_element(arm_perimeter.begin() + wrist_begin, arm_perimeter.end()) -
+                                           arm_perimeter.begin() - static_cast<std::ptrdiff_t>(wrist_begin));
   lm.wrist_left = arm_line[wrist];
   std::vector<Eigen::Vector3d> upper(arm_line.begin(), arm_line.begin() + wrist + 1);
   upper.insert(upper.begin(), lm.shoulder_left);

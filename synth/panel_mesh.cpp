@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "synth/panel_mesh.hpp"
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
@@ -171,8 +172,8 @@ GarmentMesh mesh_pattern(const Pattern& pattern, const PanelMeshOptions& options
       mesh.stitch_pairs.emplace_back(va[i], reversed ? vb[n - 1 - i] : vb[i]);
       mesh.pair_stitch.push_back(static_cast<int>(k));
     }
-    mesh.stitch_labels.push_back("stitch " + std::to_string(k) + ": " + s.a.panel + " edge " + std::to_string(s.a.edge) +
-                                 " to " + s.b.panel + " edge " + std::to_string(s.b.edge));
+    mesh.stitch_labels.push_back("stitch " + std::to_string(k) + ": " + s.a.panel + " edge " +
+                                 std::to_string(s.a.edge) + " to " + s.b.panel + " edge " + std::to_string(s.b.edge));
   }
   return mesh;
 }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Triangle meshes of a pattern's panels for cloth simulation: each panel is
 // triangulated on its own in panel space (CGAL constrained Delaunay + Delaunay

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Draping a sewing pattern: its panels meshed (panel_mesh.hpp), placed where
 // the pattern puts them and sewn on the body by the cloth simulator

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "synth/render.hpp"
 
 #include <png.h>
@@ -17,10 +18,17 @@ namespace {
 Eigen::Matrix3f camera(View view) {
   Eigen::Matrix3f r = Eigen::Matrix3f::Identity();
   switch (view) {
-    case View::Front: break;  // the body faces +Z, towards the viewer
-    case View::Back: r = Eigen::AngleAxisf(float(M_PI), Eigen::Vector3f::UnitY()).toRotationMatrix(); break;
-    case View::Left: r = Eigen::AngleAxisf(float(-M_PI / 2), Eigen::Vector3f::UnitY()).toRotationMatrix(); break;
-    case View::Right: r = Eigen::AngleAxisf(float(M_PI / 2), Eigen::Vector3f::UnitY()).toRotationMatrix(); break;
+    case View::Front:
+      break;  // the body faces +Z, towards the viewer
+    case View::Back:
+      r = Eigen::AngleAxisf(float(M_PI), Eigen::Vector3f::UnitY()).toRotationMatrix();
+      break;
+    case View::Left:
+      r = Eigen::AngleAxisf(float(-M_PI / 2), Eigen::Vector3f::UnitY()).toRotationMatrix();
+      break;
+    case View::Right:
+      r = Eigen::AngleAxisf(float(M_PI / 2), Eigen::Vector3f::UnitY()).toRotationMatrix();
+      break;
   }
   return r;
 }
@@ -28,7 +36,7 @@ Eigen::Matrix3f camera(View view) {
 }  // namespace
 
 Eigen::Vector3f label_colour(int index) {
-  static const float palette[][3] = {{0.12f, 0.47f, 0.71f}, {1.0f, 0.50f, 0.05f}, {0.17f, 0.63f, 0.17f},
+  static const float palette[][3] = {{0.12f, 0.47f, 0.71f}, {1.0f, 0.50f, 0.05f},  {0.17f, 0.63f, 0.17f},
                                      {0.84f, 0.15f, 0.16f}, {0.58f, 0.40f, 0.74f}, {0.55f, 0.34f, 0.29f},
                                      {0.89f, 0.47f, 0.76f}, {0.50f, 0.50f, 0.50f}, {0.74f, 0.74f, 0.13f},
                                      {0.09f, 0.75f, 0.81f}};
@@ -53,7 +61,8 @@ Image render(const std::vector<ColouredMesh>& meshes, View view, int width, int 
                                height * (1 - 2 * margin) / std::max(hi.y() - lo.y(), 1e-3f));
   const Eigen::Vector2f centre(0.5f * (lo.x() + hi.x()), 0.5f * (lo.y() + hi.y()));
   auto to_pixel = [&](const Eigen::Vector3f& p) {
-    return Eigen::Vector3f(width / 2.f + (p.x() - centre.x()) * scale, height / 2.f - (p.y() - centre.y()) * scale, p.z());
+    return Eigen::Vector3f(width / 2.f + (p.x() - centre.x()) * scale, height / 2.f - (p.y() - centre.y()) * scale,
+                           p.z());
   };
   std::vector<float> depth(size_t(width) * size_t(height), -std::numeric_limits<float>::max());
   const Eigen::Vector3f light = Eigen::Vector3f(0.3f, 0.5f, 1.0f).normalized();
@@ -108,7 +117,8 @@ Image tile(const std::vector<Image>& images, int columns, int gap) {
   const int rows = int((images.size() + size_t(columns) - 1) / size_t(columns));
   Image out(columns * cell_w + (columns + 1) * gap, rows * cell_h + (rows + 1) * gap, 255);
   for (size_t i = 0; i < images.size(); ++i) {
-    const int ox = gap + int(i % size_t(columns)) * (cell_w + gap), oy = gap + int(i / size_t(columns)) * (cell_h + gap);
+    const int ox = gap + int(i % size_t(columns)) * (cell_w + gap),
+              oy = gap + int(i / size_t(columns)) * (cell_h + gap);
     const Image& im = images[i];
     for (int y = 0; y < im.height; ++y)
       std::copy_n(&im.rgb[size_t(y) * size_t(im.width) * 3], size_t(im.width) * 3,

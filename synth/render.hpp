@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Pictures of garments for people to look at: a small software rasteriser
 // (orthographic, z-buffered, two-sided Lambert shading) writing PNG.
@@ -24,7 +25,7 @@ struct Image {
 
 struct ColouredMesh {
   const TriangleMesh* mesh = nullptr;
-  Eigen::Vector3f colour{0.7f, 0.7f, 0.7f};  // used where vertex_colours is empty
+  Eigen::Vector3f colour{0.7f, 0.7f, 0.7f};     // used where vertex_colours is empty
   std::vector<Eigen::Vector3f> vertex_colours;  // optional, one per vertex, 0..1
 };
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "synth/scan_imitation.hpp"
 
 #include <embree3/rtcore.h>
@@ -98,7 +99,9 @@ std::vector<bool> visible_faces(const TriangleMesh& garment, const TriangleMesh&
   std::vector<bool> keep(size_t(garment.faces.rows()));
   for (Eigen::Index f = 0; f < garment.faces.rows(); ++f) {
     const Eigen::Vector3f c = (garment.vertices.row(garment.faces(f, 0)) + garment.vertices.row(garment.faces(f, 1)) +
-                               garment.vertices.row(garment.faces(f, 2))).transpose() / 3.f;
+                               garment.vertices.row(garment.faces(f, 2)))
+                                  .transpose() /
+                              3.f;
     int visible = 0;
     for (int r = 0; r < options.rays && visible < options.min_visible; ++r) {
       Eigen::Vector3f d(gauss(rng), gauss(rng), gauss(rng));  // uniform on the sphere once normalised
@@ -108,8 +111,12 @@ std::vector<bool> visible_faces(const TriangleMesh& garment, const TriangleMesh&
       const float t_exit = exit_distance(c, d, box_lo, box_hi, bottom);
       if (bottom) continue;
       RTCRay ray{};
-      ray.org_x = c.x(); ray.org_y = c.y(); ray.org_z = c.z();
-      ray.dir_x = d.x(); ray.dir_y = d.y(); ray.dir_z = d.z();
+      ray.org_x = c.x();
+      ray.org_y = c.y();
+      ray.org_z = c.z();
+      ray.dir_x = d.x();
+      ray.dir_y = d.y();
+      ray.dir_z = d.z();
       ray.tnear = 1e-4f * scale;  // step off the face the ray starts on
       ray.tfar = t_exit;
       ray.mask = 0xFFFFFFFFu;

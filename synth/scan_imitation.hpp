@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Scan imitation, as the NeuralTailor dataset made its corrupted meshes: a 3D
 // scanner sees a garment only where a line of sight reaches a camera around it.

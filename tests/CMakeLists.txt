@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 set(NT_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/tests/data)
 
 add_subdirectory(garment)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // An example stage plugin, written as an outside author would: one Stage
 // subclass, one NT_REGISTER_STAGE line, built with neuraltailor_add_stage_plugin.
 

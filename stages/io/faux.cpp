@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // io.faux: a known shape instead of a scan (as PDAL's FauxReader), so that a
 // stage can be tested, or a pipeline tried, on data whose answer is known: a
 // sphere (an ellipsoid with the given diameters), a plane facing +z, or a
@@ -40,10 +41,12 @@ class Faux : public Stage {
 
   void declare(Params& p) override {
     p.add_choice("shape", &shape_, "box", {"sphere", "plane", "box"},
-                 "sphere: an ellipsoid with diameters `size`; plane: size x by y at z 0, facing +z; box: closed, of extents `size`");
+                 "sphere: an ellipsoid with diameters `size`; plane: size x by y at z 0, facing +z; box: closed, of "
+                 "extents `size`");
     p.add("size", &size_, {40, 60, 20}, "Extents along x, y, z, cm (a garment-sized box by default)").length(3);
     p.add("center", &center_, {0, 0, 0}, "Where the shape's centre is, cm").length(3);
-    p.add("cells", &cells_, 16, "Grid cells along each side of every face (the sphere's one grid, pole to pole: twice as many)")
+    p.add("cells", &cells_, 16,
+          "Grid cells along each side of every face (the sphere's one grid, pole to pole: twice as many)")
         .range(1, 1000);
     p.add("jitter", &jitter_cm_, 0.0, "Standard deviation of Gaussian noise on every vertex, cm").min(0);
     p.add("seed", &seed_, 0, "Random seed of the jitter (combined with the packet's id)");

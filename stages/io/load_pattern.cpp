@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/panel_classes.hpp"
 #include "garment/specification.hpp"
 #include "pipeline/registry.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/alignment.hpp"
 #include "garment/mesh_io.hpp"
 #include "garment/panel_classes.hpp"
@@ -20,12 +21,15 @@ class LoadScan : public Stage {
   PanelClasses classes_ = PanelClasses::defaults();
 
   void declare(Params& p) override {
-    p.add_choice("units", &units_, "cm", {"cm", "mm", "m", "in"}, "Length unit of the file's coordinates; converted to cm");
+    p.add_choice("units", &units_, "cm", {"cm", "mm", "m", "in"},
+                 "Length unit of the file's coordinates; converted to cm");
     p.add_choice("expect", &expect_, "auto", {"auto", "mesh", "cloud"},
                  "What the file must hold: auto takes a mesh when it has faces, else a point cloud");
     p.add("truth", &truth_, true, "Read specification.json beside the scan as the ground-truth pattern when present");
-    p.add("labels", &labels_, true, "Read <name>_segmentation.txt beside a mesh as per-vertex panel labels when present");
-    p.add("panel_classes", &classes_file_, fs::path(), "Panel class list (JSON) for naming truth panels; default: the 23 classes")
+    p.add("labels", &labels_, true,
+          "Read <name>_segmentation.txt beside a mesh as per-vertex panel labels when present");
+    p.add("panel_classes", &classes_file_, fs::path(),
+          "Panel class list (JSON) for naming truth panels; default: the 23 classes")
         .must_exist();
   }
   void prepare() override {

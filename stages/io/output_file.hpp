@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Where a stage writes a packet's file, with a clear error when there is nowhere to write.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pipeline/registry.hpp"
 #include "stages/io/output_file.hpp"
 #include "scan/ply_file.hpp"
@@ -22,9 +23,7 @@ class WriteCloud : public Stage {
   }
   Needs needs() const override { return Data::Cloud; }
 
-  void run(Packet& packet) const override {
-    write_ply_atomic(*packet.cloud, output_file(packet, file_), binary_);
-  }
+  void run(Packet& packet) const override { write_ply_atomic(*packet.cloud, output_file(packet, file_), binary_); }
 };
 
 NT_REGISTER_STAGE(WriteCloud, "io.write_cloud", "Write the point cloud as PLY");

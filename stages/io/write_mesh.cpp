@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/mesh_io.hpp"
 #include "pipeline/registry.hpp"
 #include "stages/io/output_file.hpp"
@@ -10,7 +11,8 @@ class WriteMesh : public Stage {
 
   void declare(Params& p) override {
     p.add("file", &file_, "mesh.obj", "OBJ file name in the input's output folder");
-    p.add("labels", &labels_, true, "Also write <name>_segmentation.txt (a panel label per vertex) when the mesh has labels");
+    p.add("labels", &labels_, true,
+          "Also write <name>_segmentation.txt (a panel label per vertex) when the mesh has labels");
   }
   void prepare() override {
     const std::filesystem::path f(file_);
@@ -24,7 +26,8 @@ class WriteMesh : public Stage {
     if (!labels_ || packet.mesh->labels.empty()) return;
     std::vector<std::string> names;
     for (int l : packet.mesh->labels) names.push_back(packet.mesh->label_names.at(size_t(l)));
-    write_segmentation_labels(names, output_file(packet, std::filesystem::path(file_).stem().string() + "_segmentation.txt"));
+    write_segmentation_labels(names,
+                              output_file(packet, std::filesystem::path(file_).stem().string() + "_segmentation.txt"));
   }
 };
 

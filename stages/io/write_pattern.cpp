@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // io.write_pattern: the pattern as specification.json and SVG, and, to look at
 // it against the input: the panels placed in 3D (OBJ), the input points
 // coloured by the attention that built each panel (PLY), and a short summary.
@@ -65,8 +66,8 @@ std::string summary_json(const Pattern& pattern, const Packet& packet, const std
     for (const Edge& e : p.edges) curved += e.curved;
     panels.push_back({{"name", p.name}, {"class", p.panel_class}, {"edges", p.edges.size()}, {"curved_edges", curved}});
   }
-  nlohmann::json j = {{"input", packet.source.string()}, {"panel_count", pattern.panels.size()}, {"panels", panels},
-                      {"stitches", pattern.stitches.size()}, {"open_loops", packet.open_loops}, {"frame", frame}};
+  nlohmann::json j = {{"input", packet.source.string()},     {"panel_count", pattern.panels.size()}, {"panels", panels},
+                      {"stitches", pattern.stitches.size()}, {"open_loops", packet.open_loops},      {"frame", frame}};
   for (const auto& [key, value] : packet.metadata) j["metadata"][key] = value;
   if (packet.to_training) {  // row by row
     const Eigen::Matrix4d& m = *packet.to_training;
@@ -100,11 +101,12 @@ class WritePattern : public Stage {
 
   void run(Packet& packet) const override {
     const Pattern* pattern = nullptr;
-    if (source_ != "truth" && packet.pattern) pattern = &*packet.pattern;
-    else if (source_ != "prediction" && packet.truth) pattern = &*packet.truth;
+    if (source_ != "truth" && packet.pattern)
+      pattern = &*packet.pattern;
+    else if (source_ != "prediction" && packet.truth)
+      pattern = &*packet.truth;
     if (!pattern) {
-      const std::string why = "no " +
-                              (source_ == "auto" ? std::string("predicted or ground-truth") : source_) +
+      const std::string why = "no " + (source_ == "auto" ? std::string("predicted or ground-truth") : source_) +
                               " pattern to write (no prediction stage, and no specification.json beside the input)";
       if (required_) throw StageError(why);
       packet.warnings.push_back(why);
@@ -128,16 +130,18 @@ class WritePattern : public Stage {
       if (f == "json") write_specification(placed, output_file(packet, "specification.json"));
       if (f == "svg") write_svg(*pattern, output_file(packet, "pattern.svg"));
       if (f == "obj") write_file_atomic(output_file(packet, "panels.obj"), panels_obj(*pattern, to_output));
-      if (f == "summary") write_file_atomic(output_file(packet, "summary.json"), summary_json(*pattern, packet, frame_));
+      if (f == "summary")
+        write_file_atomic(output_file(packet, "summary.json"), summary_json(*pattern, packet, frame_));
       if (f == "attention") write_attention(packet, to_output);
     }
   }
 
   void write_attention(Packet& packet, const Eigen::Affine3d& to_output) const {
-    if (!packet.cloud || packet.attention.rows() == 0 || packet.attention.rows() != Eigen::Index(packet.cloud->size())) {
+    if (!packet.cloud || packet.attention.rows() == 0 ||
+        packet.attention.rows() != Eigen::Index(packet.cloud->size())) {
       packet.warnings.push_back("no attention.ply: " + std::string(packet.attention.rows() == 0
-                                                                      ? "the model gives no per-point attention"
-                                                                      : "the cloud changed after nn.encode"));
+                                                                       ? "the model gives no per-point attention"
+                                                                       : "the cloud changed after nn.encode"));
       return;
     }
     pcl::PointCloud<pcl::PointXYZRGB> coloured;
@@ -155,7 +159,8 @@ class WritePattern : public Stage {
   }
 };
 
-NT_REGISTER_STAGE(WritePattern, "io.write_pattern",
-                  "Write the pattern (specification.json, SVG), its panels in 3D (OBJ), attention colours (PLY), a summary");
+NT_REGISTER_STAGE(
+    WritePattern, "io.write_pattern",
+    "Write the pattern (specification.json, SVG), its panels in 3D (OBJ), attention colours (PLY), a summary");
 
 }  // namespace nt

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/validate.hpp"
 #include "nn/stitch_model.hpp"
 #include "pipeline/registry.hpp"
@@ -30,6 +31,7 @@ class ClassifyStitches : public Stage {
   }
 };
 
-NT_REGISTER_STAGE(ClassifyStitches, "nn.classify_stitches", "Stitches between the predicted panels' edges (stitch MLP)");
+NT_REGISTER_STAGE(ClassifyStitches, "nn.classify_stitches",
+                  "Stitches between the predicted panels' edges (stitch MLP)");
 
 }  // namespace nt

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/validate.hpp"
 #include "nn/predict.hpp"
 #include "pipeline/registry.hpp"
@@ -64,8 +65,7 @@ class DecodePanels : public Stage {
     }
     if (!good.empty()) {
       torch::NoGradGuard no_grad;
-      const nn::ShapePrediction p =
-          without_torch_trace([&] { return m.shape.decode(torch::stack(codes)); });
+      const nn::ShapePrediction p = without_torch_trace([&] { return m.shape.decode(torch::stack(codes)); });
       for (size_t k = 0; k < good.size(); ++k) {
         Packet& packet = *packets[good[k]];
         try {
@@ -77,8 +77,8 @@ class DecodePanels : public Stage {
             char threshold[32];
             std::snprintf(threshold, sizeof threshold, "%g", reading_.presence_threshold);
             throw StageError(std::string("the model is sure of no panel (no panel group's presence "
-                             "probability is above presence_threshold ") + threshold +
-                             "); is this a garment of a type it was trained on?");
+                                         "probability is above presence_threshold ") +
+                             threshold + "); is this a garment of a type it was trained on?");
           }
           validate(predicted.pattern, "the predicted pattern");
           for (const auto& panel : predicted.open_loops)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "nn/evaluate.hpp"
 #include "pipeline/registry.hpp"
 #include "scan/scan_io.hpp"

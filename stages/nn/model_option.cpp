@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "stages/nn/model_option.hpp"
 
 #include "nn/threads.hpp"
@@ -12,7 +13,8 @@ const LoadedModels& loaded_models(const std::filesystem::path& folder) {
   return cache.get(folder, [&] {
     const auto shape_dir = folder / "shape";
     if (!std::filesystem::is_directory(shape_dir))
-      throw std::runtime_error(folder.string() + ": not a model folder (no shape/ inside; `neuraltailor train` makes one)");
+      throw std::runtime_error(folder.string() +
+                               ": not a model folder (no shape/ inside; `neuraltailor train` makes one)");
     auto m = std::make_unique<LoadedModels>();
     m->shape = nn::ShapeModel::load(shape_dir, &m->shape_info);
     m->shape.module().eval();

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The trained model folder the nn stages share (shape/ and stitch/ inside, as
 // `neuraltailor train` writes it), loaded once per process and folder.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pipeline/registry.hpp"
 #include "stages/synth/body_option.hpp"
 #include "stages/synth/scan_imitation_option.hpp"
@@ -35,6 +36,7 @@ class ScanImitation : public Stage {
   }
 };
 
-NT_REGISTER_STAGE(ScanImitation, "noise.scan_imitation", "Remove the mesh faces a 3D scanner around the body would not see");
+NT_REGISTER_STAGE(ScanImitation, "noise.scan_imitation",
+                  "Remove the mesh faces a 3D scanner around the body would not see");
 
 }  // namespace nt

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pipeline/registry.hpp"
 
 #include <pcl/filters/statistical_outlier_removal.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pipeline/registry.hpp"
 #include "scan/scan_io.hpp"
 #include "scan/sampling.hpp"
@@ -42,8 +43,8 @@ class Resample : public Stage {
     } else {
       old_labels = packet.cloud_labels;
     }
-    const std::vector<int> keep = method == "fps" ? sample_farthest(*packet.cloud, points_, seed)
-                                                  : sample_random(*packet.cloud, points_, seed);
+    const std::vector<int> keep =
+        method == "fps" ? sample_farthest(*packet.cloud, points_, seed) : sample_random(*packet.cloud, points_, seed);
     auto out = std::make_shared<Cloud>();
     packet.cloud_labels.clear();
     for (int i : keep) {
@@ -54,6 +55,7 @@ class Resample : public Stage {
   }
 };
 
-NT_REGISTER_STAGE(Resample, "pcl.resample", "Exactly N points: area-weighted on a mesh, random or farthest-point on a cloud");
+NT_REGISTER_STAGE(Resample, "pcl.resample",
+                  "Exactly N points: area-weighted on a mesh, random or farthest-point on a cloud");
 
 }  // namespace nt

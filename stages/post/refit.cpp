@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // post.refit: the fit check. The predicted pattern is sewn and draped on the
 // body by the project's simulator (synth/pattern_drape.hpp), as
 // configs/drape_patterns.yaml would, and the draped garment is compared with
@@ -27,7 +28,8 @@ class Refit : public Stage {
 
   void declare(Params& p) override {
     p.add("edge_cm", &edge_cm_, 1.75, "Target triangle edge length of the panel meshes, cm").range(0.5, 10);
-    p.add("samples", &samples_, 5000, "Points sampled by area on each surface for the Chamfer distance").range(100, 1000000);
+    p.add("samples", &samples_, 5000, "Points sampled by area on each surface for the Chamfer distance")
+        .range(100, 1000000);
     p.add("must_sew", &must_sew_, false, "Fail the input when its pattern cannot be sewn (else a warning)");
     body_.declare(p);
   }
@@ -73,14 +75,18 @@ class Refit : public Stage {
   }
 
   // Area-sampled both ways where the input is a mesh; its points where it is a cloud.
-  Chamfer chamfer_to_input(const Packet& packet, const synth::PatternDrape& d, const Eigen::Isometry3d& to_input) const {
+  Chamfer chamfer_to_input(const Packet& packet, const synth::PatternDrape& d,
+                           const Eigen::Isometry3d& to_input) const {
     const Mesh draped = draped_mesh(d);
     const std::uint64_t seed = std::hash<std::string>{}(packet.id);
     const Eigen::MatrixX3f on_draped = sample_surface(draped, samples_, seed).points;
     Eigen::MatrixX3f on_input;
-    if (packet.mesh && packet.mesh->faces.rows() > 0) on_input = sample_surface(*packet.mesh, samples_, seed + 1).points;
-    else if (packet.cloud) on_input = cloud_points(*packet.cloud);
-    else throw StageError("no input mesh or cloud to compare the draped pattern with");
+    if (packet.mesh && packet.mesh->faces.rows() > 0)
+      on_input = sample_surface(*packet.mesh, samples_, seed + 1).points;
+    else if (packet.cloud)
+      on_input = cloud_points(*packet.cloud);
+    else
+      throw StageError("no input mesh or cloud to compare the draped pattern with");
     const Eigen::Matrix3f linear = to_input.linear().cast<float>();
     const Eigen::RowVector3f shift = to_input.translation().cast<float>().transpose();
     on_input = ((on_input * linear.transpose()).rowwise() + shift).eval();

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // post.symmetry: the predicted pattern made left-right symmetric (garment/symmetry.hpp).
 #include "garment/symmetry.hpp"
 #include "pipeline/registry.hpp"
@@ -16,9 +17,11 @@ class Symmetry : public Stage {
           "Add the mirror image of a stitch (the same seam on the other side) where both its edges are free");
     p.add("stitch_lengths", &o_.stitch_lengths, true, "Make the two edges of every stitch equally long");
     p.add("pair_distance_cm", &o_.pair_distance_cm, 15.0,
-          "A pair's 3D centres must mirror each other within this distance").min(0);
+          "A pair's 3D centres must mirror each other within this distance")
+        .min(0);
     p.add("self_distance_cm", &o_.self_distance_cm, 3.0,
-          "A panel counts as nearly symmetric within this mean vertex distance from its mirror image").min(0);
+          "A panel counts as nearly symmetric within this mean vertex distance from its mirror image")
+        .min(0);
   }
   Needs needs() const override { return Data::Panels; }
 

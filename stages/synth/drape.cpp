@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pipeline/registry.hpp"
 #include "stages/synth/body_option.hpp"
 #include "stages/synth/draped_mesh.hpp"
@@ -16,12 +17,16 @@ class Drape : public Stage {
     p.add("edge_cm", &edge_cm_, 1.75, "Target triangle edge length of the panel meshes, cm").range(0.5, 10);
     p.add("substeps", &settings_.substeps, settings_.substeps, "Solver substeps per frame").min(1);
     p.add("max_frames", &settings_.max_frames, settings_.max_frames, "Frames (1/60 s) at most before giving up").min(1);
-    p.add("thickness_cm", &settings_.thickness_cm, settings_.thickness_cm, "Collision thickness between cloth and body, cm").min(0);
+    p.add("thickness_cm", &settings_.thickness_cm, settings_.thickness_cm,
+          "Collision thickness between cloth and body, cm")
+        .min(0);
     p.add("friction", &settings_.friction, settings_.friction, "Friction coefficient against the body").range(0, 2);
     p.add("max_stitch_gap_cm", &settings_.max_stitch_gap_cm, settings_.max_stitch_gap_cm,
-          "Quality gate: the largest gap between sewn vertices, cm").min(0);
+          "Quality gate: the largest gap between sewn vertices, cm")
+        .min(0);
     p.add("max_penetrating_fraction", &settings_.max_penetrating_fraction, settings_.max_penetrating_fraction,
-          "Quality gate: fraction of vertices allowed inside the body by more than 0.3 cm").range(0, 1);
+          "Quality gate: fraction of vertices allowed inside the body by more than 0.3 cm")
+        .range(0, 1);
     body_.declare(p);
   }
   void prepare() override { body_.model(); }
@@ -44,6 +49,7 @@ class Drape : public Stage {
   }
 };
 
-NT_REGISTER_STAGE(Drape, "synth.drape", "Mesh the pattern's panels and drape them on the body with the cloth simulator");
+NT_REGISTER_STAGE(Drape, "synth.drape",
+                  "Mesh the pattern's panels and drape them on the body with the cloth simulator");
 
 }  // namespace nt

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // A draped pattern as the packet's mesh: the draped vertices, the cloth's
 // faces, one panel label per vertex.

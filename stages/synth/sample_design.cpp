@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "pipeline/registry.hpp"
 #include "stages/synth/body_option.hpp"
 #include "synth/garment_type.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // The scan-imitation options that noise.scan_imitation and synth.write_sample
 // share: one declaration, one help text, one check.

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The shipped model on the shipped examples, through the default pipeline:
 # the panel count is right on at least 6 of the 8 (the model card: 94 % on
 # seen types, 14 % on unseen ones; two of the examples are unseen types); a scan turned to Z-up, in

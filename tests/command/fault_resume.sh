@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Nothing lost, nothing half-written: a run killed with SIGKILL at random
 # points resumes, when started again, to outputs byte-identical to an
 # uninterrupted run's; of two runs started together on one output folder, one

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # The synthetic dataset end to end, tiny: one garment of every type, generated
 # twice with the same seed (the files must be identical), read back by the
 # dataset layout rules, and pictured.

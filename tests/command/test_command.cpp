@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The neuraltailor command end to end on tests/data/.
 #include "../pipeline/fake_stages.hpp"
 
@@ -57,7 +58,8 @@ TEST(Command, VersionAndHelp) {
   // --help after a command: that command's part of the usage, nothing else.
   Result run = nt_command("run configs/neuraltailor.yaml --help");
   EXPECT_EQ(run.code, 0);
-  EXPECT_EQ(run.output.rfind("usage:\n  neuraltailor run CONFIG --input DIR|FILE --output DIR [options]\n", 0), 0u) << run.output;
+  EXPECT_EQ(run.output.rfind("usage:\n  neuraltailor run CONFIG --input DIR|FILE --output DIR [options]\n", 0), 0u)
+      << run.output;
   EXPECT_NE(run.output.find("--shard I/N"), std::string::npos);
   EXPECT_EQ(run.output.find("neuraltailor validate"), std::string::npos) << run.output;
   Result stages = nt_command("stages -h");
@@ -88,7 +90,8 @@ TEST(Command, ValidateReportsTheFirstMistake) {
             (data / "configs/points.yaml").string() +
                 ": valid, 4 stages: io.load_scan pcl.resample noise.gaussian io.write_cloud\n");
   const auto dir = nt::test::temp_dir("cmd");
-  nt::test::write_text(dir / "bad.yaml", "pipeline:\n  - stage: io.load_scan\n  - stage: pcl.resample\n    with: {points: many}\n");
+  nt::test::write_text(dir / "bad.yaml",
+                       "pipeline:\n  - stage: io.load_scan\n  - stage: pcl.resample\n    with: {points: many}\n");
   Result r = nt_command("validate " + (dir / "bad.yaml").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.output, (dir / "bad.yaml").string() +
@@ -108,14 +111,16 @@ TEST(Command, ValidateRefusesNnStagesOfTwoModels) {
   EXPECT_EQ(nt_command("validate " + config).code, 0);
   // The panels of one model read from the codes of another validate and run
   // "ok" with meaningless patterns: refused before anything runs.
-  const Result r = nt_command("validate " + config + " --set nn.decode_panels.model=" + (root / "models/lstm_baseline").string());
+  const Result r =
+      nt_command("validate " + config + " --set nn.decode_panels.model=" + (root / "models/lstm_baseline").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.output.find("stage 'nn.decode_panels', option 'model': \"" + (root / "models/lstm_baseline").string() +
                           "\" differs from \""),
             std::string::npos)
       << r.output;
-  EXPECT_NE(r.output.find("given to pipeline[4] nn.encode (line 19): the stages of one pipeline must share one 'model'"),
-            std::string::npos)
+  EXPECT_NE(
+      r.output.find("given to pipeline[4] nn.encode (line 19): the stages of one pipeline must share one 'model'"),
+      std::string::npos)
       << r.output;
 }
 
@@ -166,8 +171,9 @@ TEST(Command, BadInputsAreReportedAndTheRestGoesOn) {
   fs::create_directories(in);
   for (const char* f : {"empty.ply", "nan.xyz", "truncated.ply", "no_faces.obj"}) fs::copy(data / "bad" / f, in / f);
   fs::copy(data / "scans/tube_mesh.ply", in / "good.ply");
-  nt::test::write_text(dir / "c.yaml", "pipeline:\n  - stage: io.load_scan\n  - stage: pcl.resample\n"
-                                       "    with: {points: 50, method: area}\n  - stage: io.write_cloud\n");
+  nt::test::write_text(dir / "c.yaml",
+                       "pipeline:\n  - stage: io.load_scan\n  - stage: pcl.resample\n"
+                       "    with: {points: 50, method: area}\n  - stage: io.write_cloud\n");
   Result r = nt_command("run " + (dir / "c.yaml").string() + " --input " + in.string() + " --output " + out.string());
   EXPECT_EQ(r.code, 1) << r.output;
   EXPECT_NE(r.output.find("1 ok, 0 skipped, 4 failed"), std::string::npos) << r.output;
@@ -178,19 +184,23 @@ TEST(Command, BadInputsAreReportedAndTheRestGoesOn) {
   EXPECT_EQ(left, (std::vector<std::string>{"good", "run_report.json"}));  // nothing of the failures, nor the lock
   const auto report = nlohmann::json::parse(read(out / "run_report.json"));
   std::map<std::string, std::string> error;
-  for (const auto& i : report["inputs"]) error[fs::path(i["input"].get<std::string>()).filename().string()] = i.value("error", "");
+  for (const auto& i : report["inputs"])
+    error[fs::path(i["input"].get<std::string>()).filename().string()] = i.value("error", "");
   EXPECT_EQ(error["empty.ply"], "io.load_scan: " + (in / "empty.ply").string() + ": file is empty");
-  EXPECT_EQ(error["nan.xyz"], "io.load_scan: " + (in / "nan.xyz").string() + ": point 1 has a non-finite coordinate (4, nan, 6)");
+  EXPECT_EQ(error["nan.xyz"],
+            "io.load_scan: " + (in / "nan.xyz").string() + ": point 1 has a non-finite coordinate (4, nan, 6)");
   EXPECT_NE(error["truncated.ply"].find("truncated"), std::string::npos) << error["truncated.ply"];
-  EXPECT_EQ(error["no_faces.obj"], "pcl.resample: " + (in / "no_faces.obj").string() +
-                                       ": mesh has no faces; area sampling needs triangles (use method: random or fps)");
+  EXPECT_EQ(error["no_faces.obj"],
+            "pcl.resample: " + (in / "no_faces.obj").string() +
+                ": mesh has no faces; area sampling needs triangles (use method: random or fps)");
 }
 
 TEST(Command, UnreadableFolderIsReportedAndTheRestGoesOn) {
   // Root reads every folder, so the command runs as an unprivileged user here.
   const std::string as_user = ::geteuid() == 0 ? "setpriv --reuid=65534 --regid=65534 --clear-groups " : "";
   if (!as_user.empty() &&
-      std::system((as_user + "test -x " NT_EXECUTABLE " -a -r " + (data / "configs/points.yaml").string()).c_str()) != 0)
+      std::system((as_user + "test -x " NT_EXECUTABLE " -a -r " + (data / "configs/points.yaml").string()).c_str()) !=
+          0)
     GTEST_SKIP() << "the unprivileged user cannot reach the build or test data folders";
   const auto dir = nt::test::temp_dir("cmd");
   const fs::path in = dir / "in", out = dir / "out";
@@ -216,10 +226,11 @@ TEST(Command, UnreadableFolderIsReportedAndTheRestGoesOn) {
 
 TEST(Command, UnknownExtensionGivenAsAFile) {
   const auto out = nt::test::temp_dir("cmd") / "out";
-  Result r = nt_command("run " + (data / "configs/points.yaml").string() + " --input " + (data / "bad/unknown.fbx").string() +
-                        " --output " + out.string());
+  Result r = nt_command("run " + (data / "configs/points.yaml").string() + " --input " +
+                        (data / "bad/unknown.fbx").string() + " --output " + out.string());
   EXPECT_EQ(r.code, 1);
-  EXPECT_NE(r.output.find((data / "bad/unknown.fbx").string() + ": unknown extension '.fbx'"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find((data / "bad/unknown.fbx").string() + ": unknown extension '.fbx'"), std::string::npos)
+      << r.output;
 }
 
 TEST(Command, ShardsSplitTheInputs) {
@@ -234,7 +245,8 @@ TEST(Command, ShardsSplitTheInputs) {
   Result r = nt_command(args + " --shard 2/2");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.output,
-            "neuraltailor run: --shard expects I/N with 0 <= I < N, got \"2/2\"\n(neuraltailor run --help for its options)\n");
+            "neuraltailor run: --shard expects I/N with 0 <= I < N, got \"2/2\"\n(neuraltailor run --help for its "
+            "options)\n");
   // Slurm's array variables give the shard when --shard is not there, and are
   // checked the same way.
   r = nt_command(args, "SLURM_ARRAY_TASK_ID=5 SLURM_ARRAY_TASK_MIN=1 SLURM_ARRAY_TASK_COUNT=4");

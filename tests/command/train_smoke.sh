@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Training end to end, tiny: the shape model and the stitch model on the synth
 # smoke dataset, resumed once, then the paper's tables on it.
 set -euo pipefail

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 add_executable(test_garment
   test_atomic_file.cpp
   test_dataset.cpp

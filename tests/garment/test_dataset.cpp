@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The dataset layout: listing samples (ours and the original's properties
 // format), the split file, OBJ and segmentation files.
 #include "test_support.hpp"
@@ -105,7 +106,8 @@ TEST(MeshSampling, CachedPointsAreTheSampledOnesAndComeFromTheCache) {
   const Eigen::MatrixX3f fresh = sample_surface(m, 300, 4).points;
   const CachedSurface first = cached_surface_sample(dir.path() / "m.obj", 300, 4, dir.path() / "cache");
   EXPECT_TRUE(first.points.isApprox(fresh, 1e-5f));
-  EXPECT_LT((first.centroid - Eigen::Vector3d(5, 5, 0)).norm(), 1e-12);  // the OBJ keeps 4 decimals; these are whole numbers
+  EXPECT_LT((first.centroid - Eigen::Vector3d(5, 5, 0)).norm(),
+            1e-12);  // the OBJ keeps 4 decimals; these are whole numbers
   ASSERT_EQ(std::distance(std::filesystem::directory_iterator(dir.path() / "cache"), {}), 1);
   const auto cache = std::filesystem::directory_iterator(dir.path() / "cache")->path();
   // Scribble over the points in the cache: a second read must return the scribble.
@@ -131,7 +133,8 @@ TEST(MeshSampling, AreaCentroidWeighsTrianglesByArea) {
   m.faces.resize(2, 3);
   m.faces << 0, 1, 2, 3, 4, 5;
   const double big = 450, small = 0.5;
-  const Eigen::Vector3d expected = (big * Eigen::Vector3d(10, 10, 0) + small * Eigen::Vector3d(301.0 / 3, 1.0 / 3, 0)) / (big + small);
+  const Eigen::Vector3d expected =
+      (big * Eigen::Vector3d(10, 10, 0) + small * Eigen::Vector3d(301.0 / 3, 1.0 / 3, 0)) / (big + small);
   EXPECT_LT((area_centroid(m) - expected).norm(), 1e-9);
   TriangleMesh flat = m;
   flat.vertices.col(1).setZero();

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/geometry.hpp"
 
 #include "test_support.hpp"

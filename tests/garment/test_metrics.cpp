@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/metrics.hpp"
 #include "garment/placement.hpp"
 #include "test_support.hpp"
@@ -22,7 +23,8 @@ Pattern truth_pattern() {
   sleeve.vertices = {{0, 0}, {8, 0}, {4, 6}};
   for (int i = 0; i < 3; ++i) sleeve.edges.push_back({i, (i + 1) % 3, false, Eigen::Vector2d::Zero()});
   p.panels = {front, back, sleeve};
-  p.stitches = {{{"top_front", 1}, {"top_back", 3}}, {{"top_front", 3}, {"top_back", 1}}, {{"top_front", 2}, {"sleeve_lf", 2}}};
+  p.stitches = {
+      {{"top_front", 1}, {"top_back", 3}}, {{"top_front", 3}, {"top_back", 1}}, {{"top_front", 2}, {"sleeve_lf", 2}}};
   return p;
 }
 
@@ -111,7 +113,8 @@ TEST(Metrics, StitchPrecisionAndRecall) {
   const Pattern t = truth_pattern();
   Pattern p = t;
   // Keep 2 true stitches, add a false one: precision 2/3, recall 2/3.
-  p.stitches = {t.stitches[0], {t.stitches[1].b, t.stitches[1].a} /* order does not matter */,
+  p.stitches = {t.stitches[0],
+                {t.stitches[1].b, t.stitches[1].a} /* order does not matter */,
                 {{"top_back", 0}, {"sleeve_lf", 0}}};
   p.stitches.erase(p.stitches.begin());
   p.stitches.insert(p.stitches.begin(), t.stitches[2]);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/panel_classes.hpp"
 
 #include "garment/errors.hpp"
@@ -42,13 +43,12 @@ TEST(PanelClasses, AliasesMapToTheirClass) {
 }
 
 TEST(PanelClasses, ErrorsNameTheLocation) {
-  EXPECT_EQ(message_of<PanelClassesError>([] {
-              PanelClasses::parse(R"({"classes": ["a", "b", {"name": "c"}, {"name": "b"}]})", "c.json");
-            }),
+  EXPECT_EQ(message_of<PanelClassesError>(
+                [] { PanelClasses::parse(R"({"classes": ["a", "b", {"name": "c"}, {"name": "b"}]})", "c.json"); }),
             "c.json: classes[3].name: duplicate: 'b' is already the name of classes[1]");
   EXPECT_EQ(message_of<PanelClassesError>([] {
-              PanelClasses::parse(R"({"classes": [{"name": "a", "aliases": ["x"]}, {"name": "b", "aliases": ["y", "x"]}]})",
-                                  "c.json");
+              PanelClasses::parse(
+                  R"({"classes": [{"name": "a", "aliases": ["x"]}, {"name": "b", "aliases": ["y", "x"]}]})", "c.json");
             }),
             "c.json: classes[1].aliases[1]: duplicate: 'x' is already an alias of 'a' (classes[0])");
   EXPECT_EQ(message_of<PanelClassesError>([] { PanelClasses::parse(R"({"classes": [{"aliases": []}]})", "c.json"); }),
@@ -59,8 +59,9 @@ TEST(PanelClasses, ErrorsNameTheLocation) {
             "c.json: expected an object, got array");
   EXPECT_EQ(message_of<PanelClassesError>([] { PanelClasses::parse(R"({"classes": [3]})", "c.json"); }),
             "c.json: classes[0]: expected a class name or {\"name\": ..., \"aliases\": [...]}");
-  EXPECT_NE(message_of<PanelClassesError>([] { PanelClasses::parse("{\"classes\": [\n\"a\",,]}", "c.json"); })
-                .find("c.json:2:5: JSON syntax error"),
+  EXPECT_NE(message_of<PanelClassesError>([] {
+              PanelClasses::parse("{\"classes\": [\n\"a\",,]}", "c.json");
+            }).find("c.json:2:5: JSON syntax error"),
             std::string::npos);
   EXPECT_THROW(PanelClasses::load("/nonexistent/panel_classes.json"), FileError);
 }

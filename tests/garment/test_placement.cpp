@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/placement.hpp"
 
 #include "test_support.hpp"
@@ -14,11 +15,12 @@ TEST(Placement, EulerOrderIsRzRyRx) {
   const Eigen::Matrix3d r = rotation_from_euler_deg({90, 90, 0});
   EXPECT_TRUE((r * Eigen::Vector3d::UnitY()).isApprox(Eigen::Vector3d::UnitX(), 1e-12));
   // Rz(90) takes +X to +Y.
-  EXPECT_TRUE((rotation_from_euler_deg({0, 0, 90}) * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY(), 1e-12));
-  const Eigen::Matrix3d expected = (Eigen::AngleAxisd(50 * kDeg, Eigen::Vector3d::UnitZ()) *
-                                    Eigen::AngleAxisd(-40 * kDeg, Eigen::Vector3d::UnitY()) *
-                                    Eigen::AngleAxisd(30 * kDeg, Eigen::Vector3d::UnitX()))
-                                       .toRotationMatrix();
+  EXPECT_TRUE(
+      (rotation_from_euler_deg({0, 0, 90}) * Eigen::Vector3d::UnitX()).isApprox(Eigen::Vector3d::UnitY(), 1e-12));
+  const Eigen::Matrix3d expected =
+      (Eigen::AngleAxisd(50 * kDeg, Eigen::Vector3d::UnitZ()) *
+       Eigen::AngleAxisd(-40 * kDeg, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(30 * kDeg, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
   EXPECT_TRUE(rotation_from_euler_deg({30, -40, 50}).isApprox(expected, 1e-12));
 }
 
@@ -33,7 +35,8 @@ TEST(Placement, EulerMatrixRoundTripIncludingGimbalLock) {
     EXPECT_LE(std::abs(back.y()), 90.0);
   }
   // Without gimbal lock the angles themselves come back.
-  EXPECT_TRUE(euler_deg_from_rotation(rotation_from_euler_deg({30, -40, 50})).isApprox(Eigen::Vector3d(30, -40, 50), 1e-9));
+  EXPECT_TRUE(
+      euler_deg_from_rotation(rotation_from_euler_deg({30, -40, 50})).isApprox(Eigen::Vector3d(30, -40, 50), 1e-9));
   // At lock, z is 0 and x carries the combined angle: Rz(45) Ry(90) Rx(30) = Ry(90) Rx(-15).
   const Eigen::Vector3d locked = euler_deg_from_rotation(rotation_from_euler_deg({30, 90, 45}));
   EXPECT_NEAR(locked.x(), -15, 1e-6);

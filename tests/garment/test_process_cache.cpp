@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/process_cache.hpp"
 
 #include <gtest/gtest.h>

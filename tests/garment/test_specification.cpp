@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/edge_loops.hpp"
 #include "garment/specification.hpp"
 
@@ -30,7 +31,8 @@ TEST(Specification, ReadsTheSkirt) {
   ASSERT_EQ(front.edges.size(), 4u);
   EXPECT_EQ(front.edges[2], (Edge{2, 3, true, {0.3333333333333333, 0.1}}));
   EXPECT_FALSE(front.edges[1].curved);
-  EXPECT_EQ(nlohmann::json::parse(front.extra_json), nlohmann::json::parse(R"({"design_note": {"made_by": "hand", "version": 2}})"));
+  EXPECT_EQ(nlohmann::json::parse(front.extra_json),
+            nlohmann::json::parse(R"({"design_note": {"made_by": "hand", "version": 2}})"));
   EXPECT_TRUE(back.extra_json.empty());
 
   ASSERT_EQ(pattern.stitches.size(), 2u);
@@ -40,7 +42,8 @@ TEST(Specification, ReadsTheSkirt) {
   const auto extra = nlohmann::json::parse(pattern.extra_json);
   EXPECT_TRUE(extra.contains("parameters"));
   EXPECT_EQ(extra.at("parameter_order"), nlohmann::json::parse(R"(["length"])"));
-  EXPECT_EQ(nlohmann::json::parse(pattern.extra_properties), nlohmann::json::parse(R"({"normalize_panel_translation": false})"));
+  EXPECT_EQ(nlohmann::json::parse(pattern.extra_properties),
+            nlohmann::json::parse(R"({"normalize_panel_translation": false})"));
   EXPECT_EQ(nlohmann::json::parse(pattern.extra_pattern), nlohmann::json::parse(R"({"template": "skirt_2_panels"})"));
 }
 
@@ -125,7 +128,7 @@ TEST(Specification, MetresAreConvertedToCentimetres) {
   EXPECT_DOUBLE_EQ(p.translation.x(), 10);
   EXPECT_DOUBLE_EQ(p.translation.y(), -20);
   EXPECT_DOUBLE_EQ(p.translation.z(), 35);
-  EXPECT_EQ(p.rotation_deg, Eigen::Vector3d(0, 90, 0));      // angles are not lengths
+  EXPECT_EQ(p.rotation_deg, Eigen::Vector3d(0, 90, 0));        // angles are not lengths
   EXPECT_EQ(p.edges[0].curvature, Eigen::Vector2d(0.5, 0.1));  // relative: unitless
   const auto written = nlohmann::json::parse(format_specification(pattern));
   EXPECT_EQ(written.at("properties").at("units_in_meter"), 100);
@@ -145,8 +148,7 @@ TEST(Specification, AbsoluteControlPointsBecomeRelative) {
 }
 
 TEST(Specification, SyntaxErrorNamesFileAndLine) {
-  const std::string message =
-      message_of<PatternError>([] { read_specification(spec_file("syntax_error.json")); });
+  const std::string message = message_of<PatternError>([] { read_specification(spec_file("syntax_error.json")); });
   EXPECT_NE(message.find("syntax_error.json:4:"), std::string::npos) << message;
   EXPECT_NE(message.find("JSON syntax error"), std::string::npos) << message;
 }
@@ -174,32 +176,38 @@ TEST(Specification, WrongTypeNamesTheLocation) {
 }
 
 TEST(Specification, MisspelledEdgeKeyIsAnError) {
-  const std::string message =
-      message_of<PatternError>([] { read_specification(spec_file("unknown_edge_key.json")); });
+  const std::string message = message_of<PatternError>([] { read_specification(spec_file("unknown_edge_key.json")); });
   EXPECT_NE(message.find("pattern.panels.a.edges[1]: unknown key 'curvture' (expected endpoints, curvature)"),
             std::string::npos)
       << message;
 }
 
 TEST(Specification, StructureErrors) {
-  EXPECT_NE(message_of<PatternError>([] { parse_specification(R"({"properties": {}})", "s.json"); })
-                .find("s.json: missing key 'pattern'"),
+  EXPECT_NE(message_of<PatternError>([] {
+              parse_specification(R"({"properties": {}})", "s.json");
+            }).find("s.json: missing key 'pattern'"),
             std::string::npos);
-  const std::string three = R"({"pattern": {"panels": {}, "stitches": [[{"panel": "a", "edge": 0}, {"panel": "b", "edge": 0}, {"panel": "c", "edge": 0}]]}})";
-  EXPECT_NE(message_of<PatternError>([&] { parse_specification(three, "s.json"); })
-                .find("s.json: pattern.stitches[0]: a stitch joins 2 edges, got 3 entries"),
+  const std::string three =
+      R"({"pattern": {"panels": {}, "stitches": [[{"panel": "a", "edge": 0}, {"panel": "b", "edge": 0}, {"panel": "c", "edge": 0}]]}})";
+  EXPECT_NE(message_of<PatternError>([&] {
+              parse_specification(three, "s.json");
+            }).find("s.json: pattern.stitches[0]: a stitch joins 2 edges, got 3 entries"),
             std::string::npos);
   const std::string units = R"({"pattern": {"panels": {}}, "properties": {"units_in_meter": -1}})";
-  EXPECT_NE(message_of<PatternError>([&] { parse_specification(units, "s.json"); })
-                .find("s.json: properties.units_in_meter: must be positive"),
+  EXPECT_NE(message_of<PatternError>([&] {
+              parse_specification(units, "s.json");
+            }).find("s.json: properties.units_in_meter: must be positive"),
             std::string::npos);
   const std::string coords = R"({"pattern": {"panels": {}}, "properties": {"curvature_coords": "polar"}})";
-  EXPECT_NE(message_of<PatternError>([&] { parse_specification(coords, "s.json"); })
-                .find("properties.curvature_coords: unknown value 'polar'"),
+  EXPECT_NE(message_of<PatternError>([&] {
+              parse_specification(coords, "s.json");
+            }).find("properties.curvature_coords: unknown value 'polar'"),
             std::string::npos);
-  const std::string index = R"({"pattern": {"panels": {"a": {"vertices": [], "edges": [{"endpoints": [0.5, 1]}], "translation": [0,0,0], "rotation": [0,0,0]}}}})";
-  EXPECT_NE(message_of<PatternError>([&] { parse_specification(index, "s.json"); })
-                .find("s.json: pattern.panels.a.edges[0].endpoints[0]: expected an integer, got number"),
+  const std::string index =
+      R"({"pattern": {"panels": {"a": {"vertices": [], "edges": [{"endpoints": [0.5, 1]}], "translation": [0,0,0], "rotation": [0,0,0]}}}})";
+  EXPECT_NE(message_of<PatternError>([&] {
+              parse_specification(index, "s.json");
+            }).find("s.json: pattern.panels.a.edges[0].endpoints[0]: expected an integer, got number"),
             std::string::npos);
 }
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/svg.hpp"
 
 #include "garment/specification.hpp"
@@ -86,7 +87,8 @@ TEST(Svg, DrawsTheSkirt) {
 TEST(Svg, PanelsAreUprightAndDoNotOverlap) {
   Pattern pattern;
   const double sizes[][2] = {{60, 70}, {60, 70}, {25, 50}, {25, 50}, {80, 6}, {12, 12}, {40, 30}};
-  for (int i = 0; i < 7; ++i) pattern.panels.push_back(test::rectangle("p" + std::to_string(i), sizes[i][0], sizes[i][1]));
+  for (int i = 0; i < 7; ++i)
+    pattern.panels.push_back(test::rectangle("p" + std::to_string(i), sizes[i][0], sizes[i][1]));
   pattern.panels[2].edges[2].curved = true;  // top edge bulging up to 8 cm above the box
   pattern.panels[2].edges[2].curvature = {0.5, -16.0 / 25.0};
   pattern.panels[2].translation = {500, 500, 500};  // placement must not matter
@@ -126,8 +128,10 @@ TEST(Svg, PanelsAreUprightAndDoNotOverlap) {
 TEST(Svg, ManyStitchesGetDistinctColours) {
   Pattern pattern;
   for (int i = 0; i < 12; ++i) pattern.panels.push_back(test::rectangle("p" + std::to_string(i), 10, 10));
-  for (int i = 0; i < 12; ++i) pattern.stitches.push_back({{"p" + std::to_string(i), 1}, {"p" + std::to_string((i + 1) % 12), 3}});
-  for (int i = 0; i < 12; ++i) pattern.stitches.push_back({{"p" + std::to_string(i), 0}, {"p" + std::to_string((i + 1) % 12), 2}});
+  for (int i = 0; i < 12; ++i)
+    pattern.stitches.push_back({{"p" + std::to_string(i), 1}, {"p" + std::to_string((i + 1) % 12), 3}});
+  for (int i = 0; i < 12; ++i)
+    pattern.stitches.push_back({{"p" + std::to_string(i), 0}, {"p" + std::to_string((i + 1) % 12), 2}});
   const std::string svg = draw_svg(pattern);
   std::set<std::string> colours;
   for (int i = 0; i < 12; ++i) {

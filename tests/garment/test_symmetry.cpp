@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Symmetry post-processing: mirror pairs averaged, nearly symmetric panels
 // made symmetric, stitched edges made equally long.
 #include "garment/edge_loops.hpp"
@@ -107,7 +108,7 @@ TEST(Symmetry, PairIsAveragedIntoExactMirrorImages) {
 
 TEST(Symmetry, NearlySymmetricPanelBecomesSymmetricOthersStay) {
   Pattern pattern;
-  Panel front = loop("skirt_front", {{0, 0}, {40, 0}, {35.8, 50}, {5, 50.5}});  // 0.8 cm off
+  Panel front = loop("skirt_front", {{0, 0}, {40, 0}, {35.8, 50}, {5, 50.5}});       // 0.8 cm off
   Panel jacket = loop("top_front", {{0, 0}, {25, 0}, {25, 60}, {12, 66}, {2, 45}});  // a jacket's half front
   pattern.panels = {front, jacket};
   const SymmetryReport r = symmetrize(pattern, SymmetryOptions{});

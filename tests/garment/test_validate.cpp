@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/validate.hpp"
 
 #include "garment/errors.hpp"
@@ -84,7 +85,8 @@ TEST(Validate, VerticesNumbersAndNames) {
   pattern.panels[0].edges[1].end = 5;
   pattern.panels[1].vertices[2].x() = std::numeric_limits<double>::quiet_NaN();
   pattern.panels[1].rotation_deg.z() = std::numeric_limits<double>::infinity();
-  EXPECT_TRUE(has_problem(pattern, "pattern.panels.front.edges[1].endpoints: vertex 5 does not exist (panel has 4 vertices)"));
+  EXPECT_TRUE(
+      has_problem(pattern, "pattern.panels.front.edges[1].endpoints: vertex 5 does not exist (panel has 4 vertices)"));
   EXPECT_TRUE(has_problem(pattern, "pattern.panels.back.vertices[2]: not a finite number"));
   EXPECT_TRUE(has_problem(pattern, "pattern.panels.back.rotation: not a finite number"));
 
@@ -102,7 +104,8 @@ TEST(Validate, CoordinatesAKilometreAwayAndEmptyPatternsAreRefused) {
   Pattern far = two_rectangles();
   far.panels[0].translation.y() = 1e200;  // once crashed the simulator
   far.panels[1].vertices[3].x() = -2e5;
-  EXPECT_TRUE(has_problem(far, "pattern.panels.front.translation: 1e+200 cm is out of range (at most 100000 cm from the origin)"))
+  EXPECT_TRUE(has_problem(
+      far, "pattern.panels.front.translation: 1e+200 cm is out of range (at most 100000 cm from the origin)"))
       << all_problems(far);
   EXPECT_TRUE(has_problem(far, "pattern.panels.back.vertices[3]: 200000 cm is out of range")) << all_problems(far);
   Pattern near = two_rectangles();
@@ -115,7 +118,8 @@ TEST(Validate, OnePanelPerClassAndPanelOrder) {
   Pattern pattern = two_rectangles();
   pattern.panels[0].panel_class = "top_front";
   pattern.panels[1].panel_class = "top_front";
-  EXPECT_TRUE(has_problem(pattern, "pattern.panels.back.panel_class: class 'top_front' is already the class of panel 'front'"));
+  EXPECT_TRUE(
+      has_problem(pattern, "pattern.panels.back.panel_class: class 'top_front' is already the class of panel 'front'"));
 
   Pattern ordered = two_rectangles();
   ordered.panel_order = {"front", "front", "sleeve"};

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 add_executable(test_nn
   test_modules.cpp
   test_pattern_tensor.cpp

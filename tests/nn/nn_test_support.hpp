@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Shared by the nn tests: a small hand-made pattern and small network sizes.
 

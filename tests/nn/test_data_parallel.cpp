@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Data-parallel training: two processes, each on its half of a batch, give the
 // gradient one process gets on the whole batch. The test starts two processes
 // of this binary (the Worker test below, which does nothing when run alone).

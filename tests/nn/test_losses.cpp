@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "nn/losses.hpp"
 #include "nn_test_support.hpp"
 
@@ -44,10 +45,10 @@ TEST(Losses, EdgeLossCountsRealRowsOnly) {
   EXPECT_EQ(edge_loss(t.edges, t).item<double>(), 0.0);
   const int front = *PanelClasses::defaults().index_of("top_front");
   torch::Tensor p = t.edges.clone();
-  p[1][5][3][2] += 1.0;       // a padding row of an absent class: free
-  p[1][front][9][1] += 7.0;   // a padding row past the front's 5 edges: free
+  p[1][5][3][2] += 1.0;      // a padding row of an absent class: free
+  p[1][front][9][1] += 7.0;  // a padding row past the front's 5 edges: free
   EXPECT_EQ(edge_loss(p, t).item<double>(), 0.0);
-  p[1][front][2][2] += 1.0;   // a real row: 1 / (4 features * 12 rows per garment * 2 garments)
+  p[1][front][2][2] += 1.0;  // a real row: 1 / (4 features * 12 rows per garment * 2 garments)
   EXPECT_NEAR(edge_loss(p, t).item<double>(), 1.0 / (4 * 12 * 2), 1e-15);
 }
 
@@ -91,7 +92,8 @@ TEST(Losses, ABatchLossIsTheMeanOfItsGarmentsLosses) {
   Pattern other = test::three_panel_pattern();
   other.panels.pop_back();  // no sleeve
   other.stitches.pop_back();
-  const PatternTensors a = pattern_to_tensors(test::three_panel_pattern(), classes), b = pattern_to_tensors(other, classes);
+  const PatternTensors a = pattern_to_tensors(test::three_panel_pattern(), classes),
+                       b = pattern_to_tensors(other, classes);
   const Standardization s = fit_standardization({a, b});
   const LossScale scale = LossScale::of({a, b});
   torch::manual_seed(3);
@@ -150,8 +152,7 @@ TEST(Losses, StitchTagLossesAndTheirEpochSwitch) {
   const ShapeLosses after = shape_losses(prediction, t, 40);
   EXPECT_FALSE(before.tags.similarity.defined());
   EXPECT_NEAR(before.total.item<double>(), 0.0, 1e-12);
-  EXPECT_NEAR(after.total.item<double>(),
-              (l.similarity + l.separation + l.free_class).item<double>(), 1e-12);
+  EXPECT_NEAR(after.total.item<double>(), (l.similarity + l.separation + l.free_class).item<double>(), 1e-12);
 }
 
 }  // namespace

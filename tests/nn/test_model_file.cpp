@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "nn/model_file.hpp"
 #include "nn_test_support.hpp"
 

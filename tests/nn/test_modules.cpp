@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "nn/edge_conv.hpp"
 #include "nn/models.hpp"
 #include "nn/modules.hpp"
@@ -10,8 +11,8 @@ namespace nt::nn {
 namespace {
 
 TEST(SparseMax, OutputsAreADistributionWithExactZeros) {
-  const torch::Tensor scores = torch::tensor({{3.0, 1.0, 0.2, -1.0}, {0.9, 0.4, 0.45, 0.1}, {2.0, 2.0, -5.0, 1.0}},
-                                             torch::kFloat64);
+  const torch::Tensor scores =
+      torch::tensor({{3.0, 1.0, 0.2, -1.0}, {0.9, 0.4, 0.45, 0.1}, {2.0, 2.0, -5.0, 1.0}}, torch::kFloat64);
   const torch::Tensor p = sparsemax(scores);
   EXPECT_TRUE(torch::allclose(p.sum(-1), torch::ones({3}, torch::kFloat64)));
   EXPECT_TRUE((p >= 0).all().item<bool>());

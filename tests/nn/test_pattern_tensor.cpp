@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "garment/errors.hpp"
 #include "garment/metrics.hpp"
 #include "garment/placement.hpp"
@@ -126,7 +127,8 @@ GarmentOutput output_of(const PatternTensors& t, const Standardization& s) {
   o.edges = s.standardize_edges(t.edges).to(torch::kFloat32);
   o.placement = s.standardize_placement(s.canonical_placement(t.placement)).to(torch::kFloat32);
   o.presence = ((t.edge_counts > 0).to(torch::kFloat32) * 2 - 1) * 10;
-  o.rows = ((torch::arange(t.edges.size(1)).unsqueeze(0) < t.edge_counts.unsqueeze(1)).to(torch::kFloat32) * 2 - 1) * 10;
+  o.rows =
+      ((torch::arange(t.edges.size(1)).unsqueeze(0) < t.edge_counts.unsqueeze(1)).to(torch::kFloat32) * 2 - 1) * 10;
   return o;
 }
 
@@ -205,8 +207,9 @@ TEST(PredictionReading, GroupsDecidePresenceTogether) {
   vest.stitches.pop_back();
   const std::vector<PatternTensors> train{pattern_to_tensors(tee, classes), pattern_to_tensors(vest, classes)};
   const PresenceGroups groups = fit_presence_groups(train);
-  const int lf = *classes.index_of("sleeve_lf"), lb = *classes.index_of("sleeve_lb"), rf = *classes.index_of("sleeve_rf"),
-            rb = *classes.index_of("sleeve_rb"), front = *classes.index_of("top_front"), back = *classes.index_of("top_back");
+  const int lf = *classes.index_of("sleeve_lf"), lb = *classes.index_of("sleeve_lb"),
+            rf = *classes.index_of("sleeve_rf"), rb = *classes.index_of("sleeve_rb"),
+            front = *classes.index_of("top_front"), back = *classes.index_of("top_back");
   ASSERT_EQ(groups.groups.size(), 2u);
   EXPECT_EQ(groups.groups[0], (std::vector<int>{front, back}));
   EXPECT_EQ(groups.groups[1], (std::vector<int>{lf, lb, rf, rb}));

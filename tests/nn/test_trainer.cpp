@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The training machinery: schedule, balanced batches, stitch labels and
 // inference rules, and a tiny shape training that checkpoints and resumes.
 #include "nn_test_support.hpp"
@@ -73,7 +74,8 @@ TEST(StitchInference, EachEdgeJoinsAtMostOneStitch) {
   {
     torch::NoGradGuard g;
     // Every pair equally likely to be stitched (p = sigmoid(3)): only the rules decide.
-    for (auto& param : model->named_parameters()) param.value().fill_(param.key().find("bias") != std::string::npos ? 3.0 : 0.0);
+    for (auto& param : model->named_parameters())
+      param.value().fill_(param.key().find("bias") != std::string::npos ? 3.0 : 0.0);
   }
   std::vector<ScoredPair> scores;
   const auto stitches = predict_stitches(model, StitchModelInfo{}, p, 0.5, &scores);
@@ -92,8 +94,9 @@ TEST(StitchInference, EachEdgeJoinsAtMostOneStitch) {
   EXPECT_EQ(stitches.size(), 6u);
   EXPECT_EQ(uses.size(), 12u);
   // The first stitch is the most probable pair.
-  const auto best = std::max_element(scores.begin(), scores.end(),
-                                     [](const ScoredPair& a, const ScoredPair& b) { return a.probability < b.probability; });
+  const auto best = std::max_element(scores.begin(), scores.end(), [](const ScoredPair& a, const ScoredPair& b) {
+    return a.probability < b.probability;
+  });
   EXPECT_EQ(stitches.front().a.panel, best->pair.a.panel);
   EXPECT_EQ(stitches.front().a.edge, best->pair.a.edge);
   // Flipping an edge: endpoints swap, (cx, cy) -> (1 - cx, -cy).
@@ -123,16 +126,19 @@ TEST(StitchInference, AStitchThatCutsAPanelOutGivesWayToTwo) {
   ASSERT_EQ(p.panels[2].name, "sleeve_lf");
   const auto stitches = select_stitches(p, StitchModelInfo{}, scored, 0.5);
   std::set<std::pair<std::pair<std::string, int>, std::pair<std::string, int>>> got;
-  for (const auto& s : stitches) got.insert(std::minmax(std::make_pair(s.a.panel, s.a.edge), std::make_pair(s.b.panel, s.b.edge)));
-  const decltype(got) expected = {std::minmax(std::make_pair(std::string("top_back"), 3), std::make_pair(std::string("sleeve_lf"), 0)),
-                                  std::minmax(std::make_pair(std::string("top_front"), 1), std::make_pair(std::string("sleeve_lf"), 2))};
+  for (const auto& s : stitches)
+    got.insert(std::minmax(std::make_pair(s.a.panel, s.a.edge), std::make_pair(s.b.panel, s.b.edge)));
+  const decltype(got) expected = {
+      std::minmax(std::make_pair(std::string("top_back"), 3), std::make_pair(std::string("sleeve_lf"), 0)),
+      std::minmax(std::make_pair(std::string("top_front"), 1), std::make_pair(std::string("sleeve_lf"), 2))};
   EXPECT_EQ(got, expected);
   // When one of the two is not sure, the surest pair stays.
   for (auto& s : scored)
     if (s.probability == 0.7) s.probability = 0.3;
   const auto kept = select_stitches(p, StitchModelInfo{}, scored, 0.5);
   ASSERT_EQ(kept.size(), 2u);  // and the sleeve joined to the rest by a pair of free edges
-  EXPECT_EQ(std::minmax(kept[0].a.panel, kept[0].b.panel), std::minmax(std::string("top_back"), std::string("top_front")));
+  EXPECT_EQ(std::minmax(kept[0].a.panel, kept[0].b.panel),
+            std::minmax(std::string("top_back"), std::string("top_front")));
   EXPECT_TRUE(kept[1].a.panel == "sleeve_lf" || kept[1].b.panel == "sleeve_lf");
 }
 
@@ -141,7 +147,8 @@ TEST(StitchInference, OnlyKindsOfSeamTheTrainingGarmentsHaveAreStitched) {
   StitchMlp model{StitchMlpOptions{}};
   {
     torch::NoGradGuard g;
-    for (auto& param : model->named_parameters()) param.value().fill_(param.key().find("bias") != std::string::npos ? 3.0 : 0.0);
+    for (auto& param : model->named_parameters())
+      param.value().fill_(param.key().find("bias") != std::string::npos ? 3.0 : 0.0);
   }
   // The truth's own seams: their kinds, smaller side first.
   const std::set<SeamKind> kinds = seam_kinds({p});
@@ -169,7 +176,8 @@ TEST(StitchInference, OnlyKindsOfSeamTheTrainingGarmentsHaveAreStitched) {
   }
   const auto free = predict_stitches(model, other, p, 0.5);
   EXPECT_EQ(free.size(), 5u);
-  for (const auto& s : free) EXPECT_TRUE(s.a.panel == "top_front" || s.b.panel == "top_front") << s.a.panel << " " << s.b.panel;
+  for (const auto& s : free)
+    EXPECT_TRUE(s.a.panel == "top_front" || s.b.panel == "top_front") << s.a.panel << " " << s.b.panel;
 }
 
 TEST(StitchInference, PanelsLeftApartAreJoinedIntoOnePiece) {
@@ -178,7 +186,8 @@ TEST(StitchInference, PanelsLeftApartAreJoinedIntoOnePiece) {
   {
     torch::NoGradGuard g;
     // Every pair equally unlikely (p = sigmoid(-3), below the threshold).
-    for (auto& param : model->named_parameters()) param.value().fill_(param.key().find("bias") != std::string::npos ? -3.0 : 0.0);
+    for (auto& param : model->named_parameters())
+      param.value().fill_(param.key().find("bias") != std::string::npos ? -3.0 : 0.0);
   }
   // Without the kinds: the fewest stitches that make one piece, 3 panels by 2.
   const auto any = predict_stitches(model, StitchModelInfo{}, p, 0.5);
@@ -219,7 +228,8 @@ fs::path tiny_dataset() {
       std::vector<Eigen::Vector3i> f;
       for (const auto& panel : p.panels) {
         const int base = int(v.size());
-        for (const auto& q : panel.vertices) v.push_back((panel.translation + Eigen::Vector3d(q.x(), q.y(), 0)).cast<float>());
+        for (const auto& q : panel.vertices)
+          v.push_back((panel.translation + Eigen::Vector3d(q.x(), q.y(), 0)).cast<float>());
         for (size_t k = 1; k + 1 < panel.vertices.size(); ++k) f.emplace_back(base, base + int(k), base + int(k) + 1);
       }
       mesh.vertices.resize(long(v.size()), 3);
@@ -251,8 +261,7 @@ TEST(ShapeTraining, TrainsCheckpointsAndResumes) {
   const auto u = train[0].tensors.placement;
   const int front = *PanelClasses::defaults().index_of("top_front");
   const Eigen::Vector3d truth_u = universal_translation(*train[0].truth.find("top_front"));
-  for (int j = 0; j < 3; ++j)
-    EXPECT_NEAR(u[front][4 + j].item<double>(), truth_u[j] - train[0].centroid[j], 1e-9);
+  for (int j = 0; j < 3; ++j) EXPECT_NEAR(u[front][4 + j].item<double>(), truth_u[j] - train[0].centroid[j], 1e-9);
 
   ShapeTrainingOptions o;
   o.points = 128;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "nn/losses.hpp"
 #include "nn/models.hpp"
 #include "nn_test_support.hpp"
@@ -9,8 +10,8 @@ namespace {
 
 // A smooth random cloud: points on a randomly stretched, shifted sphere.
 torch::Tensor smooth_cloud(int64_t n) {
-  const torch::Tensor dir = torch::nn::functional::normalize(torch::randn({n, 3}),
-                                                            torch::nn::functional::NormalizeFuncOptions().dim(1));
+  const torch::Tensor dir =
+      torch::nn::functional::normalize(torch::randn({n, 3}), torch::nn::functional::NormalizeFuncOptions().dim(1));
   return dir * (torch::rand({1, 3}) * 30 + 20) + torch::randn({1, 3}) * 10;
 }
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Stages that exist only in the tests: they exercise the framework without PCL.
 #include "fake_stages.hpp"
 
@@ -32,7 +33,8 @@ class ReadText : public Stage {
     packet.mesh = Mesh{};
   }
 };
-NT_REGISTER_STAGE(ReadText, "test.read_text", "Copy the input text to the output (fails on 'bad' and 'huge', raises SIGINT on 'interrupt')")
+NT_REGISTER_STAGE(ReadText, "test.read_text",
+                  "Copy the input text to the output (fails on 'bad' and 'huge', raises SIGINT on 'interrupt')")
 
 std::atomic<int> largest_batch{0};
 
@@ -41,7 +43,8 @@ class BatchSizes : public Stage {
   Needs needs() const override { return Data::Mesh; }
   void run(Packet& packet) const override { packet.metadata["batch"] = "1"; }
   void run(std::vector<Packet>& batch) const override {
-    for (int seen = largest_batch; int(batch.size()) > seen && !largest_batch.compare_exchange_weak(seen, int(batch.size()));) {
+    for (int seen = largest_batch;
+         int(batch.size()) > seen && !largest_batch.compare_exchange_weak(seen, int(batch.size()));) {
     }
     for (auto& p : batch) p.metadata["batch"] = std::to_string(batch.size());
   }

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Each mistake a user can make in a pipeline file, with the exact message and
 // position it must be reported at.
 #include "fake_stages.hpp"
@@ -105,17 +106,18 @@ TEST(ConfigErrors, StagesThatShareAModelMustNameOneFolder) {
   const auto dir = test::temp_dir("agree");
   std::filesystem::create_directories(dir / "a");
   std::filesystem::create_directories(dir / "b");
-  const std::string two_stages = "pipeline:\n  - stage: test.read_text\n  - stage: test.model\n    with: {model: " +
-                                 (dir / "a").string() + "}\n  - stage: test.model\n    id: second\n    with: {model: ";
+  const std::string two_stages =
+      "pipeline:\n  - stage: test.read_text\n  - stage: test.model\n    with: {model: " + (dir / "a").string() +
+      "}\n  - stage: test.model\n    id: second\n    with: {model: ";
   EXPECT_EQ(error_of(two_stages + (dir / "b").string() + "}\n"),
             ":5:12: stage 'test.model', option 'model': \"" + (dir / "b").string() + "\" differs from \"" +
-                (dir / "a").string() + "\" given to pipeline[2] test.model (line 3): the stages of one pipeline "
+                (dir / "a").string() +
+                "\" given to pipeline[2] test.model (line 3): the stages of one pipeline "
                 "must share one 'model'");
   // The same folder spelled another way is the same model.
   EXPECT_EQ(error_of(two_stages + (dir / "b" / ".." / "a" / "").string() + "}\n"), "no error");
   // An override is checked as well.
-  EXPECT_NE(error_of(two_stages + (dir / "a").string() + "}\n", {"second.model=" + (dir / "b").string()}),
-            "no error");
+  EXPECT_NE(error_of(two_stages + (dir / "a").string() + "}\n", {"second.model=" + (dir / "b").string()}), "no error");
 }
 
 TEST(ConfigErrors, ListLength) {
@@ -146,8 +148,9 @@ TEST(ConfigErrors, ChainNeedsUnmet) {
   const std::string expected = ":3:12: stage 'test.needs_panels': needs panels, which no earlier stage provides";
   EXPECT_EQ(panels.substr(0, expected.size()), expected);
   const std::string e = error_of("pipeline:\n  - stage: noise.gaussian\n");
-  EXPECT_EQ(e, ":2:12: stage 'noise.gaussian': needs cloud, which no earlier stage provides "
-               "(put one of these before it: pcl.resample)");
+  EXPECT_EQ(e,
+            ":2:12: stage 'noise.gaussian': needs cloud, which no earlier stage provides "
+            "(put one of these before it: pcl.resample)");
 }
 
 TEST(ConfigErrors, NoPipeline) {
@@ -159,8 +162,8 @@ TEST(ConfigErrors, NoPipeline) {
 
 TEST(ConfigErrors, MissingPluginFile) {
   std::string file;
-  const std::string e = error_of("plugins: [missing/libneuraltailor_stage_x.so]\npipeline:\n  - stage: test.read_text\n",
-                                 {}, &file);
+  const std::string e =
+      error_of("plugins: [missing/libneuraltailor_stage_x.so]\npipeline:\n  - stage: test.read_text\n", {}, &file);
   const std::string dir = std::filesystem::path(file).parent_path().string();
   EXPECT_EQ(e, ":1:11: plugin " + dir + "/missing/libneuraltailor_stage_x.so: file not found");
 }
@@ -173,13 +176,15 @@ TEST(ConfigErrors, Overrides) {
     Pipeline::load(file, {"test.model.scale=high"});
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_STREQ(e.what(), "--set test.model.scale=high: stage 'test.model', option 'scale': expected a number, got \"high\"");
+    EXPECT_STREQ(e.what(),
+                 "--set test.model.scale=high: stage 'test.model', option 'scale': expected a number, got \"high\"");
   }
   try {
     Pipeline::load(file, {"test.modl.scale=1"});
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), "--set: no stage \"test.modl\" in " + file + "; its stages are: test.read_text, test.model");
+    EXPECT_EQ(std::string(e.what()),
+              "--set: no stage \"test.modl\" in " + file + "; its stages are: test.read_text, test.model");
   }
   try {
     Pipeline::load(file, {"scale"});

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Option conversion and bounds, one value type at a time.
 #include "pipeline/config.hpp"
 #include "pipeline/errors.hpp"
@@ -90,7 +91,8 @@ TEST(Params, RejectsWhatDoesNotConvert) {
   EXPECT_EQ(error_of(p, "{d: {a: 1}}"), "expected a number, got a map");
   EXPECT_EQ(error_of(p, "{ds: [1, -2]}"), "value -2 is out of range, expected >= 0");
   EXPECT_EQ(error_of(p, "{ds: {a: 1}}"), "expected a list, got a map");
-  EXPECT_EQ(error_of(p, "{cs: [json, png]}"), "unknown value \"png\", expected one of: json, svg (did you mean \"svg\"?)");
+  EXPECT_EQ(error_of(p, "{cs: [json, png]}"),
+            "unknown value \"png\", expected one of: json, svg (did you mean \"svg\"?)");
   EXPECT_EQ(error_of(p, "{i: 2, d: 0.5}"), "no error");
   EXPECT_EQ(i, 2);
   EXPECT_EQ(d, 0.5);

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Static registration and plugin loading: a good plugin, a broken one, a missing one.
 #include "fake_stages.hpp"
 
@@ -27,20 +28,22 @@ std::filesystem::path crop_box_config(const std::string& min) {
   return test::write_text(test::temp_dir("plugin") / "c.yaml",
                           std::string("plugins: [") + NT_PLUGIN_DIR +
                               "]\npipeline:\n  - stage: test.read_text\n  - stage: pcl.resample\n"
-                              "  - stage: pcl.crop_box\n    with: {min: " + min + ", max: [1, 1, 1]}\n");
+                              "  - stage: pcl.crop_box\n    with: {min: " +
+                              min + ", max: [1, 1, 1]}\n");
 }
 
 // run() runs on several threads at once: it is const, so a stage that changes
 // its members there does not compile.
-static_assert(std::is_same_v<decltype(static_cast<void (Stage::*)(Packet&) const>(&Stage::run)),
-                             void (Stage::*)(Packet&) const>);
+static_assert(
+    std::is_same_v<decltype(static_cast<void (Stage::*)(Packet&) const>(&Stage::run)), void (Stage::*)(Packet&) const>);
 static_assert(std::is_same_v<decltype(static_cast<void (Stage::*)(std::vector<Packet>&) const>(&Stage::run)),
                              void (Stage::*)(std::vector<Packet>&) const>);
 
 TEST(Registry, BuiltInStagesRegisterThemselves) {
   link_builtin_stages();
   const auto names = Registry::instance().names();
-  for (const char* n : {"io.load_scan", "io.write_cloud", "io.write_pattern", "noise.gaussian", "pcl.filter", "pcl.resample"})
+  for (const char* n :
+       {"io.load_scan", "io.write_cloud", "io.write_pattern", "noise.gaussian", "pcl.filter", "pcl.resample"})
     EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
   EXPECT_TRUE(std::is_sorted(names.begin(), names.end()));
   EXPECT_EQ(Registry::instance().find("noise.gaussian")->origin, "built-in");
@@ -67,8 +70,9 @@ TEST(Registry, PluginCheckFailuresAreCaughtAtValidation) {
     Pipeline::load(file);
     FAIL() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), file.string() + ":5:12: stage 'pcl.crop_box': min must be below max on every axis "
-                                                      "(axis 0: 1.000000 >= 1.000000)");
+    EXPECT_EQ(std::string(e.what()), file.string() +
+                                         ":5:12: stage 'pcl.crop_box': min must be below max on every axis "
+                                         "(axis 0: 1.000000 >= 1.000000)");
   }
 }
 
@@ -99,12 +103,14 @@ TEST(Registry, RefusesAMissingFile) {
 }
 
 TEST(Registry, EnvironmentPathNamesItselfInErrors) {
-  setenv("NEURALTAILOR_PLUGIN_PATH", (std::string(NT_PLUGIN_DIR) + ":/nonexistent/libneuraltailor_stage_y.so").c_str(), 1);
+  setenv("NEURALTAILOR_PLUGIN_PATH", (std::string(NT_PLUGIN_DIR) + ":/nonexistent/libneuraltailor_stage_y.so").c_str(),
+         1);
   try {
     Registry::instance().load_plugins_from_environment();
     FAIL() << "no error";
   } catch (const PluginError& e) {
-    EXPECT_STREQ(e.what(), "plugin /nonexistent/libneuraltailor_stage_y.so: file not found (from NEURALTAILOR_PLUGIN_PATH)");
+    EXPECT_STREQ(e.what(),
+                 "plugin /nonexistent/libneuraltailor_stage_y.so: file not found (from NEURALTAILOR_PLUGIN_PATH)");
   }
   unsetenv("NEURALTAILOR_PLUGIN_PATH");
   EXPECT_NE(Registry::instance().find("pcl.crop_box"), nullptr);  // the good entry before it was loaded

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The folder runner: skip and resume, going on past a bad input, shards.
 #include "fake_stages.hpp"
 
@@ -176,8 +177,9 @@ TEST_F(RunnerTest, BatchesGoThroughTheStagesTogetherAndFailAlone) {
 }
 
 TEST_F(RunnerTest, ABatchThatFailsWholeIsRetriedOneByOne) {
-  test::write_text(dir / "w.yaml",
-                   "inputs: {include: ['*.txt']}\npipeline:\n  - stage: test.read_text\n  - stage: test.batch_fails_whole\n");
+  test::write_text(
+      dir / "w.yaml",
+      "inputs: {include: ['*.txt']}\npipeline:\n  - stage: test.read_text\n  - stage: test.batch_fails_whole\n");
   const Pipeline whole = Pipeline::load(dir / "w.yaml");
   for (const char* name : {"1", "3", "4"}) test::write_text(in / (std::string(name) + ".txt"), "good");
   test::write_text(in / "2.txt", "poison");
@@ -212,7 +214,8 @@ TEST_F(RunnerTest, ReportsAnUnreadableEntryAndGoesOn) {
   EXPECT_EQ(s.ok, 1);
   EXPECT_EQ(s.failed, 1);
   const auto report = nlohmann::json::parse(read(out / "run_report.json"));
-  EXPECT_EQ(report["inputs"][0]["error"], "cannot read " + (in / "loop.txt").string() + ": Too many levels of symbolic links");
+  EXPECT_EQ(report["inputs"][0]["error"],
+            "cannot read " + (in / "loop.txt").string() + ": Too many levels of symbolic links");
 }
 
 TEST_F(RunnerTest, MissingInputIsAnError) {
@@ -272,9 +275,11 @@ TEST_F(RunnerTest, AFileBesideAFolderOfItsNameKeepsItsExtension) {
 }
 
 TEST_F(RunnerTest, InputsThatStillShareAFolderAreRefusedBeforeAnythingRuns) {
-  EXPECT_EQ(message_of<std::invalid_argument>([&] { output_folders(in, {in / "x.obj", in / "x.ply", in / "x_ply.obj"}, out); }),
-            "inputs " + (in / "x.ply").string() + " and " + (in / "x_ply.obj").string() +
-                                         " would both write to " + (out / "x_ply").string() + ": rename one of them");
+  EXPECT_EQ(message_of<std::invalid_argument>([&] {
+              output_folders(in, {in / "x.obj", in / "x.ply", in / "x_ply.obj"}, out);
+            }),
+            "inputs " + (in / "x.ply").string() + " and " + (in / "x_ply.obj").string() + " would both write to " +
+                (out / "x_ply").string() + ": rename one of them");
 }
 
 TEST_F(RunnerTest, NamesMatchWhateverTheirCase) {
@@ -288,7 +293,9 @@ TEST_F(RunnerTest, AFolderWithoutInputsSaysWhatItLookedForAndFound) {
   test::write_text(in / "notes.md", "n");
   test::write_text(in / "sub" / "more.md", "n");
   test::write_text(in / "scan.stl", "s");
-  EXPECT_EQ(message_of<std::runtime_error>([&] { list_inputs(in, InputSelection{{"*.ply", "*.obj"}, {}}); }),
+  EXPECT_EQ(message_of<std::runtime_error>([&] {
+              list_inputs(in, InputSelection{{"*.ply", "*.obj"}, {}});
+            }),
             "no input files in " + in.string() + ": looked for *.ply, *.obj; found .md (2), .stl (1)");
 }
 
@@ -322,8 +329,8 @@ TEST_F(RunnerTest, AnOutputInsideTheInputIsRefused) {
   EXPECT_FALSE(fs::exists(out));
   EXPECT_EQ(message_of<std::invalid_argument>([&] { check_output_outside_input(in / ".", in); }),
             "the output " + in.string() +
-                                         " is the input folder: a later run would take the results for inputs. "
-                                         "Choose an output folder outside it");
+                " is the input folder: a later run would take the results for inputs. "
+                "Choose an output folder outside it");
   EXPECT_NO_THROW(check_output_outside_input(in, dir / "in_results"));  // a sibling whose name starts alike
   EXPECT_NO_THROW(check_output_outside_input(in / "a.txt", in));        // one file: its outputs are no inputs
 }
@@ -348,7 +355,7 @@ TEST_F(RunnerTest, ASecondRunOnTheSameOutputFailsAtOnceNamingTheFirst) {
                   " is in use by another run (process 4242): wait for it to finish, or choose another --output");
     EXPECT_FALSE(fs::exists(out / "a"));
   }
-  EXPECT_EQ(run().ok, 1);  // the lock goes with its holder
+  EXPECT_EQ(run().ok, 1);                   // the lock goes with its holder
   EXPECT_FALSE(fs::exists(out / ".lock"));  // and a run that ends removes its file: two runs, the same files
 }
 

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs the built tree to a prefix, builds plugin_project against it as an
 # outside author would, and runs the installed command with that plugin.
 set -euo pipefail

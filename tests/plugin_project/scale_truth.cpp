@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Scales the ground-truth pattern's panels (an outside author's stage).
 #include <pipeline/registry.hpp>
 

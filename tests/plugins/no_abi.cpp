@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A shared object that registers a stage but lacks the plugin ABI symbols, as a
 // library built without neuraltailor_add_stage_plugin would.
 #include "pipeline/registry.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // A plugin that claims to be built for another ABI version.
 #include "pipeline/registry.hpp"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Sampling gives exactly N points, by area on meshes, and is seeded.
 #include "scan/scan_io.hpp"
 #include "scan/sampling.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Reading scans: every format, and every kind of bad file with its message.
 #include "../pipeline/fake_stages.hpp"
 #include "scan/scan_io.hpp"
@@ -85,12 +86,14 @@ TEST(ScanIO, APcdHeaderDeclaringNoPointsIsRefused) {
 
 TEST(ScanIO, AsciiStlFollowsItsGrammar) {
   const fs::path dir = test::temp_dir("stl_grammar");
-  const std::string facet = "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n";
+  const std::string facet =
+      "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n";
   auto error = [&](const std::string& name, const std::string& text) {
     return error_of(test::write_text(dir / name, text)).substr((dir / name).string().size() + 2);
   };
   // Two solids of one triangle each, mixed case, no trouble.
-  const fs::path ok = test::write_text(dir / "ok.stl", "solid a\n" + facet + "endsolid a\nSOLID b\n" + facet + "ENDSOLID\n");
+  const fs::path ok =
+      test::write_text(dir / "ok.stl", "solid a\n" + facet + "endsolid a\nSOLID b\n" + facet + "ENDSOLID\n");
   EXPECT_EQ(read_scan(ok).mesh->faces.rows(), 2);
   // What fuzz/fuzz_scan sent VTK's parser out of memory with: a word that is
   // no STL keyword, vertex lines out of place, a control byte.
@@ -98,11 +101,13 @@ TEST(ScanIO, AsciiStlFollowsItsGrammar) {
             "line 9: \"vertex\" where ASCII STL has \"facet\" or \"endsolid\"");
   EXPECT_EQ(error("nul.stl", "solid x\n" + facet + std::string("ver\x04\0tex 0 0 0\n", 15) + "endsolid\n"),
             "line 9: a control byte in ASCII STL");
-  EXPECT_EQ(error("four.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nvertex 1 1 0\n"),
+  EXPECT_EQ(error("four.stl",
+                  "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nvertex 1 1 0\n"),
             "line 7: a facet with more than 3 vertices");
   EXPECT_EQ(error("cut.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n"),
             "ASCII STL that ends inside a facet (truncated?)");
-  EXPECT_EQ(error("text.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 zero 0\n"), "line 4: \"zero\" is not a number");
+  EXPECT_EQ(error("text.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 zero 0\n"),
+            "line 4: \"zero\" is not a number");
 }
 
 TEST(ScanIO, AnObjNamingMaterialLibrariesIsReadWithoutThem) {
@@ -138,13 +143,15 @@ TEST(ScanIO, ReadsCloudsAndConvertsUnits) {
 TEST(ScanIO, BadFilesSayWhatIsWrong) {
   const fs::path bad = data / "bad";
   EXPECT_EQ(error_of(bad / "empty.ply"), (bad / "empty.ply").string() + ": file is empty");
-  EXPECT_EQ(error_of(bad / "nan.xyz"), (bad / "nan.xyz").string() + ": point 1 has a non-finite coordinate (4, nan, 6)");
+  EXPECT_EQ(error_of(bad / "nan.xyz"),
+            (bad / "nan.xyz").string() + ": point 1 has a non-finite coordinate (4, nan, 6)");
   EXPECT_EQ(error_of(bad / "unknown.fbx"),
             (bad / "unknown.fbx").string() + ": unknown extension '.fbx' (supported: .ply .obj .stl .pcd .xyz .txt)");
   EXPECT_EQ(error_of(bad / "no_triangles.stl"), (bad / "no_triangles.stl").string() + ": ASCII STL with no triangles");
   EXPECT_EQ(error_of(bad / "truncated.stl"),
-            (bad / "truncated.stl").string() + ": binary STL (its header declares 256 triangles, 12884 bytes, but the file "
-                                                "has 4294: truncated, or a damaged header)");
+            (bad / "truncated.stl").string() +
+                ": binary STL (its header declares 256 triangles, 12884 bytes, but the file "
+                "has 4294: truncated, or a damaged header)");
   EXPECT_EQ(error_of(bad / "vertex_two_numbers.stl"),
             (bad / "vertex_two_numbers.stl").string() + ": line 5: \"vertex\" with 2 values, expected 3");
   EXPECT_EQ(error_of(bad / "missing.ply"), (bad / "missing.ply").string() + ": does not exist");
@@ -162,30 +169,35 @@ TEST(ScanIO, APlyHeaderDeclaringMoreThanTheFileHoldsIsRefusedBeforeReading) {
       "ply\nformat binary_little_endian 1.0\nelement vertex 400000000\nproperty float x\nproperty float y\n"
       "property float z\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n";
   const fs::path file = test::write_text(dir / "huge.ply", header + std::string(40, '\0'));
-  EXPECT_EQ(error_of(file), file.string() + ": its header declares vertex 400000000, face 1: at least 4800000001 bytes, "
-                                            "but the file has " + std::to_string(fs::file_size(file)) +
-                                            " (truncated, or a damaged header)");
-  const fs::path ascii = test::write_text(
-      dir / "ascii.ply", "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\nproperty float y\nproperty float z\n"
-                         "end_header\n0 0 0\n1 0 0\n");
+  EXPECT_EQ(error_of(file), file.string() +
+                                ": its header declares vertex 400000000, face 1: at least 4800000001 bytes, "
+                                "but the file has " +
+                                std::to_string(fs::file_size(file)) + " (truncated, or a damaged header)");
+  const fs::path ascii =
+      test::write_text(dir / "ascii.ply",
+                       "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\nproperty float y\nproperty float z\n"
+                       "end_header\n0 0 0\n1 0 0\n");
   EXPECT_NE(error_of(ascii).find("declares vertex 5: at least 30 bytes"), std::string::npos) << error_of(ascii);
 }
 
 TEST(ScanIO, APointTooFarForAGarmentIsRefused) {
   const fs::path dir = test::temp_dir("far_point");
   const fs::path file = test::write_text(dir / "far.xyz", "0 0 0\n1 2 3\n1e38 0 0\n");
-  EXPECT_EQ(error_of(file), file.string() + ": point 2 lies at (1e+38, 0, 0), too far from the origin for a garment in "
-                                            "any unit: a damaged file?");
+  EXPECT_EQ(error_of(file), file.string() +
+                                ": point 2 lies at (1e+38, 0, 0), too far from the origin for a garment in "
+                                "any unit: a damaged file?");
 }
 
 TEST(ScanIO, XyzLinesThatAreNotPointsAreRefusedWithTheirNumber) {
   const fs::path dir = test::temp_dir("xyz_lines");
   const fs::path text = test::write_text(dir / "text.xyz", "0 0 0\n1 2 3\nsee above\n4 5 6\n");
-  EXPECT_EQ(error_of(text), text.string() + ": line 3: expected 3 numbers, as on the first data line, found \"see above\"");
+  EXPECT_EQ(error_of(text),
+            text.string() + ": line 3: expected 3 numbers, as on the first data line, found \"see above\"");
   // PCL would read these as points.
   const fs::path blank = test::write_text(dir / "blank.xyz", "0 0 0\n1 2 3\n\n");
-  EXPECT_EQ(error_of(blank), blank.string() + ": line 3 is blank: an ASCII cloud holds one point per line and "
-                                              "nothing else (remove it)");
+  EXPECT_EQ(error_of(blank), blank.string() +
+                                 ": line 3 is blank: an ASCII cloud holds one point per line and "
+                                 "nothing else (remove it)");
   const fs::path comment = test::write_text(dir / "comment.xyz", "# x y z\n0 0 0\n");
   EXPECT_NE(error_of(comment).find("line 1 is a comment"), std::string::npos) << error_of(comment);
   const fs::path two = test::write_text(dir / "two.xyz", "0 0 0\n1 2\n");
@@ -196,15 +208,17 @@ TEST(ScanIO, XyzLinesThatAreNotPointsAreRefusedWithTheirNumber) {
 
 TEST(ScanIO, AnAsciiPlyHoldsNumbersAndNoMoreThanItsHeaderDeclares) {
   const fs::path dir = test::temp_dir("ascii_ply");
-  const std::string header = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
-                             "property float z\nend_header\n";
+  const std::string header =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nend_header\n";
   // PCL read the word as NaN, and the message said "non-finite".
   const fs::path word = test::write_text(dir / "word.ply", header + "0 0 0\n1 two 3\n4 5 6\n");
   EXPECT_EQ(error_of(word), word.string() + ": line 9 (vertex 1): \"two\" is not a number");
   // PCL stopped after the declared three and dropped the fourth without a word.
   const fs::path more = test::write_text(dir / "more.ply", header + "0 0 0\n1 2 3\n4 5 6\n7 8 9\n");
-  EXPECT_EQ(error_of(more), more.string() + ": line 11: more data than its header declares (vertex 3); fix the "
-                                            "element counts in the header");
+  EXPECT_EQ(error_of(more), more.string() +
+                                ": line 11: more data than its header declares (vertex 3); fix the "
+                                "element counts in the header");
   const fs::path good = test::write_text(dir / "good.ply", header + "0 0 0\n1 2 3\n4 5 6\n\n");
   EXPECT_EQ(read_scan(good).cloud->size(), 3u);
 }
@@ -213,8 +227,9 @@ TEST(ScanIO, ObjFaceErrorsCountAsTheFileDoes) {
   const fs::path dir = test::temp_dir("obj_faces");
   // OBJ numbers vertices from 1: vertex 4 of 3 is on line 5.
   const fs::path file = test::write_text(dir / "bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 4\n");
-  EXPECT_EQ(error_of(file), file.string() + ": line 5: face 2 references vertex 4, but the file has 3 vertices "
-                                            "(numbered from 1)");
+  EXPECT_EQ(error_of(file), file.string() +
+                                ": line 5: face 2 references vertex 4, but the file has 3 vertices "
+                                "(numbered from 1)");
 }
 
 TEST(ScanIO, ObjLinesPclWouldMisreadAreRefusedWithTheirLine) {
@@ -226,8 +241,9 @@ TEST(ScanIO, ObjLinesPclWouldMisreadAreRefusedWithTheirLine) {
   EXPECT_EQ(error_of(word), word.string() + ": line 3: \"zero\" is not a number");
   const fs::path face = test::write_text(dir / "face.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n");
   EXPECT_EQ(error_of(face), face.string() + ": line 4: \"f\" with 2 values, expected at least 3");
-  const fs::path good = test::write_text(dir / "good.obj", "o x\nv 0 0 0 1 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvt 0 0\n"
-                                                           "usemtl m\nf 1/1/1 2//1 -1\n");
+  const fs::path good = test::write_text(dir / "good.obj",
+                                         "o x\nv 0 0 0 1 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nvt 0 0\n"
+                                         "usemtl m\nf 1/1/1 2//1 -1\n");
   EXPECT_EQ(read_scan(good).mesh->faces.rows(), 1);
 }
 
@@ -235,7 +251,8 @@ TEST(ScanIO, WhatPclThrowsNamesTheFile) {
   // Found by fuzz/fuzz_scan: PCL's OBJ header reader threw std::out_of_range
   // on a broken mtllib line; the message was libstdc++'s alone.
   const fs::path dir = test::temp_dir("pcl_throws");
-  std::ifstream kept(data.parent_path().parent_path() / "fuzz/regressions/fuzz_scan/obj_mtllib_throws", std::ios::binary);
+  std::ifstream kept(data.parent_path().parent_path() / "fuzz/regressions/fuzz_scan/obj_mtllib_throws",
+                     std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(kept)), std::istreambuf_iterator<char>());
   ASSERT_GT(bytes.size(), 1u);
   const fs::path file = dir / "mtllib.obj";
@@ -256,21 +273,30 @@ TEST(ScanIO, APlyHeaderLineItDoesNotKnowIsRefused) {
   // Found by fuzz/fuzz_scan: with "element face" misspelt, the face list
   // became a property of the vertices and PCL's reader aborted the process.
   const fs::path dir = test::temp_dir("ply_header");
-  const std::string start = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
-  const fs::path misspelt = test::write_text(dir / "misspelt.ply", start + "eliment face 1\nproperty list uchar int "
-                                                                           "vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
-  EXPECT_EQ(error_of(misspelt), misspelt.string() + ": line 7 of the PLY header, \"eliment face 1\", is not a header "
-                                                    "line (format, comment, obj_info, element, property or end_header)");
-  const fs::path typo = test::write_text(dir / "typo.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty flot x\nend_header\n0\n");
-  EXPECT_EQ(error_of(typo), typo.string() + ": line 4 of the PLY header, \"property flot x\", is not \"property TYPE "
-                                            "NAME\" with a PLY type");
+  const std::string start =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n";
+  const fs::path misspelt =
+      test::write_text(dir / "misspelt.ply", start +
+                                                 "eliment face 1\nproperty list uchar int "
+                                                 "vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  EXPECT_EQ(error_of(misspelt), misspelt.string() +
+                                    ": line 7 of the PLY header, \"eliment face 1\", is not a header "
+                                    "line (format, comment, obj_info, element, property or end_header)");
+  const fs::path typo =
+      test::write_text(dir / "typo.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty flot x\nend_header\n0\n");
+  EXPECT_EQ(error_of(typo), typo.string() +
+                                ": line 4 of the PLY header, \"property flot x\", is not \"property TYPE "
+                                "NAME\" with a PLY type");
   // Found by fuzz/fuzz_scan: no element named "vertex" (UBSan: a reference to
   // the first of no points).
-  const fs::path no_vertex = test::write_text(dir / "no_vertex.ply", "ply\nformat ascii 1.0\nelement uint8vertex 1\n"
-                                                                     "property float x\nend_header\n0\n");
-  EXPECT_EQ(error_of(no_vertex), no_vertex.string() + ": its PLY header declares no vertex element (elements: uint8vertex 1)");
+  const fs::path no_vertex = test::write_text(dir / "no_vertex.ply",
+                                              "ply\nformat ascii 1.0\nelement uint8vertex 1\n"
+                                              "property float x\nend_header\n0\n");
+  EXPECT_EQ(error_of(no_vertex),
+            no_vertex.string() + ": its PLY header declares no vertex element (elements: uint8vertex 1)");
   const fs::path not_ply = test::write_text(dir / "not.ply", "solid cube\n");
-  EXPECT_EQ(error_of(not_ply), not_ply.string() + ": line 1 of the PLY header, \"solid cube\", is not \"ply\": not a PLY file");
+  EXPECT_EQ(error_of(not_ply),
+            not_ply.string() + ": line 1 of the PLY header, \"solid cube\", is not \"ply\": not a PLY file");
 }
 
 TEST(ScanIO, APcdHeaderIsCheckedBeforePclReadsIt) {
@@ -280,17 +306,21 @@ TEST(ScanIO, APcdHeaderIsCheckedBeforePclReadsIt) {
   std::ofstream(nul, std::ios::binary).write("\0", 1);
   EXPECT_NE(error_of(nul).find("nul.pcd: not a PCD header"), std::string::npos) << error_of(nul);
   const std::string head = "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 1 1 1\n";
-  const fs::path many = test::write_text(dir / "many.pcd", head + "WIDTH 1000000\nHEIGHT 1\nPOINTS 1000000\nDATA binary\n" +
-                                                               std::string(24, '\0'));
-  EXPECT_EQ(error_of(many), many.string() + ": its header declares 1000000 points (binary): at least 12000000 bytes "
-                                            "after the header, but the file has 24 (truncated, or a damaged header)");
-  const fs::path no_z = test::write_text(dir / "no_z.pcd", "VERSION 0.7\nFIELDS x y\nSIZE 4 4\nTYPE F F\nWIDTH 1\n"
-                                                           "HEIGHT 1\nDATA ascii\n1 2\n");
+  const fs::path many = test::write_text(
+      dir / "many.pcd", head + "WIDTH 1000000\nHEIGHT 1\nPOINTS 1000000\nDATA binary\n" + std::string(24, '\0'));
+  EXPECT_EQ(error_of(many), many.string() +
+                                ": its header declares 1000000 points (binary): at least 12000000 bytes "
+                                "after the header, but the file has 24 (truncated, or a damaged header)");
+  const fs::path no_z = test::write_text(dir / "no_z.pcd",
+                                         "VERSION 0.7\nFIELDS x y\nSIZE 4 4\nTYPE F F\nWIDTH 1\n"
+                                         "HEIGHT 1\nDATA ascii\n1 2\n");
   EXPECT_EQ(error_of(no_z), no_z.string() + ": the PCD file has no z field (FIELDS x ...)");
-  const fs::path sizes = test::write_text(dir / "sizes.pcd", "VERSION 0.7\nFIELDS x y z\nSIZE 4 4\nTYPE F F F\n"
-                                                             "WIDTH 1\nHEIGHT 1\nDATA ascii\n1 2 3\n");
+  const fs::path sizes = test::write_text(dir / "sizes.pcd",
+                                          "VERSION 0.7\nFIELDS x y z\nSIZE 4 4\nTYPE F F F\n"
+                                          "WIDTH 1\nHEIGHT 1\nDATA ascii\n1 2 3\n");
   EXPECT_EQ(error_of(sizes), sizes.string() + ": the PCD header's SIZE has 2 entries for 3 fields");
-  const fs::path good = test::write_text(dir / "good.pcd", head + "WIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n1 2 3\n4 5 6\n");
+  const fs::path good =
+      test::write_text(dir / "good.pcd", head + "WIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n1 2 3\n4 5 6\n");
   EXPECT_EQ(read_scan(good).cloud->size(), 2u);
 }
 

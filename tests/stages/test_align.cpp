@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // pcl.align: a scan turned, rescaled and moved comes back to the same place.
 #include "../pipeline/fake_stages.hpp"
 
@@ -34,9 +35,7 @@ Eigen::MatrixX3d apply(const Eigen::Affine3d& t, const Eigen::MatrixX3d& p) {
   return (p * t.linear().transpose()).rowwise() + t.translation().transpose();
 }
 
-double largest_gap(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-  return (a - b).rowwise().norm().maxCoeff();
-}
+double largest_gap(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return (a - b).rowwise().norm().maxCoeff(); }
 
 // A scanner's frame: Z up, in metres, somewhere on the turntable and off the
 // floor: offsets on every axis.
@@ -116,7 +115,8 @@ TEST(Align, PointsAllAtOnePlaceAreNoGarment) {
     estimate_alignment(same, AlignOptions{});
     FAIL() << "no error";
   } catch (const std::invalid_argument& e) {
-    EXPECT_EQ(std::string(e.what()), "the points span 0 cm (bounding box diagonal): they lie at one place, which is no garment");
+    EXPECT_EQ(std::string(e.what()),
+              "the points span 0 cm (bounding box diagonal): they lie at one place, which is no garment");
   }
   Eigen::MatrixX3d tiny = same;
   tiny(0, 0) += 0.5;  // half a cm (the unit guessed as cm: too small for mm)
@@ -132,9 +132,10 @@ TEST(Align, PointsAllAtOnePlaceAreNoGarment) {
 TEST(Align, StageMovesTheMeshAndRecordsTheTransform) {
   link_builtin_stages();
   const Pipeline p = Pipeline::from_config(
-      parse_yaml("pipeline:\n  - stage: io.load_scan\n    with: {units: m}\n  - stage: pcl.align\n    with: {units: keep}\n"
-                 "  - stage: pcl.resample\n    with: {points: 200}\n",
-                 "test.yaml", data.string()),
+      parse_yaml(
+          "pipeline:\n  - stage: io.load_scan\n    with: {units: m}\n  - stage: pcl.align\n    with: {units: keep}\n"
+          "  - stage: pcl.resample\n    with: {points: 200}\n",
+          "test.yaml", data.string()),
       {}, Data::None);
   Packet packet;
   packet.id = "skirt";

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // post.refit, the fit check: a pattern that sews drapes close to the garment
 // it was made from; one that does not says why.
 #include "../pipeline/fake_stages.hpp"
@@ -20,10 +21,10 @@ const fs::path sample = data.parent_path().parent_path() / "examples/skirt_4_pan
 Pipeline refit(const std::string& with) {
   link_builtin_stages();
   const std::string cache = (fs::temp_directory_path() / "nt_test_body_cache").string();
-  return Pipeline::from_config(
-      parse_yaml("pipeline:\n  - stage: post.refit\n    with: {cache: " + cache + (with.empty() ? "" : ", " + with) + "}\n",
-                 "test.yaml", data.string()),
-      {}, Data::Mesh | Data::Panels | Data::Stitches);
+  return Pipeline::from_config(parse_yaml("pipeline:\n  - stage: post.refit\n    with: {cache: " + cache +
+                                              (with.empty() ? "" : ", " + with) + "}\n",
+                                          "test.yaml", data.string()),
+                               {}, Data::Mesh | Data::Panels | Data::Stitches);
 }
 
 // The skirt as a prediction of itself, with its scan imitation as the input.
@@ -68,7 +69,8 @@ TEST(Refit, APatternThatCannotBeSewnSaysWhy) {
   ASSERT_EQ(p.warnings.size(), 1u);
   EXPECT_EQ(p.warnings[0].rfind("refit: the pattern cannot be sewn: stitch gap ", 0), 0u) << p.warnings[0];
   EXPECT_NE(p.warnings[0].find("(widest at stitch "), std::string::npos) << p.warnings[0];
-  EXPECT_EQ(p.metadata.at("refit.sewn"), "no: " + p.warnings[0].substr(std::string("refit: the pattern cannot be sewn: ").size()));
+  EXPECT_EQ(p.metadata.at("refit.sewn"),
+            "no: " + p.warnings[0].substr(std::string("refit: the pattern cannot be sewn: ").size()));
   EXPECT_GT(p.metrics.at("refit.chamfer_cm"), 2.0);  // crumpled
   // must_sew makes it the input's failure.
   Packet strict = skirt_packet();
@@ -85,8 +87,9 @@ TEST(Refit, APanelThatCannotBeMeshedIsAPatternThatCannotBeSewn) {
   EXPECT_EQ(p.metrics.at("refit.sewn"), 0);
   EXPECT_EQ(p.metrics.count("refit.chamfer_cm"), 0u);  // nothing was draped to measure
   ASSERT_EQ(p.warnings.size(), 1u);
-  EXPECT_EQ(p.warnings[0], "refit: the pattern cannot be sewn: panel 'skirt_front': its sampled outline crosses itself "
-                           "and cannot be meshed");
+  EXPECT_EQ(p.warnings[0],
+            "refit: the pattern cannot be sewn: panel 'skirt_front': its sampled outline crosses itself "
+            "and cannot be meshed");
   Packet strict = skirt_packet();
   std::swap(strict.pattern->find("skirt_front")->vertices[1], strict.pattern->find("skirt_front")->vertices[2]);
   EXPECT_THROW(refit("must_sew: true").run(strict), StageError);

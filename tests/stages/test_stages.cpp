@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The built-in stages and the example plugin, run through a pipeline on packets.
 #include "../pipeline/fake_stages.hpp"
 
@@ -64,8 +65,8 @@ TEST(Stages, GaussianNoiseHasTheRequestedStatistics) {
   EXPECT_NEAR(mean, 0.0, 0.01);
   EXPECT_NEAR(std, 0.5, 0.01);
   EXPECT_NEAR((flat.abs() < 0.5f).cast<float>().mean(), 0.6827, 0.01);  // Gaussian, not uniform
-  EXPECT_TRUE(run("a").isApprox(a));   // seeded by stage seed and input
-  EXPECT_FALSE(run("b").isApprox(a));  // another input, other noise
+  EXPECT_TRUE(run("a").isApprox(a));                                    // seeded by stage seed and input
+  EXPECT_FALSE(run("b").isApprox(a));                                   // another input, other noise
 }
 
 TEST(Stages, ResampleRefusesMorePointsThanAnyScanNeeds) {
@@ -76,7 +77,8 @@ TEST(Stages, ResampleRefusesMorePointsThanAnyScanNeeds) {
   } catch (const ConfigError& e) {
     EXPECT_EQ(e.message(), "value 2000000000 is out of range, expected [1, 10000000]");
   }
-  EXPECT_NO_THROW(pipeline("pipeline:\n  - stage: io.load_scan\n  - stage: pcl.resample\n    with: {points: 10000000}\n"));
+  EXPECT_NO_THROW(
+      pipeline("pipeline:\n  - stage: io.load_scan\n  - stage: pcl.resample\n    with: {points: 10000000}\n"));
 }
 
 TEST(Stages, LoadScanReadsMeshLabelsAndTruth) {
@@ -110,18 +112,22 @@ TEST(Stages, LoadScanUnits) {
 
 TEST(Stages, ResampleMethods) {
   Packet cloud_packet = packet_for(data / "scans/tube_points.pcd");
-  const Pipeline fps = pipeline("pipeline:\n  - stage: io.load_scan\n  - stage: pcl.resample\n    with: {points: 100, method: fps}\n");
+  const Pipeline fps =
+      pipeline("pipeline:\n  - stage: io.load_scan\n  - stage: pcl.resample\n    with: {points: 100, method: fps}\n");
   fps.run(cloud_packet);
   EXPECT_EQ(cloud_packet.cloud->size(), 100u);
 
-  const Pipeline area = pipeline("pipeline:\n  - stage: io.load_scan\n  - stage: pcl.resample\n    with: {method: area}\n");
+  const Pipeline area =
+      pipeline("pipeline:\n  - stage: io.load_scan\n  - stage: pcl.resample\n    with: {method: area}\n");
   Packet faceless = packet_for(data / "bad/no_faces.obj");
-  EXPECT_EQ(run_error(area, faceless), "pcl.resample: " + (data / "bad/no_faces.obj").string() +
-                                           ": mesh has no faces; area sampling needs triangles (use method: random or fps)");
+  EXPECT_EQ(run_error(area, faceless),
+            "pcl.resample: " + (data / "bad/no_faces.obj").string() +
+                ": mesh has no faces; area sampling needs triangles (use method: random or fps)");
   const Pipeline mesh_only = pipeline("pipeline:\n  - stage: io.load_scan\n    with: {expect: mesh}\n");
   Packet again = packet_for(data / "bad/no_faces.obj");
-  EXPECT_EQ(run_error(mesh_only, again), "io.load_scan: " + (data / "bad/no_faces.obj").string() +
-                                             ": mesh has no faces (20 vertices only); expect: mesh needs a triangle mesh");
+  EXPECT_EQ(run_error(mesh_only, again),
+            "io.load_scan: " + (data / "bad/no_faces.obj").string() +
+                ": mesh has no faces (20 vertices only); expect: mesh needs a triangle mesh");
 }
 
 TEST(Stages, WritePatternWritesTheTruthWhenThereIsNoPrediction) {
@@ -136,16 +142,18 @@ TEST(Stages, WritePatternWritesTheTruthWhenThereIsNoPrediction) {
   EXPECT_TRUE(fs::exists(packet.output_dir / "pattern.svg"));
 
   Packet no_truth = packet_for(data / "scans/tube_mesh.ply");
-  EXPECT_EQ(run_error(p, no_truth),
-            "io.write_pattern: " + (data / "scans/tube_mesh.ply").string() +
-                ": no predicted or ground-truth pattern to write (no prediction stage, and no specification.json beside "
-                "the input)");
+  EXPECT_EQ(
+      run_error(p, no_truth),
+      "io.write_pattern: " + (data / "scans/tube_mesh.ply").string() +
+          ": no predicted or ground-truth pattern to write (no prediction stage, and no specification.json beside "
+          "the input)");
   EXPECT_FALSE(fs::exists(no_truth.output_dir / "specification.json"));
 }
 
 TEST(Stages, WriteCloudWritesAReadablePly) {
   const Pipeline p = pipeline(
-      "pipeline:\n  - stage: io.load_scan\n  - stage: pcl.resample\n    with: {points: 64}\n  - stage: io.write_cloud\n");
+      "pipeline:\n  - stage: io.load_scan\n  - stage: pcl.resample\n    with: {points: 64}\n  - stage: "
+      "io.write_cloud\n");
   Packet packet = packet_for(data / "scans/tube_mesh.ply");
   p.run(packet);
   const Scan back = read_scan(packet.output_dir / "points.ply");
@@ -177,8 +185,7 @@ TEST(Stages, WriteCloudNoticesAWriteCutShortAndLeavesNothing) {
   ::setrlimit(RLIMIT_FSIZE, &before);
   std::signal(SIGXFSZ, old_handler);
   EXPECT_NE(error.find("io.write_cloud: " + packet.source.string() + ": cannot write " +
-                       (packet.output_dir / "points.ply").string() +
-                       ": the file came out incomplete"),
+                       (packet.output_dir / "points.ply").string() + ": the file came out incomplete"),
             std::string::npos)
       << error;
   EXPECT_TRUE(fs::is_empty(packet.output_dir));  // neither the file nor its temporary
@@ -188,8 +195,8 @@ TEST(Stages, LoadPatternNamesClassesThroughAliases) {
   const auto dir = test::temp_dir("stage");
   test::write_text(dir / "classes.json", R"({"classes": [{"name": "skirt_front", "aliases": ["front"]},
                                                       {"name": "skirt_back", "aliases": ["back"]}]})");
-  const Pipeline p = pipeline("pipeline:\n  - stage: io.load_pattern\n    with: {panel_classes: " +
-                              (dir / "classes.json").string() + "}\n");
+  const Pipeline p = pipeline(
+      "pipeline:\n  - stage: io.load_pattern\n    with: {panel_classes: " + (dir / "classes.json").string() + "}\n");
   Packet packet = packet_for(data / "scans/skirt_sample/specification.json");
   p.run(packet);
   ASSERT_TRUE(packet.truth);
@@ -199,7 +206,8 @@ TEST(Stages, LoadPatternNamesClassesThroughAliases) {
 }
 
 TEST(Stages, WriteMeshWritesObjAndLabels) {
-  const Pipeline p = pipeline("pipeline:\n  - stage: io.load_scan\n    with: {expect: mesh}\n  - stage: io.write_mesh\n");
+  const Pipeline p =
+      pipeline("pipeline:\n  - stage: io.load_scan\n    with: {expect: mesh}\n  - stage: io.write_mesh\n");
   Packet packet = packet_for(data / "scans/skirt_sample/skirt_sample_sim.obj");
   p.run(packet);
   const TriangleMesh back = read_obj(packet.output_dir / "mesh.obj");
@@ -209,9 +217,10 @@ TEST(Stages, WriteMeshWritesObjAndLabels) {
 }
 
 TEST(Stages, CropBoxPluginRunsFromYaml) {
-  const Pipeline p = pipeline(std::string("plugins: [") + NT_PLUGIN_DIR +
-                              "]\npipeline:\n  - stage: io.load_scan\n    with: {expect: cloud}\n  - stage: pcl.crop_box\n"
-                              "    with: {min: [-100, 0, -100], max: [100, 80, 100]}\n");
+  const Pipeline p =
+      pipeline(std::string("plugins: [") + NT_PLUGIN_DIR +
+               "]\npipeline:\n  - stage: io.load_scan\n    with: {expect: cloud}\n  - stage: pcl.crop_box\n"
+               "    with: {min: [-100, 0, -100], max: [100, 80, 100]}\n");
   Packet packet = packet_for(data / "scans/tube_points.xyz");
   p.run(packet);
   // Of 9 rings at heights 60, 65, ..., 100, those up to 80 remain: 5 rings of 16.
@@ -225,7 +234,8 @@ TEST(Stages, CropBoxPluginRunsFromYaml) {
 TEST(Stages, FauxShapesAreWhatTheyClaim) {
   Packet sphere;
   sphere.id = "s";
-  pipeline("pipeline:\n  - stage: io.faux\n    with: {shape: sphere, size: [20, 20, 20], center: [1, 2, 3], cells: 8}\n")
+  pipeline(
+      "pipeline:\n  - stage: io.faux\n    with: {shape: sphere, size: [20, 20, 20], center: [1, 2, 3], cells: 8}\n")
       .run(sphere);
   ASSERT_TRUE(sphere.mesh.has_value());
   EXPECT_EQ(sphere.mesh->faces.rows(), 2 * 16 * 16);
@@ -250,7 +260,8 @@ TEST(Stages, FauxShapesAreWhatTheyClaim) {
   }
   EXPECT_NEAR(volume, 40.0 * 60 * 20, 1e-3 * 40 * 60 * 20);
 
-  const Pipeline jittered = pipeline("pipeline:\n  - stage: io.faux\n    with: {shape: plane, jitter: 0.5, seed: 4, output: cloud}\n");
+  const Pipeline jittered =
+      pipeline("pipeline:\n  - stage: io.faux\n    with: {shape: plane, jitter: 0.5, seed: 4, output: cloud}\n");
   auto points = [&](const std::string& id) {
     Packet p;
     p.id = id;
@@ -276,10 +287,12 @@ TEST(Stages, SymmetryAddsTheSeamOfTheOtherSide) {
     packet.id = "tee";
     packet.pattern = read_specification(tee);
     auto& st = packet.pattern->stitches;
-    const auto left = std::find_if(st.begin(), st.end(), [](const Stitch& s) { return s.a.panel == "sleeve_lf" && s.b.panel == "sleeve_lb"; });
+    const auto left = std::find_if(
+        st.begin(), st.end(), [](const Stitch& s) { return s.a.panel == "sleeve_lf" && s.b.panel == "sleeve_lb"; });
     EXPECT_NE(left, st.end());
     st.erase(left);
-    pipeline("pipeline:\n  - stage: post.symmetry\n    with: {" + with + "}\n", Data::Panels | Data::Stitches).run(packet);
+    pipeline("pipeline:\n  - stage: post.symmetry\n    with: {" + with + "}\n", Data::Panels | Data::Stitches)
+        .run(packet);
     return packet;
   };
   const size_t all = read_specification(tee).stitches.size();

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The stages over the generator, as stages: a design sampled from a type and
 // seed, scan imitation of a packet's mesh, and a sample written in the
 // dataset's layout; on io.faux shapes and the shipped garment types.
@@ -44,9 +45,9 @@ Packet design_packet(const std::string& type, std::uint64_t seed) {
 }
 
 TEST(SynthStages, SampleDesignIsTheTypesPatternForItsSeed) {
-  const Pipeline p = pipeline("pipeline:\n  - stage: synth.sample_design\n    with: {types: " +
-                                  (root / "configs/synth/types").string() + "}\n",
-                              Data::Design);
+  const Pipeline p = pipeline(
+      "pipeline:\n  - stage: synth.sample_design\n    with: {types: " + (root / "configs/synth/types").string() + "}\n",
+      Data::Design);
   Packet a = design_packet("tee", 11), again = design_packet("tee", 11), other = design_packet("tee", 12);
   p.run(a), p.run(again), p.run(other);
   ASSERT_TRUE(a.truth.has_value());
@@ -65,8 +66,10 @@ TEST(SynthStages, ScanImitationKeepsWhatACameraSees) {
   // A small box inside the chest: the body hides all of it. Without the body
   // it is in sight, but for some faces underneath, which look out through the
   // camera box's open bottom.
-  const std::string ball = "pipeline:\n  - stage: io.faux\n    with: {size: [6, 6, 6], center: [0, 125, 0]}\n"
-                           "  - stage: noise.scan_imitation\n    with: {cache: " + cache;
+  const std::string ball =
+      "pipeline:\n  - stage: io.faux\n    with: {size: [6, 6, 6], center: [0, 125, 0]}\n"
+      "  - stage: noise.scan_imitation\n    with: {cache: " +
+      cache;
   Packet hidden;
   hidden.id = "ball";
   EXPECT_NE(run_error(pipeline(ball + "}\n"), hidden).find("noise.scan_imitation: scan imitation removed every face"),

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: BSD-3-Clause
 # One test program per part of synth/, so that each builds on its own.
 foreach(part drape design)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_${part}_*.cpp)

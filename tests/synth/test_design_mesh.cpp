@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -131,9 +132,9 @@ void check_mesh(const std::string& type_name, const Pattern& pattern) {
   EXPECT_EQ(pairs, mesh.stitch_pairs.size());
   EXPECT_EQ(mesh.pair_stitch.size(), pairs);
   ASSERT_EQ(mesh.stitch_labels.size(), pattern.stitches.size());
-  EXPECT_EQ(mesh.stitch_labels[0], "stitch 0: " + pattern.stitches[0].a.panel + " edge " +
-                                       std::to_string(pattern.stitches[0].a.edge) + " to " + pattern.stitches[0].b.panel +
-                                       " edge " + std::to_string(pattern.stitches[0].b.edge));
+  EXPECT_EQ(mesh.stitch_labels[0],
+            "stitch 0: " + pattern.stitches[0].a.panel + " edge " + std::to_string(pattern.stitches[0].a.edge) +
+                " to " + pattern.stitches[0].b.panel + " edge " + std::to_string(pattern.stitches[0].b.edge));
   // The initial layout keeps sewn vertices within reach of each other.
   double farthest = 0;
   for (const auto& [i, j] : mesh.stitch_pairs)

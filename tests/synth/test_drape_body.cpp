@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "test_drape_support.hpp"
 
 #include "garment/errors.hpp"
@@ -61,9 +62,9 @@ TEST(DrapeBody, IsLeftRightSymmetricAndLeftIsPlusX) {
 
 TEST(DrapeBody, LandmarksAreInAnatomicalOrder) {
   const Landmarks& lm = default_landmarks();
-  const double heights[] = {lm.ankle_height,   lm.knee_height,         lm.crotch_height,       lm.hip_height,
-                            lm.waist_height,   lm.bust_height,         lm.armpit_left.y(),     lm.shoulder_left.y(),
-                            lm.neck_base.y(),  lm.head_top};
+  const double heights[] = {lm.ankle_height,  lm.knee_height, lm.crotch_height,   lm.hip_height,
+                            lm.waist_height,  lm.bust_height, lm.armpit_left.y(), lm.shoulder_left.y(),
+                            lm.neck_base.y(), lm.head_top};
   for (std::size_t i = 0; i + 1 < std::size(heights); ++i) EXPECT_LT(heights[i], heights[i + 1]) << "at " << i;
   EXPECT_LT(lm.waist_width, lm.hip_width);
   EXPECT_LT(lm.waist_width, lm.bust_width);

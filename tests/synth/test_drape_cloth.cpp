@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "test_drape_support.hpp"
 
 #include "synth/cloth_shapes.hpp"
@@ -38,7 +39,8 @@ ClothMesh sewn_sheets() {
   for (Eigen::Index i = 0; i < na; ++i) {
     if (std::abs(a.rest_positions(i, 0) - 7.5) > 1e-9) continue;
     for (Eigen::Index j = 0; j < b.positions.rows(); ++j)
-      if (std::abs(b.rest_positions(j, 0) + 7.5) < 1e-9 && std::abs(b.rest_positions(j, 1) - a.rest_positions(i, 1)) < 1e-9)
+      if (std::abs(b.rest_positions(j, 0) + 7.5) < 1e-9 &&
+          std::abs(b.rest_positions(j, 1) - a.rest_positions(i, 1)) < 1e-9)
         both.stitches.push_back({static_cast<int>(i), static_cast<int>(na + j)});
   }
   return both;
@@ -63,8 +65,8 @@ TEST(DrapeCloth, SheetOverhangingTheEdgeHangsDown) {
   const ClothMesh cloth = horizontal_sheet(45, 20, 17.5, 6);
   const DrapeResult r = drape(cloth, table());
   EXPECT_TRUE(r.passed) << r.failure;
-  EXPECT_LT(r.positions.col(1).minCoeff(), 4 - 10);  // hangs ...
-  EXPECT_LT(r.positions.col(0).maxCoeff(), 25 + 3);  // ... down, not out
+  EXPECT_LT(r.positions.col(1).minCoeff(), 4 - 10);    // hangs ...
+  EXPECT_LT(r.positions.col(0).maxCoeff(), 25 + 3);    // ... down, not out
   EXPECT_GT(r.positions.col(0).minCoeff(), -5 - 0.5);  // and did not slide off
   EXPECT_LT(r.max_stretch, 0.05);
 }
@@ -101,7 +103,8 @@ TEST(DrapeCloth, FailedGatesSayWhy) {
   const DrapeResult labelled = drape(cloth, table(), s);
   ASSERT_GE(labelled.widest_stitch, 0);
   const double widest = (labelled.positions.row(cloth.stitches[size_t(labelled.widest_stitch)][0]) -
-                         labelled.positions.row(cloth.stitches[size_t(labelled.widest_stitch)][1])).norm();
+                         labelled.positions.row(cloth.stitches[size_t(labelled.widest_stitch)][1]))
+                            .norm();
   EXPECT_DOUBLE_EQ(widest, labelled.max_stitch_gap_cm);
   EXPECT_NE(labelled.failure.find("(widest at seam " + std::to_string(labelled.widest_stitch) + ")"), std::string::npos)
       << labelled.failure;

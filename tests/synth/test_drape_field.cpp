@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #include "test_drape_support.hpp"
 
 #include <CGAL/Simple_cartesian.h>
@@ -42,7 +43,8 @@ TEST(DrapeField, MatchesBruteForceDistanceAtRandomPoints) {
     // Half the points within 3 cm of the surface, where the cloth is.
     Eigen::Vector3d q(ux(rng), uy(rng), uz(rng));
     if (i % 2) {
-      const Eigen::Vector3d v = body.vertices.row(std::uniform_int_distribution<int>(0, int(body.vertices.rows()) - 1)(rng));
+      const Eigen::Vector3d v =
+          body.vertices.row(std::uniform_int_distribution<int>(0, int(body.vertices.rows()) - 1)(rng));
       std::normal_distribution<double> g;
       q = v + Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized() * std::uniform_real_distribution<double>(0, 3)(rng);
       ++near_surface;

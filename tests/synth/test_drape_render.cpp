@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // The rasteriser draws what is in front, where it is, from the side asked for.
 #include "synth/render.hpp"
 
@@ -21,12 +22,12 @@ struct Scene {
     square(red, 0, 5, 1);
     square(blue, 0, 10, 0);
   }
-  std::vector<ColouredMesh> meshes() const {
-    return {{&blue, {0, 0, 1}, {}}, {&red, {1, 0, 0}, {}}};
-  }
+  std::vector<ColouredMesh> meshes() const { return {{&blue, {0, 0, 1}, {}}, {&red, {1, 0, 0}, {}}}; }
 };
 
-const std::uint8_t* pixel(const Image& im, int x, int y) { return &im.rgb[(size_t(y) * size_t(im.width) + size_t(x)) * 3]; }
+const std::uint8_t* pixel(const Image& im, int x, int y) {
+  return &im.rgb[(size_t(y) * size_t(im.width) + size_t(x)) * 3];
+}
 
 TEST(Render, NearerSurfacesHideFartherOnes) {
   const Scene scene;

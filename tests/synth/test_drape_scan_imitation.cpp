@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Scan imitation removes faces hidden behind an occluder and keeps visible ones.
 #include "synth/scan_imitation.hpp"
 
@@ -11,8 +12,7 @@ TriangleMesh square(float cx, float cy, float z0, float s, int n) {
   TriangleMesh m;
   m.vertices.resize((n + 1) * (n + 1), 3);
   for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i)
-      m.vertices.row(j * (n + 1) + i) << cx - s / 2 + s * i / n, cy - s / 2 + s * j / n, z0;
+    for (int i = 0; i <= n; ++i) m.vertices.row(j * (n + 1) + i) << cx - s / 2 + s * i / n, cy - s / 2 + s * j / n, z0;
   m.faces.resize(2 * n * n, 3);
   for (int j = 0, f = 0; j < n; ++j)
     for (int i = 0; i < n; ++i) {

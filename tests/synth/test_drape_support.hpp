@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 #pragma once
 // Shared fixtures of the drape tests: the default body, its landmarks and its
 // distance field, each built once per test program.
@@ -27,7 +28,8 @@ inline const DistanceField& body_field() {
 // A closed axis-aligned box, faces outward.
 inline void box_mesh(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Vertices& v, Triangles& f) {
   v.resize(8, 3);
-  for (int i = 0; i < 8; ++i) v.row(i) << (i & 1 ? hi.x() : lo.x()), (i & 2 ? hi.y() : lo.y()), (i & 4 ? hi.z() : lo.z());
+  for (int i = 0; i < 8; ++i)
+    v.row(i) << (i & 1 ? hi.x() : lo.x()), (i & 2 ? hi.y() : lo.y()), (i & 4 ? hi.z() : lo.z());
   f.resize(12, 3);
   f << 0, 2, 1, 1, 2, 3,  // z = lo
       4, 5, 6, 5, 7, 6,   // z = hi

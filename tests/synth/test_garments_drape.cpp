@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: BSD-3-Clause
 // Real garment designs draped on the default body: sampled from the shipped
 // types, meshed and draped as the synth pipeline does, through the quality gates.
 #include "test_design_support.hpp"
@@ -44,8 +45,8 @@ TEST(GarmentsDrape, TwoPanelSkirtClosesItsSideSeamsAndHangsFromTheWaist) {
   EXPECT_LE(r.penetrating_fraction, 0.01);
   EXPECT_TRUE(r.at_rest);
   const auto [lo, hi] = panel_heights(d, "skirt_front");
-  EXPECT_GT(hi, lm.hip_height);  // held above the hips ...
-  EXPECT_LT(lo, lm.hip_height);  // ... and hanging below them
+  EXPECT_GT(hi, lm.hip_height);    // held above the hips ...
+  EXPECT_LT(lo, lm.hip_height);    // ... and hanging below them
   EXPECT_LT(r.mean_strain, 0.06);  // jersey-tight at the waist, not torn
 }
 
@@ -61,7 +62,8 @@ TEST(GarmentsDrape, TeeSewsItsSleevesOnAndRestsOnTheShoulders) {
   double sleeve_x = 0;
   int count = 0;
   for (std::size_t i = 0; i < d.mesh.vertex_panel.size(); ++i)
-    if (d.mesh.panel_names[size_t(d.mesh.vertex_panel[i])] == "sleeve_lb") sleeve_x += r.positions(Eigen::Index(i), 0), ++count;
+    if (d.mesh.panel_names[size_t(d.mesh.vertex_panel[i])] == "sleeve_lb")
+      sleeve_x += r.positions(Eigen::Index(i), 0), ++count;
   ASSERT_GT(count, 0);
   EXPECT_GT(sleeve_x / count, lm.bust_width / 2);
 }
