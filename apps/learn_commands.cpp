@@ -3,6 +3,7 @@
 
 #include "apps/learn_commands.hpp"
 
+#include "garment/chart.hpp"
 #include "garment/atomic_file.hpp"
 #include "garment/dataset.hpp"
 #include "garment/metrics.hpp"
@@ -87,17 +88,6 @@ const ConfigValue& assign_block(const ConfigValue& root, const std::string& key,
   return *block;
 }
 
-template <class Options>
-void scale_sizes(Options& o, const std::string& sizes) {
-  if (sizes == "paper") return;
-  const int64_t w = sizes == "small" ? 64 : 16;
-  o.encoder.hidden = {w, w};
-  o.encoder.features = w;
-  o.decoder.code = w;
-  o.decoder.hidden = w;
-  o.decoder.layers = sizes == "small" ? 2 : 1;
-}
-
 std::string recipe(const TrainConfig& c, const std::string& config_file, size_t train_count, size_t validation_count,
                    int processes) {
   nlohmann::json j = {{"config", fs::absolute(config_file).string()},
@@ -178,15 +168,7 @@ int train_command(const std::string& config, const std::string& output, const st
   const auto validation = nn::load_samples(data, split.validation);
 
   nn::ShapeTrainingOptions so;
-  so.architecture = c.architecture == "lstm_baseline_tags" ? "lstm_baseline" : c.architecture;
-  so.baseline.stitch_tags = c.architecture == "lstm_baseline_tags";
-  if (so.baseline.stitch_tags) so.baseline.decoder.edge_features = 8;
-  scale_sizes(so.neuraltailor, c.sizes);
-  scale_sizes(so.baseline, c.sizes);
-  if (c.sizes != "paper") {
-    const int64_t f = so.neuraltailor.encoder.out_features();
-    so.neuraltailor.attention_hidden = {f, f};
-  }
+  nn::choose_architecture(so, c.architecture, c.sizes);
   so.points = c.points;
   so.jitter_cm = c.jitter_cm;
   so.epochs = c.epochs;
@@ -524,43 +506,25 @@ struct SweepConfig {
 // Panel L2 and #Panels against sigma, one line per set.
 std::string sweep_svg(const std::vector<double>& sigmas, const std::vector<nn::Evaluation>& runs,
                       const std::string& title) {
-  const double W = 420, H = 320, left = 60, right = 15, top = 40, bottom = 45;
   const char* colours[] = {"#1f77b4", "#d62728", "#2ca02c"};
-  std::ostringstream s;
-  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << 2 * W << "\" height=\"" << H
-    << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
-  const double x_max = std::max(1e-9, *std::max_element(sigmas.begin(), sigmas.end()));
-  for (int chart = 0; chart < 2; ++chart) {
-    auto metric = [&](const MetricsSummary& m) { return chart == 0 ? m.panel_l2_cm : 100 * m.panel_count_accuracy; };
-    double hi = chart == 0 ? 1 : 100;
-    for (const auto& r : runs)
-      for (const auto& set : r.sets) hi = std::max(hi, metric(set.overall));
-    hi = chart == 0 ? std::ceil(hi * 1.1) : 100;
-    const double ox = chart * W;
-    auto x = [&](double v) { return ox + left + (W - left - right) * v / x_max; };
-    auto y = [&](double v) { return top + (H - top - bottom) * (1 - v / hi); };
-    s << "<text x=\"" << ox + W / 2 << "\" y=\"20\" text-anchor=\"middle\" font-size=\"14\">" << title << ": "
-      << (chart == 0 ? "Panel L2 (cm)" : "#Panels (%)") << "</text>\n";
-    for (int t = 0; t <= 4; ++t) {
-      const double v = hi * t / 4;
-      s << "<line x1=\"" << x(0) << "\" x2=\"" << x(x_max) << "\" y1=\"" << y(v) << "\" y2=\"" << y(v)
-        << "\" stroke=\"#ddd\"/><text x=\"" << x(0) - 6 << "\" y=\"" << y(v) + 4 << "\" text-anchor=\"end\">" << v
-        << "</text>\n";
-    }
-    for (double v : sigmas)
-      s << "<text x=\"" << x(v) << "\" y=\"" << H - bottom + 16 << "\" text-anchor=\"middle\" font-size=\"10\">" << v
-        << "</text>\n";
-    s << "<text x=\"" << x(x_max / 2) << "\" y=\"" << H - 8 << "\" text-anchor=\"middle\">noise sigma (cm)</text>\n";
-    for (size_t k = 0; k < runs.front().sets.size(); ++k) {
-      const char* colour = colours[k % 3];
-      s << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\" points=\"";
-      for (size_t i = 0; i < runs.size(); ++i) s << x(sigmas[i]) << "," << y(metric(runs[i].sets[k].overall)) << " ";
-      s << "\"/>\n<text x=\"" << ox + W - right - 60 << "\" y=\"" << top + 15 + 16 * double(k) << "\" fill=\"" << colour
-        << "\">" << runs.front().sets[k].name << "</text>\n";
+  std::vector<Chart> charts(2);
+  for (int k = 0; k < 2; ++k) {
+    Chart& c = charts[size_t(k)];
+    c.title = title + ": " + (k == 0 ? "Panel L2 (cm)" : "#Panels (%)");
+    c.x_label = "noise sigma (cm)";
+    c.x_ticks = sigmas;
+    c.x_max = *std::max_element(sigmas.begin(), sigmas.end());
+    if (k == 1) c.y_max = 100;
+    for (size_t set = 0; set < runs.front().sets.size(); ++set) {
+      ChartSeries series{runs.front().sets[set].name, colours[set % 3], {}};
+      for (size_t i = 0; i < runs.size(); ++i) {
+        const MetricsSummary& m = runs[i].sets[set].overall;
+        series.points.push_back({sigmas[i], k == 0 ? m.panel_l2_cm : 100 * m.panel_count_accuracy});
+      }
+      c.series.push_back(series);
     }
   }
-  s << "</svg>\n";
-  return s.str();
+  return charts_svg(charts, 420, 320);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "pipeline/errors.hpp"
 #include "pipeline/pipeline.hpp"
 #include "pipeline/runner.hpp"
+#include "synth/dataset_plan.hpp"
 #include "synth/garment_type.hpp"
 
 #include <nlohmann/json.hpp>
@@ -25,11 +26,7 @@ namespace fs = std::filesystem;
 namespace nt {
 namespace {
 
-struct DatasetPlan {
-  std::uint64_t seed = 1;
-  fs::path types_dir;
-  int train = 400, validation = 100, test = 100, unseen = 150;
-};
+using synth::DatasetPlan;
 
 int integer(const ConfigValue& v, const std::string& what, int min) {
   try {
@@ -75,12 +72,6 @@ DatasetPlan read_plan(const fs::path& config) {
   return plan;
 }
 
-std::uint64_t sample_seed(std::uint64_t dataset_seed, const std::string& type, int index) {
-  std::uint64_t h = 1469598103934665603ull ^ dataset_seed;
-  for (unsigned char c : type) h = (h ^ c) * 1099511628211ull;
-  return (h ^ std::uint64_t(index)) * 0x9E3779B97F4A7C15ull >> 1;  // keep it positive when printed as signed
-}
-
 }  // namespace
 
 int synth_command(const SynthArgs& a) {
@@ -88,40 +79,17 @@ int synth_command(const SynthArgs& a) {
   const Pipeline pipeline = Pipeline::from_config(read_yaml(a.config), a.overrides, Data::Design, {"dataset"});
   const std::vector<synth::GarmentType> types = synth::load_garment_types(plan.types_dir);
 
-  struct TypePlan {
-    std::string name, split, folder;
-    int train = 0, validation = 0, test = 0, count = 0;
-  };
-  std::vector<TypePlan> plans;
+  const std::vector<synth::TypePlan> plans = synth::plan_types(plan, types, a.per_type);
   std::vector<Job> jobs;
-  for (const auto& t : types) {
-    TypePlan p{t.name, t.split, "", 0, 0, 0, 0};
-    if (t.split == "seen") {
-      if (a.per_type >= 0) {  // keep the configured proportions
-        const double total = std::max(1, plan.train + plan.validation + plan.test);
-        p.validation = int(a.per_type * plan.validation / total);
-        p.test = int(a.per_type * plan.test / total);
-        p.train = a.per_type - p.validation - p.test;
-      } else {
-        p.train = plan.train, p.validation = plan.validation, p.test = plan.test;
-      }
-      p.count = p.train + p.validation + p.test;
-    } else {
-      p.count = a.per_type >= 0 ? a.per_type : plan.unseen;
-    }
-    p.folder = t.name + "_" + std::to_string(p.count);
+  for (const auto& p : plans)
     for (int i = 0; i < p.count; ++i) {
-      char name[256];
-      std::snprintf(name, sizeof name, "%s_%05d", t.name.c_str(), i);
       Job job;
-      job.id = p.folder + "/" + name;
+      job.id = p.sample_id(i);
       job.output = fs::path(a.output) / job.id;
-      job.design = Design{t.name, sample_seed(plan.seed, t.name, i)};
-      job.metadata = {{"type", t.name}, {"seed", std::to_string(job.design->seed)}, {"index", std::to_string(i)}};
+      job.design = Design{p.type, synth::sample_seed(plan.seed, p.type, i)};
+      job.metadata = {{"type", p.type}, {"seed", std::to_string(job.design->seed)}, {"index", std::to_string(i)}};
       jobs.push_back(job);
     }
-    plans.push_back(p);
-  }
 
   RunOptions o;
   o.output = a.output;
@@ -140,7 +108,7 @@ int synth_command(const SynthArgs& a) {
   for (const auto& p : plans) {
     nlohmann::ordered_json props;
     props["name"] = p.folder;
-    props["garment_type"] = p.name;
+    props["garment_type"] = p.type;
     props["split"] = p.split;
     props["size"] = p.count;
     props["seed"] = plan.seed;
@@ -150,9 +118,7 @@ int synth_command(const SynthArgs& a) {
     std::vector<double> drape_seconds;
     int present = 0;
     for (int i = 0; i < p.count; ++i) {
-      char name[256];
-      std::snprintf(name, sizeof name, "%s_%05d", p.name.c_str(), i);
-      const std::string id = p.folder + "/" + name;
+      const std::string name = p.sample_name(i), id = p.sample_id(i);
       const auto r = result_of.find(id);
       if (r != result_of.end() && r->second->status == InputStatus::Failed) {
         failed.push_back(name);
@@ -162,10 +128,11 @@ int synth_command(const SynthArgs& a) {
         drape_seconds.push_back(std::stod(r->second->metadata.at("drape_seconds")));
       if (!fs::exists(fs::path(a.output) / id / "specification.json")) continue;
       ++present;
-      auto& list = p.split == "unseen"          ? split.unseen
-                   : i < p.train                ? split.train
-                   : i < p.train + p.validation ? split.validation
-                                                : split.test;
+      const std::string part = p.split_of(i);
+      auto& list = part == "unseen"       ? split.unseen
+                   : part == "train"      ? split.train
+                   : part == "validation" ? split.validation
+                                          : split.test;
       list.push_back(id);
     }
     props["generated"] = present;

@@ -3,6 +3,7 @@
 # specification.json read/write, SVG drawing. Eigen and nlohmann-json only.
 add_library(neuraltailor_garment SHARED
   alignment.cpp
+  chart.cpp
   atomic_file.cpp
   edge_loops.cpp
   geometry.cpp
@@ -39,6 +40,7 @@ set_target_properties(neuraltailor_garment PROPERTIES
 # Public headers only: json_io.hpp exposes nlohmann-json and stays private.
 set(NT_GARMENT_PUBLIC_HEADERS
   alignment.hpp
+  chart.hpp
   process_cache.hpp
   atomic_file.hpp
   edge_loops.hpp

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "nn/loss_log.hpp"
+#include "garment/chart.hpp"
 
 #include "garment/atomic_file.hpp"
 
@@ -39,50 +40,19 @@ void LossLog::add(const EpochRecord& record) {
 }
 
 std::string loss_svg(const std::vector<EpochRecord>& records, const std::string& title) {
-  const double W = 640, H = 400, left = 70, right = 20, top = 40, bottom = 50;
-  double lo = 1e300, hi = -1e300;
+  Chart c;
+  c.title = title + ": loss per epoch";
+  c.log_y = true;
+  c.series = {{"train", "#1f77b4", {}}, {"validation", "#ff7f0e", {}}};
   int last = 1;
   for (const auto& r : records) {
-    for (double v : {r.train_total, r.validation_total})
-      if (v > 0 && std::isfinite(v)) {
-        lo = std::min(lo, v);
-        hi = std::max(hi, v);
-      }
+    c.series[0].points.push_back({r.epoch + 0.5, r.train_total});
+    c.series[1].points.push_back({r.epoch + 0.5, r.validation_total});
     last = std::max(last, r.epoch + 1);
   }
-  if (!(lo < hi)) {
-    lo = lo > 0 && lo < 1e300 ? lo / 2 : 1e-3;
-    hi = lo * 10;
-  }
-  const double l0 = std::floor(std::log10(lo)), l1 = std::ceil(std::log10(hi));
-  auto x = [&](double epoch) { return left + (W - left - right) * epoch / double(last); };
-  auto y = [&](double v) { return top + (H - top - bottom) * (l1 - std::log10(v)) / std::max(1e-9, l1 - l0); };
-  std::ostringstream s;
-  s << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H
-    << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
-    << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
-    << "<text x=\"" << W / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" << title
-    << ": loss per epoch</text>\n";
-  for (double l = l0; l <= l1 + 1e-9; l += 1) {
-    s << "<line x1=\"" << left << "\" x2=\"" << W - right << "\" y1=\"" << y(std::pow(10, l)) << "\" y2=\""
-      << y(std::pow(10, l)) << "\" stroke=\"#ddd\"/><text x=\"" << left - 6 << "\" y=\"" << y(std::pow(10, l)) + 4
-      << "\" text-anchor=\"end\">1e" << int(l) << "</text>\n";
-  }
-  s << "<line x1=\"" << left << "\" y1=\"" << H - bottom << "\" x2=\"" << W - right << "\" y2=\"" << H - bottom
-    << "\" stroke=\"black\"/>\n"
-    << "<text x=\"" << (left + W - right) / 2 << "\" y=\"" << H - 15 << "\" text-anchor=\"middle\">epoch (of " << last
-    << ")</text>\n";
-  auto line = [&](double EpochRecord::*field, const char* colour, const char* label, double ly) {
-    s << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"1.5\" points=\"";
-    for (const auto& r : records)
-      if (r.*field > 0 && std::isfinite(r.*field)) s << x(r.epoch + 0.5) << "," << y(r.*field) << " ";
-    s << "\"/>\n<text x=\"" << W - right - 110 << "\" y=\"" << ly << "\" fill=\"" << colour << "\">" << label
-      << "</text>\n";
-  };
-  line(&EpochRecord::train_total, "#1f77b4", "train", top + 15);
-  line(&EpochRecord::validation_total, "#ff7f0e", "validation", top + 32);
-  s << "</svg>\n";
-  return s.str();
+  c.x_max = last;
+  c.x_label = "epoch (of " + std::to_string(last) + ")";
+  return charts_svg({c}, 640, 400);
 }
 
 }  // namespace nt::nn

@@ -124,6 +124,38 @@ ShapeLosses batch_gradients(ShapeModel& model, const std::vector<TrainingSample>
   return l;
 }
 
+namespace {
+
+template <class Options>
+void scale_sizes(Options& o, const std::string& sizes) {
+  if (sizes == "paper") return;
+  const int64_t w = sizes == "small" ? 64 : 16;
+  o.encoder.hidden = {w, w};
+  o.encoder.features = w;
+  o.decoder.code = w;
+  o.decoder.hidden = w;
+  o.decoder.layers = sizes == "small" ? 2 : 1;
+}
+
+}  // namespace
+
+void choose_architecture(ShapeTrainingOptions& so, const std::string& architecture, const std::string& sizes) {
+  if (architecture != "neuraltailor" && architecture != "lstm_baseline" && architecture != "lstm_baseline_tags")
+    throw std::invalid_argument("unknown architecture \"" + architecture +
+                                "\" (neuraltailor, lstm_baseline, lstm_baseline_tags)");
+  if (sizes != "paper" && sizes != "small" && sizes != "tiny")
+    throw std::invalid_argument("unknown sizes \"" + sizes + "\" (paper, small, tiny)");
+  so.architecture = architecture == "lstm_baseline_tags" ? "lstm_baseline" : architecture;
+  so.baseline.stitch_tags = architecture == "lstm_baseline_tags";
+  if (so.baseline.stitch_tags) so.baseline.decoder.edge_features = 8;
+  scale_sizes(so.neuraltailor, sizes);
+  scale_sizes(so.baseline, sizes);
+  if (sizes != "paper") {
+    const int64_t f = so.neuraltailor.encoder.out_features();
+    so.neuraltailor.attention_hidden = {f, f};
+  }
+}
+
 ShapeTrainingResult train_shape_model(const ShapeTrainingOptions& o, const std::vector<TrainingSample>& train,
                                       const std::vector<TrainingSample>& validation, const PanelClasses& classes,
                                       const fs::path& output) {

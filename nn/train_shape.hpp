@@ -42,6 +42,12 @@ struct ShapeTrainingOptions {
   DataParallel* parallel = nullptr;
 };
 
+// The shape model of a training recipe: `architecture` is "neuraltailor",
+// "lstm_baseline" or "lstm_baseline_tags" (the baseline with stitch tags on
+// its edges); `sizes` "paper" (the paper's layers), "small" or "tiny" (for
+// quick runs and tests). Throws std::invalid_argument for other names.
+void choose_architecture(ShapeTrainingOptions& options, const std::string& architecture, const std::string& sizes);
+
 struct ShapeTrainingResult {
   int epochs_run = 0;  // in total, including those of earlier runs resumed from
   int best_epoch = -1;

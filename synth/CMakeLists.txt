@@ -15,7 +15,8 @@ file(GLOB NT_SYNTH_DRAPE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/render*.cpp)
 file(GLOB NT_SYNTH_DESIGN_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/component*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/garment_type*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/panel_mesh*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/design*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/panel_mesh*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/design*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/dataset*.cpp)
 
 set(NT_SYNTH_PARTS)
 # The body garments are draped on by default: the MakeHuman body of Debian's

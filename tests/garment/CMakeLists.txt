@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 add_executable(test_garment
   test_atomic_file.cpp
+  test_chart.cpp
   test_dataset.cpp
   test_edge_loops.cpp
   test_geometry.cpp

@@ -1,5 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
+#include "pipeline/config.hpp"
+#include "pipeline/pipeline.hpp"
+#include "stages/builtin.hpp"
+
 #include <unistd.h>
 
 #include <atomic>
@@ -28,6 +32,23 @@ inline std::filesystem::path write_text(const std::filesystem::path& file, const
   std::filesystem::create_directories(file.parent_path());
   std::ofstream(file) << text;
   return file;
+}
+
+// A pipeline of the built-in stages from YAML text (relative paths against
+// `base_dir`); `given`: what the packets carry before the first stage.
+inline Pipeline pipeline_of(const std::string& yaml, const std::string& base_dir, Data given = Data::None) {
+  link_builtin_stages();
+  return Pipeline::from_config(parse_yaml(yaml, "test.yaml", base_dir), {}, given);
+}
+
+// What running `p` on `packet` throws, or "no error".
+inline std::string run_error(const Pipeline& p, Packet& packet) {
+  try {
+    p.run(packet);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "no error";
 }
 
 }  // namespace nt::test

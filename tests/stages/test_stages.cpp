@@ -28,8 +28,7 @@ namespace {
 const fs::path data = NT_TEST_DATA_DIR;
 
 Pipeline pipeline(const std::string& yaml, Data given = Data::None) {
-  link_builtin_stages();
-  return Pipeline::from_config(parse_yaml(yaml, "test.yaml", data.string()), {}, given);
+  return test::pipeline_of(yaml, data.string(), given);
 }
 
 Packet packet_for(const fs::path& source, const std::string& id = "sample") {
@@ -40,14 +39,7 @@ Packet packet_for(const fs::path& source, const std::string& id = "sample") {
   return p;
 }
 
-std::string run_error(const Pipeline& p, Packet& packet) {
-  try {
-    p.run(packet);
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::run_error;
 
 TEST(Stages, GaussianNoiseHasTheRequestedStatistics) {
   const Pipeline p = pipeline("pipeline:\n  - stage: noise.gaussian\n    with: {sigma: 0.5, seed: 3}\n", Data::Cloud);

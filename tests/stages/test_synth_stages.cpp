@@ -24,18 +24,10 @@ const fs::path root = data.parent_path().parent_path();
 const std::string cache = (fs::temp_directory_path() / "nt_test_body_cache").string();
 
 Pipeline pipeline(const std::string& yaml, Data given = Data::None) {
-  link_builtin_stages();
-  return Pipeline::from_config(parse_yaml(yaml, "test.yaml", data.string()), {}, given);
+  return test::pipeline_of(yaml, data.string(), given);
 }
 
-std::string run_error(const Pipeline& p, Packet& packet) {
-  try {
-    p.run(packet);
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "no error";
-}
+using test::run_error;
 
 Packet design_packet(const std::string& type, std::uint64_t seed) {
   Packet p;
