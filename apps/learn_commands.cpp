@@ -19,6 +19,7 @@
 #include "pipeline/errors.hpp"
 #include "pipeline/params.hpp"
 #include "pipeline/pipeline.hpp"
+#include "pipeline/section.hpp"
 #include "pipeline/runner.hpp"
 
 #include <unistd.h>
@@ -77,17 +78,6 @@ struct TrainConfig {
   }
 };
 
-// The `key:` map of a command's config file, assigned to the options `c` declares.
-template <class Config>
-const ConfigValue& assign_block(const ConfigValue& root, const std::string& key, const std::string& what, Config& c,
-                                Params& params) {
-  const ConfigValue* block = root.kind == ConfigValue::Kind::Map ? root.get(key) : nullptr;
-  if (!block) throw ConfigError(root.where, "", "", "no '" + key + ":' map of " + what);
-  c.declare(params);
-  params.assign(*block, key);
-  return *block;
-}
-
 std::string recipe(const TrainConfig& c, const std::string& config_file, size_t train_count, size_t validation_count,
                    int processes) {
   nlohmann::json j = {{"config", fs::absolute(config_file).string()},
@@ -124,18 +114,18 @@ int train_command(const std::string& config, const std::string& output, const st
   const ConfigValue root = read_yaml(config);
   TrainConfig c;
   Params params;
-  const ConfigValue* block = &assign_block(root, "train", "training options", c, params);
+  const ConfigValue* block = &assign_section(root, "train", "training options", c, params);
   for (const auto& text : overrides) {
     const Override o = parse_override(text);
     if (o.target != "train")
       throw ConfigError({"--set " + text}, "", "", "training options are set as train.<option>=value");
     ConfigValue v = parse_yaml(o.value, "--set", fs::current_path().string());
     v.where = SourceLocation{"--set " + text};
-    params.assign(o.option, v, "train", v.where);
+    params.assign(o.option, v, "train:", v.where);
   }
-  if (c.data.empty()) throw ConfigError(block->where, "train", "data", "the dataset folder is required");
+  if (c.data.empty()) throw ConfigError(block->where, "train:", "data", "the dataset folder is required");
   if (!fs::is_directory(c.data))
-    throw ConfigError(block->get("data") ? block->get("data")->where : block->where, "train", "data",
+    throw ConfigError(block->get("data") ? block->get("data")->where : block->where, "train:", "data",
                       "dataset folder \"" + c.data.string() + "\" does not exist");
   nn::configure_threads(c.threads);
   const auto start = std::chrono::steady_clock::now();
@@ -574,18 +564,18 @@ int sweep_command(const std::string& config, const std::string& dataset, const s
   const ConfigValue root = read_yaml(config);
   SweepConfig c;
   Params params;
-  const ConfigValue* block = &assign_block(root, "sweep", "sweep options", c, params);
-  if (c.model.empty()) throw ConfigError(block->where, "sweep", "model", "the model folder is required");
+  const ConfigValue* block = &assign_section(root, "sweep", "sweep options", c, params);
+  if (c.model.empty()) throw ConfigError(block->where, "sweep:", "model", "the model folder is required");
   if (!fs::is_directory(c.model))
-    throw ConfigError(block->get("model")->where, "sweep", "model",
+    throw ConfigError(block->get("model")->where, "sweep:", "model",
                       "model folder \"" + c.model.string() + "\" does not exist");
   if (!fs::exists(c.pipeline))
-    throw ConfigError(block->get("pipeline") ? block->get("pipeline")->where : block->where, "sweep", "pipeline",
+    throw ConfigError(block->get("pipeline") ? block->get("pipeline")->where : block->where, "sweep:", "pipeline",
                       "pipeline config \"" + c.pipeline.string() + "\" does not exist");
-  if (c.sigmas.empty()) throw ConfigError(block->where, "sweep", "noise_sigma_cm", "needs at least one noise level");
+  if (c.sigmas.empty()) throw ConfigError(block->where, "sweep:", "noise_sigma_cm", "needs at least one noise level");
   for (double v : c.sigmas)
     if (!(v >= 0))
-      throw ConfigError(block->get("noise_sigma_cm")->where, "sweep", "noise_sigma_cm", "noise levels must be >= 0");
+      throw ConfigError(block->get("noise_sigma_cm")->where, "sweep:", "noise_sigma_cm", "noise levels must be >= 0");
   configure_inference_threads();
   std::vector<nn::Evaluation> runs;
   std::ostringstream csv, md;

@@ -10,7 +10,9 @@
 #include "garment/dataset.hpp"
 #include "pipeline/config.hpp"
 #include "pipeline/errors.hpp"
+#include "pipeline/params.hpp"
 #include "pipeline/pipeline.hpp"
+#include "pipeline/section.hpp"
 #include "pipeline/runner.hpp"
 #include "synth/dataset_plan.hpp"
 #include "synth/garment_type.hpp"
@@ -28,47 +30,60 @@ namespace {
 
 using synth::DatasetPlan;
 
-int integer(const ConfigValue& v, const std::string& what, int min) {
-  try {
-    const long x = std::stol(v.scalar);
-    if (v.kind == ConfigValue::Kind::Scalar && x >= min && std::to_string(x) == v.scalar) return int(x);
-  } catch (const std::exception&) {
+// The `dataset:` section of a synth config, read as every other section is.
+struct PlanSection {
+  int seed = 1, unseen = 150;
+  fs::path types;
+  void declare(Params& p) {
+    p.add("seed", &seed, 1, "Seed of the whole dataset (each sample's design seed derives from it)").min(0);
+    p.add("types", &types, fs::path(), "Folder of garment type files (<type>.yaml)").must_exist();
+    p.add("unseen_count", &unseen, 150, "Samples of each unseen type").min(0);
   }
-  throw ConfigError(v.where, "", "", "dataset." + what + ": expected a whole number >= " + std::to_string(min));
-}
+};
+
+struct SplitSection {
+  int train = 400, validation = 100, test = 100;
+  void declare(Params& p) {
+    p.add("train", &train, 400, "Training samples of each seen type").min(0);
+    p.add("validation", &validation, 100, "Validation samples of each seen type").min(0);
+    p.add("test", &test, 100, "Test samples of each seen type").min(0);
+  }
+};
 
 DatasetPlan read_plan(const fs::path& config) {
   const ConfigValue root = read_yaml(config);
-  const ConfigValue* d = root.get("dataset");
-  if (!d || d->kind != ConfigValue::Kind::Map)
-    throw ConfigError(root.where, "", "", "no 'dataset:' map (seed, types, seen_split, unseen_count)");
-  DatasetPlan plan;
-  for (const auto& f : d->fields) {
-    if (f.key == "seed")
-      plan.seed = std::uint64_t(integer(f.value, "seed", 0));
-    else if (f.key == "types")
-      plan.types_dir = fs::path(d->base_dir) / f.value.scalar;
-    else if (f.key == "unseen_count")
-      plan.unseen = integer(f.value, "unseen_count", 0);
-    else if (f.key == "seen_split") {
-      for (const auto& s : f.value.fields) {
-        if (s.key == "train")
-          plan.train = integer(s.value, "seen_split.train", 0);
-        else if (s.key == "validation")
-          plan.validation = integer(s.value, "seen_split.validation", 0);
-        else if (s.key == "test")
-          plan.test = integer(s.value, "seen_split.test", 0);
-        else
-          throw ConfigError(s.key_where, "", "",
-                            "unknown key \"" + s.key + "\" in dataset.seen_split (train, validation, test)");
-      }
-    } else {
-      throw ConfigError(f.key_where, "", "",
-                        "unknown key \"" + f.key + "\" in dataset (seed, types, seen_split, unseen_count)");
-    }
+  // seen_split is a map of its own, read as the section dataset.seen_split.
+  ConfigValue section;
+  if (const ConfigValue* d = root.kind == ConfigValue::Kind::Map ? root.get("dataset") : nullptr) {
+    section = *d;
+    section.fields.clear();
+    for (const auto& f : d->fields)
+      if (f.key != "seen_split") section.fields.push_back(f);
   }
-  if (plan.types_dir.empty())
-    throw ConfigError(d->where, "", "", "dataset.types: the folder of garment type files is missing");
+  ConfigValue top = root;
+  for (auto& f : top.fields)
+    if (f.key == "dataset") f.value = section;
+  PlanSection p;
+  Params params;
+  const ConfigValue& block =
+      assign_section(top, "dataset", "dataset options (seed, types, seen_split, unseen_count)", p, params);
+  if (p.types.empty())
+    throw ConfigError(block.where, "dataset:", "types", "the folder of garment type files is required");
+  SplitSection split;
+  Params split_params;
+  if (const ConfigValue* s = root.get("dataset")->get("seen_split")) {
+    ConfigValue holder;
+    holder.kind = ConfigValue::Kind::Map;
+    holder.where = root.where;
+    holder.fields.push_back({"dataset.seen_split", s->where, *s});
+    assign_section(holder, "dataset.seen_split", "seen-type split sizes (train, validation, test)", split,
+                   split_params);
+  }
+  DatasetPlan plan;
+  plan.seed = std::uint64_t(p.seed);
+  plan.types_dir = p.types;
+  plan.unseen = p.unseen;
+  plan.train = split.train, plan.validation = split.validation, plan.test = split.test;
   return plan;
 }
 

@@ -92,6 +92,10 @@ ConfigError::ConfigError(const SourceLocation& where, const std::string& stage, 
                          const std::string& message)
     : std::runtime_error([&] {
         std::string s = where.str() + ": ";
+        if (!stage.empty() && stage.back() == ':') {  // a command's section of the file: "train.epochs: ..."
+          s += stage.substr(0, stage.size() - 1) + (option.empty() ? "" : "." + option) + ": ";
+          return s + message;
+        }
         if (!stage.empty()) s += "stage '" + stage + "'" + (option.empty() ? ": " : ", ");
         if (!option.empty()) s += "option '" + option + "': ";
         return s + message;

@@ -256,6 +256,35 @@ TEST(Command, ShardsSplitTheInputs) {
       << r.output;
 }
 
+// A command's own section of its config (dataset:, train:) is read as a
+// stage's options are: the same errors, named after the section.
+TEST(Command, SectionsOfACommandsConfigReportLikeStages) {
+  const std::string stages = nt_command("stages").output;
+  const fs::path dir = nt::test::temp_dir("sections");
+  const fs::path types = data.parent_path().parent_path() / "configs/synth/types";
+  if (stages.find("synth.sample_design") != std::string::npos) {
+    nt::test::write_text(dir / "plan.yaml", "dataset:\n  sed: 3\n  types: " + types.string() +
+                                                "\npipeline:\n  - stage: synth.sample_design\n    with: {types: " +
+                                                types.string() + "}\n");
+    Result r = nt_command("synth " + (dir / "plan.yaml").string() + " --output " + (dir / "out").string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.output,
+              (dir / "plan.yaml").string() + ":2:3: dataset: unknown option \"sed\"; did you mean \"seed\"?\n");
+    nt::test::write_text(dir / "split.yaml", "dataset:\n  types: " + types.string() +
+                                                 "\n  seen_split: {train: 3, test: -1}\npipeline: []\n");
+    r = nt_command("synth " + (dir / "split.yaml").string() + " --output " + (dir / "out").string());
+    EXPECT_EQ(r.output, (dir / "split.yaml").string() +
+                            ":3:32: dataset.seen_split.test: value -1 is out of range, expected >= 0\n");
+  }
+  if (stages.find("nn.encode") != std::string::npos) {
+    nt::test::write_text(dir / "train.yaml", "train:\n  data: x\n  epoch: 3\n");
+    const Result r = nt_command("train " + (dir / "train.yaml").string() + " --output " + (dir / "model").string());
+    EXPECT_EQ(r.code, 2);
+    EXPECT_EQ(r.output,
+              (dir / "train.yaml").string() + ":3:3: train: unknown option \"epoch\"; did you mean \"epochs\"?\n");
+  }
+}
+
 // Each command takes its own options: one that belongs to another command, or
 // a second CONFIG, is an error naming the command, not something ignored.
 TEST(Command, OptionsOfAnotherCommandAreRefused) {
