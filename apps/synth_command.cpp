@@ -50,35 +50,22 @@ struct SplitSection {
   }
 };
 
-DatasetPlan read_plan(const fs::path& config) {
-  const ConfigValue root = read_yaml(config);
-  // seen_split is a map of its own, read as the section dataset.seen_split.
-  ConfigValue section;
-  if (const ConfigValue* d = root.kind == ConfigValue::Kind::Map ? root.get("dataset") : nullptr) {
-    section = *d;
-    section.fields.clear();
-    for (const auto& f : d->fields)
-      if (f.key != "seen_split") section.fields.push_back(f);
-  }
-  ConfigValue top = root;
-  for (auto& f : top.fields)
-    if (f.key == "dataset") f.value = section;
+DatasetPlan read_plan(const ConfigValue& root) {
   PlanSection p;
   Params params;
-  const ConfigValue& block =
-      assign_section(top, "dataset", "dataset options (seed, types, seen_split, unseen_count)", p, params);
-  if (p.types.empty())
-    throw ConfigError(block.where, "dataset:", "types", "the folder of garment type files is required");
+  const std::string what = "dataset options (seed, types, seen_split, unseen_count)";
+  const ConfigValue* d = root.kind == ConfigValue::Kind::Map ? root.get("dataset") : nullptr;
+  if (!d || d->kind != ConfigValue::Kind::Map) throw ConfigError(root.where, "", "", "no 'dataset:' map of " + what);
+  // seen_split is a map of its own, read as the section dataset.seen_split.
+  ConfigValue own = *d;
+  own.fields.erase(std::remove_if(own.fields.begin(), own.fields.end(),
+                                  [](const ConfigValue::Field& f) { return f.key == "seen_split"; }),
+                   own.fields.end());
+  assign_map(own, "dataset", p, params);
+  if (p.types.empty()) throw ConfigError(d->where, "dataset:", "types", "the folder of garment type files is required");
   SplitSection split;
   Params split_params;
-  if (const ConfigValue* s = root.get("dataset")->get("seen_split")) {
-    ConfigValue holder;
-    holder.kind = ConfigValue::Kind::Map;
-    holder.where = root.where;
-    holder.fields.push_back({"dataset.seen_split", s->where, *s});
-    assign_section(holder, "dataset.seen_split", "seen-type split sizes (train, validation, test)", split,
-                   split_params);
-  }
+  if (const ConfigValue* s = d->get("seen_split")) assign_map(*s, "dataset.seen_split", split, split_params);
   DatasetPlan plan;
   plan.seed = std::uint64_t(p.seed);
   plan.types_dir = p.types;
@@ -90,8 +77,9 @@ DatasetPlan read_plan(const fs::path& config) {
 }  // namespace
 
 int synth_command(const SynthArgs& a) {
-  const DatasetPlan plan = read_plan(a.config);
-  const Pipeline pipeline = Pipeline::from_config(read_yaml(a.config), a.overrides, Data::Design, {"dataset"});
+  const ConfigValue root = read_yaml(a.config);
+  const DatasetPlan plan = read_plan(root);
+  const Pipeline pipeline = Pipeline::from_config(root, a.overrides, Data::Design, {"dataset"});
   const std::vector<synth::GarmentType> types = synth::load_garment_types(plan.types_dir);
 
   const std::vector<synth::TypePlan> plans = synth::plan_types(plan, types, a.per_type);

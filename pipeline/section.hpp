@@ -12,6 +12,14 @@
 
 namespace nt {
 
+// A map assigned to the options `config.declare(params)` declares; errors
+// name it `label` ("dataset.seen_split.test: ...").
+template <class Config>
+void assign_map(const ConfigValue& map, const std::string& label, Config& config, Params& params) {
+  config.declare(params);
+  params.assign(map, label + ":");
+}
+
 // The `key:` map of a command's config file (train:, sweep:, dataset:),
 // assigned to the options `config.declare(params)` declares, as a stage's
 // `with:` is (unknown names suggest the nearest); errors name the section
@@ -22,8 +30,7 @@ const ConfigValue& assign_section(const ConfigValue& root, const std::string& ke
   const ConfigValue* block = root.kind == ConfigValue::Kind::Map ? root.get(key) : nullptr;
   if (!block || block->kind != ConfigValue::Kind::Map)
     throw ConfigError(root.where, "", "", "no '" + key + ":' map of " + what);
-  config.declare(params);
-  params.assign(*block, key + ":");
+  assign_map(*block, key, config, params);
   return *block;
 }
 

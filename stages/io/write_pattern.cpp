@@ -112,11 +112,11 @@ class WritePattern : public Stage {
       packet.warnings.push_back(why);
       return;
     }
-    validate(*pattern, source_ == "truth" || !packet.pattern ? "the pattern" : "the predicted pattern");
-    std::optional<Eigen::Affine3d> alignment;
-    if (packet.to_training) alignment = Eigen::Affine3d(*packet.to_training);
     // The truth is read in the input's frame already; a prediction is in the networks'.
     const bool predicted = packet.pattern && pattern == &*packet.pattern;
+    validate(*pattern, predicted ? "the predicted pattern" : "the pattern");
+    std::optional<Eigen::Affine3d> alignment;
+    if (packet.to_training) alignment = Eigen::Affine3d(*packet.to_training);
     const bool to_input = frame_ == "input" && alignment && predicted;
     const Eigen::Affine3d to_output = to_input ? alignment->inverse() : Eigen::Affine3d::Identity();
     // The pattern in cm in the input's frame: a prediction for a garment in the
