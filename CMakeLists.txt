@@ -49,14 +49,15 @@ if(NEURALTAILOR_WITH_TORCH AND EXISTS ${PROJECT_SOURCE_DIR}/nn/CMakeLists.txt)
   find_package(Torch REQUIRED)
   add_subdirectory(nn)
 endif()
-option(NEURALTAILOR_WITH_SYNTH "Build the synthetic garment generator (synth/)" ON)
+# The framework needs neither PCL nor the networks; its YAML layer is shared
+# with synth/ (garment type files).
 find_package(yaml-cpp REQUIRED)
+add_subdirectory(pipeline)
+
+option(NEURALTAILOR_WITH_SYNTH "Build the synthetic garment generator (synth/)" ON)
 if(NEURALTAILOR_WITH_SYNTH AND EXISTS ${PROJECT_SOURCE_DIR}/synth/CMakeLists.txt)
   add_subdirectory(synth)
 endif()
-
-# The framework needs neither PCL nor the networks.
-add_subdirectory(pipeline)
 
 if(NEURALTAILOR_WITH_PCL)
   find_package(PCL 1.12 REQUIRED COMPONENTS common io filters kdtree search sample_consensus surface)

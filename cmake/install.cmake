@@ -6,8 +6,9 @@ include(CMakePackageConfigHelpers)
 
 set_target_properties(neuraltailor_core PROPERTIES EXPORT_NAME core)
 set_target_properties(neuraltailor_garment PROPERTIES EXPORT_NAME garment)
+set_target_properties(neuraltailor_config PROPERTIES EXPORT_NAME config)
 
-install(TARGETS neuraltailor_core EXPORT neuraltailorTargets
+install(TARGETS neuraltailor_config neuraltailor_core EXPORT neuraltailorTargets
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

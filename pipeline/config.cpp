@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pipeline/config.hpp"
+#include "garment/text.hpp"
+#include "pipeline/suggest.hpp"
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -147,6 +150,25 @@ ConfigValue read_yaml(const std::filesystem::path& file) {
   text << in.rdbuf();
   const auto base = std::filesystem::absolute(file).parent_path().string();
   return parse_yaml(text.str(), file.string(), base);
+}
+
+const ConfigValue& expect(const ConfigValue& v, ConfigValue::Kind kind, const std::string& what) {
+  if (v.kind != kind) {
+    ConfigValue probe;
+    probe.kind = kind;
+    throw ConfigError(v.where, "", "", what + ": expected a " + probe.kind_name() + ", got a " + v.kind_name());
+  }
+  return v;
+}
+
+void check_keys(const ConfigValue& map, const std::vector<std::string>& known, const std::string& where_text) {
+  for (const auto& f : map.fields) {
+    if (std::find(known.begin(), known.end(), f.key) != known.end()) continue;
+    std::string message = "unknown key \"" + f.key + "\" in " + where_text;
+    const std::string near = nearest(f.key, known);
+    message += near.empty() ? "; expected one of: " + join(known) : "; did you mean \"" + near + "\"?";
+    throw ConfigError(f.key_where, "", "", message);
+  }
 }
 
 }  // namespace nt

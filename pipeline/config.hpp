@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace nt {
 
@@ -15,5 +16,12 @@ ConfigValue parse_yaml(const std::string& text, const std::string& file, const s
 
 // Read and parse a YAML file; a missing or unreadable file throws ConfigError naming it.
 ConfigValue read_yaml(const std::filesystem::path& file);
+
+// `v` itself when it is of `kind`; else ConfigError at it: "<what>: expected a map, got a list".
+const ConfigValue& expect(const ConfigValue& v, ConfigValue::Kind kind, const std::string& what);
+
+// ConfigError at the first key of `map` not in `known`: "unknown key "x" in
+// <where_text>; did you mean "y"?" (or the known keys when none is near).
+void check_keys(const ConfigValue& map, const std::vector<std::string>& known, const std::string& where_text);
 
 }  // namespace nt

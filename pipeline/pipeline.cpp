@@ -11,27 +11,6 @@
 namespace nt {
 namespace {
 
-const ConfigValue& expect(const ConfigValue& v, ConfigValue::Kind kind, const std::string& what) {
-  if (v.kind != kind) {
-    ConfigValue probe;
-    probe.kind = kind;
-    throw ConfigError(v.where, "", "", what + ": expected a " + probe.kind_name() + ", got a " + v.kind_name());
-  }
-  return v;
-}
-
-void check_keys(const ConfigValue& map, const std::vector<std::string>& known, const std::string& where_text) {
-  for (const auto& f : map.fields) {
-    bool ok = false;
-    for (const auto& k : known) ok = ok || k == f.key;
-    if (ok) continue;
-    std::string message = "unknown key \"" + f.key + "\" in " + where_text;
-    const std::string near = nearest(f.key, known);
-    message += near.empty() ? "; expected one of: " + join(known) : "; did you mean \"" + near + "\"?";
-    throw ConfigError(f.key_where, "", "", message);
-  }
-}
-
 std::vector<std::string> string_list(const ConfigValue& v, const std::string& what) {
   std::vector<std::string> out;
   if (v.kind == ConfigValue::Kind::Scalar) return {v.scalar};

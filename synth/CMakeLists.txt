@@ -35,7 +35,7 @@ foreach(part drape design)
     add_library(nt_synth_${part} OBJECT ${NT_SYNTH_${PART}_SOURCES})
     target_include_directories(nt_synth_${part} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
     target_link_libraries(nt_synth_${part}
-      PUBLIC neuraltailor_garment Eigen3::Eigen CGAL::CGAL assimp::assimp embree yaml-cpp
+      PUBLIC neuraltailor_garment neuraltailor_config Eigen3::Eigen CGAL::CGAL assimp::assimp embree
              nlohmann_json::nlohmann_json PNG::PNG Threads::Threads)
     target_compile_definitions(nt_synth_${part} PRIVATE NT_BODY_MODEL_DEFAULT="${NEURALTAILOR_BODY_MODEL}")
     list(APPEND NT_SYNTH_PARTS nt_synth_${part})

@@ -10,21 +10,22 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
-#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "garment/pattern.hpp"
+#include "pipeline/errors.hpp"
 #include "synth/design.hpp"
 #include "synth/landmarks.hpp"
 
 namespace nt::synth {
 
-// A type file that cannot be used: "<file>:<line>: <what is wrong>".
-class GarmentTypeError : public std::runtime_error {
+// A type file that cannot be used: "<file>:<line>:<column>: <what is wrong>",
+// as every config file's mistakes are reported.
+class GarmentTypeError : public ConfigError {
  public:
-  using std::runtime_error::runtime_error;
+  using ConfigError::ConfigError;
 };
 
 struct ComponentSpec {
@@ -32,13 +33,13 @@ struct ComponentSpec {
   std::string kind;                                        // a registered ComponentKind
   std::map<std::string, std::string> options;              // every option of the kind, defaults filled in
   std::vector<std::pair<std::string, ParamRange>> params;  // in file order
-  int line = 0;
+  SourceLocation where;
 };
 
 struct Connection {
   std::string upstream, upstream_interface;      // built first; its edges set the lengths
   std::string downstream, downstream_interface;  // built after, to match
-  int line = 0;
+  SourceLocation where;
 };
 
 struct GarmentType {

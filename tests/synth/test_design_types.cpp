@@ -252,31 +252,34 @@ TEST_P(OverlapOnBody, ParameterRangesKeepOverlappingTypesApart) {
   }
 }
 
+// What reading `yaml` as the type file bad.yaml reports ("no error" when it reads).
+std::string message(const std::string& yaml) {
+  try {
+    parse_garment_type(yaml, "bad.yaml");
+  } catch (const ConfigError& e) {  // GarmentTypeError is a ConfigError
+    return e.what();
+  }
+  return "no error";
+}
+
 TEST(DesignTypes, ErrorsNameTheFileLineAndWhatIsWrong) {
-  auto message = [](const std::string& yaml) {
-    try {
-      parse_garment_type(yaml, "bad.yaml");
-    } catch (const GarmentTypeError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
   const std::string head = "name: x\ncomponents:\n  - component: skirt\n    options: {panels: \"4\"}\n    params:\n";
   const std::string params =
       "      length_cm: 50\n      waist_ease_cm: 2\n      hip_ease_cm: 4\n      hem_ratio: [1, 2]\n";
   EXPECT_EQ(message(head + params), "no error");
-  EXPECT_NE(message(head + params + "      flare: 2\n").find("bad.yaml:10: skirt has no parameter 'flare'"),
+  EXPECT_NE(message(head + params + "      flare: 2\n").find("bad.yaml:10:7: skirt has no parameter 'flare'"),
             std::string::npos);
   EXPECT_NE(
-      message(head + "      length_cm: 50\n").find("bad.yaml:3: skirt (skirt) lacks the parameter 'waist_ease_cm'"),
+      message(head + "      length_cm: 50\n").find("bad.yaml:3:5: skirt (skirt) lacks the parameter 'waist_ease_cm'"),
       std::string::npos);
-  EXPECT_NE(message(head + "      length_cm: [60, 50]\n").find("bad.yaml:6: parameter 'length_cm'"), std::string::npos);
+  EXPECT_NE(message(head + "      length_cm: [60, 50]\n").find("bad.yaml:6:18: parameter 'length_cm'"),
+            std::string::npos);
   const std::string bodice =
       "name: x\ncomponents:\n  - component: bodice\n    options: {bottom: waist}\n    params: {bust_ease_cm: 1, "
       "shoulder_inset_cm: 1, neck_width_cm: 1, neck_depth_front_cm: 1, neck_depth_back_cm: 1, armhole_drop_cm: 1, "
       "armhole_scoop_front: 1, armhole_scoop_back: 1, waist_shift_cm: 0";
   EXPECT_NE(message(bodice + "}\n")
-                .find("bad.yaml:3: bodice (bodice) lacks the parameter 'waist_ease_cm' (needed "
+                .find("bad.yaml:3:5: bodice (bodice) lacks the parameter 'waist_ease_cm' (needed "
                       "with bottom: waist)"),
             std::string::npos);
   EXPECT_NE(message(bodice + ", waist_ease_cm: 1, hem_above_crotch_cm: 5}\n")
@@ -287,13 +290,41 @@ TEST(DesignTypes, ErrorsNameTheFileLineAndWhatIsWrong) {
   const std::string two = "name: x\ncomponents:\n  - component: waistband\n    params: {width_cm: 5, ease_cm: 2}\n" +
                           std::string("  - component: skirt\n    options: {panels: \"4\"}\n    params:\n") + params +
                           "connect:\n  - [waistband.bottom, skirt.waist]\n";
-  EXPECT_NE(message(two).find("bad.yaml:13: waistband.bottom (front_back) cannot connect to skirt.waist (gores4)"),
+  EXPECT_NE(message(two).find("bad.yaml:13:5: waistband.bottom (front_back) cannot connect to skirt.waist (gores4)"),
             std::string::npos)
       << message(two);
   EXPECT_NE(message("name: x\ncomponents:\n  - component: sleeves\n    params: {length_cm: 1, bicep_width_cm: 1, "
                     "cuff_width_cm: 1, cap_chord_ratio: 1}\n")
-                .find("bad.yaml:3: sleeves needs its interface 'armholes' connected"),
+                .find("bad.yaml:3:5: sleeves needs its interface 'armholes' connected"),
             std::string::npos);
+}
+
+// Garment type files are read with the YAML layer of every other config file:
+// positions with columns, the nearest known name for a typo, duplicate keys
+// and alias cycles refused.
+TEST(DesignTypes, MistakesGetTheNearestNameAsInEveryConfigFile) {
+  const std::string skirt = "name: x\ncomponents:\n  - component: skirt\n    options: {panels: \"4\"}\n";
+  const std::string params = "    params: {length_cm: 50, waist_ease_cm: 2, hip_ease_cm: 4, hem_ratio: 1.5}\n";
+  ASSERT_EQ(message(skirt + params), "no error");
+  EXPECT_EQ(message("name: x\ncomponents:\n  - component: sleve\n"),
+            "bad.yaml:3:16: unknown component 'sleve' (did you mean 'sleeves'?)");
+  EXPECT_EQ(message(skirt + "    parms: {length_cm: 50}\n"),
+            "bad.yaml:5:5: unknown key \"parms\" in a component; did you mean \"params\"?");
+  EXPECT_EQ(message(skirt + "    params: {lenght_cm: 50}\n"),
+            "bad.yaml:5:14: skirt has no parameter 'lenght_cm' (did you mean 'length_cm'?)");
+  EXPECT_EQ(message("name: x\ncomponents:\n  - component: skirt\n    options: {panel: \"4\"}\n" + params),
+            "bad.yaml:4:15: skirt has no option 'panel' (did you mean 'panels'?)");
+  EXPECT_NE(message(skirt + "    params: {length_cm: 50, length_cm: 60}\n")
+                .find("bad.yaml:5:29: key \"length_cm\" appears twice"),
+            std::string::npos);
+  EXPECT_EQ(message("name: x\nsplt: seen\n"),
+            "bad.yaml:2:1: unknown key \"splt\" in a garment type; did you mean \"split\"?");
+  EXPECT_NE(message("name: x\ncomponents: &a [*a]\n").find("a cycle"), std::string::npos);
+  // Syntax errors too come as GarmentTypeError, at their position.
+  EXPECT_THROW(parse_garment_type("name: [x\n", "bad.yaml"), GarmentTypeError);
+  EXPECT_EQ(message("name: x\n  split: seen\n").rfind("bad.yaml:2:", 0), 0u) << message("name: x\n  split: seen\n");
+  EXPECT_EQ(message(skirt + "    params: {length_cm: .nan, waist_ease_cm: 2, hip_ease_cm: 4, hem_ratio: 1.5}\n"),
+            "bad.yaml:5:25: parameter 'length_cm' must be a finite number, not '.nan'");
 }
 
 }  // namespace
