@@ -7,16 +7,17 @@ find_package(embree 3 REQUIRED)
 find_package(PNG REQUIRED)
 
 # Two parts, each testable on its own: the body and the cloth simulation
-# ("drape"), and the garment designs with their panel meshing ("design").
+# ("drape"), and the garment designs with their panel meshing and the body
+# landmarks file they are sized by ("design").
 file(GLOB NT_SYNTH_DRAPE_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_CURRENT_SOURCE_DIR}/body*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/landmarks*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/body*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/landmarks_measure*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/collision*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/drape*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/cloth*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/scan*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/render*.cpp)
 file(GLOB NT_SYNTH_DESIGN_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/component*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/garment_type*.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/panel_mesh*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/design*.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/dataset*.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/dataset*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/landmarks.cpp)
 
 set(NT_SYNTH_PARTS)
 # The body garments are draped on by default: the MakeHuman body of Debian's

@@ -30,7 +30,7 @@ inline std::string read_text(const std::filesystem::path& file) {
 class ScratchDir {
  public:
   ScratchDir() {
-    std::string name = (std::filesystem::temp_directory_path() / "nt_garment_test_XXXXXX").string();
+    std::string name = (std::filesystem::temp_directory_path() / "nt_test_XXXXXX").string();
     if (::mkdtemp(name.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
     path_ = name;
   }

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #pragma once
-// Shared by the nn tests: a small hand-made pattern and small network sizes.
+// Shared by the nn tests: a small hand-made pattern and small network sizes
+// (and, from the garment tests' support, scratch folders).
 
+#include "../garment/test_support.hpp"  // ScratchDir
 #include "garment/pattern.hpp"
 #include "nn/options.hpp"
 #include "nn/threads.hpp"
@@ -80,22 +82,5 @@ inline nn::NeuralTailorOptions small_neuraltailor(int64_t classes = 23) {
   o.decoder.layers = 2;
   return o;
 }
-
-class ScratchDir {
- public:
-  ScratchDir() {
-    std::string name = (std::filesystem::temp_directory_path() / "nt_nn_test_XXXXXX").string();
-    if (::mkdtemp(name.data()) == nullptr) throw std::runtime_error("mkdtemp failed");
-    path_ = name;
-  }
-  ~ScratchDir() {
-    std::error_code ignored;
-    std::filesystem::remove_all(path_, ignored);
-  }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
 
 }  // namespace nt::test

@@ -10,6 +10,10 @@ foreach(part drape design)
     gtest_discover_tests(test_synth_${part} DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
+# The body's measured landmarks are written in the design part's landmarks file format.
+if(TARGET test_synth_drape AND TARGET nt_synth_design)
+  target_link_libraries(test_synth_drape PRIVATE nt_synth_design)
+endif()
 
 # Real garment designs draped on the body: both parts together.
 file(GLOB garment_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_garments_*.cpp)
