@@ -6,7 +6,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -31,12 +33,51 @@ Json decoder_json(const PanelDecoderOptions& o) {
           {"placement", o.placement}};
 }
 
+// Sizes a model file may ask for: far above any trained here (the paper's
+// widest layer has 250 units), far below what would exhaust the memory.
+constexpr int64_t kMaxWidth = 2048;
+constexpr int64_t kMaxLayers = 16;
+constexpr int64_t kMaxPanelClasses = 256;
+constexpr int64_t kMaxEdges = 64;
+constexpr int64_t kMaxNeighbours = 128;
+
+[[noreturn]] void fail_at(const std::string& where, const std::string& what) {
+  throw std::runtime_error(where + ": " + what);
+}
+
+// A whole number in [lo, hi] (a float, or one out of range, is refused before it sizes anything).
+int64_t whole_number(const Json& v, const std::string& where, int64_t lo, int64_t hi) {
+  bool whole = v.is_number_integer();
+  int64_t x = 0;
+  if (v.is_number_unsigned()) {
+    whole = v.get<uint64_t>() <= uint64_t(std::numeric_limits<int64_t>::max());
+    if (whole) x = int64_t(v.get<uint64_t>());
+  } else if (whole) {
+    x = v.get<int64_t>();
+  }
+  if (!whole || x < lo || x > hi)
+    fail_at(where,
+            "expected a whole number from " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " + v.dump());
+  return x;
+}
+
+// A list of at most `max_count` whole numbers in [lo, hi].
+std::vector<int64_t> whole_numbers(const Json& list, const std::string& where, int64_t lo, int64_t hi,
+                                   std::size_t max_count) {
+  if (!list.is_array() || list.size() > max_count)
+    fail_at(where, "expected a list of at most " + std::to_string(max_count) + " whole numbers");
+  std::vector<int64_t> out;
+  for (std::size_t i = 0; i < list.size(); ++i)
+    out.push_back(whole_number(list[i], where + "[" + std::to_string(i) + "]", lo, hi));
+  return out;
+}
+
 // Reads model.json's keys with errors that name the file and the key.
 class Reader {
  public:
   Reader(const Json& j, std::string where) : j_(j), where_(std::move(where)) {}
   Reader at(const std::string& key) const {
-    if (!j_.is_object() || !j_.contains(key)) fail(key, "missing");
+    if (!j_.is_object() || !j_.contains(key)) fail_at(where_ + "." + key, "missing");
     return Reader(j_.at(key), where_ + "." + key);
   }
   template <typename T>
@@ -45,35 +86,56 @@ class Reader {
     try {
       return r.j_.get<T>();
     } catch (const nlohmann::json::exception&) {
-      fail(key, "has the wrong type");
+      fail_at(r.where_, "has the wrong type");
     }
   }
+  int64_t integer(const std::string& key, int64_t lo, int64_t hi) const {
+    const Reader r = at(key);
+    return whole_number(r.j_, r.where_, lo, hi);
+  }
+  std::vector<int64_t> integers(const std::string& key, int64_t lo, int64_t hi) const {
+    const Reader r = at(key);
+    return whole_numbers(r.j_, r.where_, lo, hi, kMaxLayers);
+  }
+  // Exactly `count` finite numbers.
+  std::vector<double> numbers(const std::string& key, std::size_t count) const {
+    const Reader r = at(key);
+    if (!r.j_.is_array() || r.j_.size() != count)
+      fail_at(r.where_, "expected a list of " + std::to_string(count) + " numbers");
+    std::vector<double> out;
+    for (std::size_t i = 0; i < count; ++i) {
+      const Json& x = r.j_[i];
+      if (!x.is_number() || !std::isfinite(x.get<double>()))
+        fail_at(r.where_ + "[" + std::to_string(i) + "]", "expected a finite number, got " + x.dump());
+      out.push_back(x.get<double>());
+    }
+    return out;
+  }
   const Json& json() const { return j_; }
+  const std::string& where() const { return where_; }
 
  private:
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw std::runtime_error(where_ + "." + key + ": " + what);
-  }
   const Json& j_;
   std::string where_;
 };
 
 PointEncoderOptions read_encoder(const Reader& r) {
   PointEncoderOptions o;
-  o.hidden = r.get<std::vector<int64_t>>("hidden");
-  o.features = r.get<int64_t>("features");
-  o.k = r.get<int64_t>("k");
+  o.hidden = r.integers("hidden", 1, kMaxWidth);
+  o.features = r.integer("features", 1, kMaxWidth);
+  o.k = r.integer("k", 1, kMaxNeighbours);
   o.xyz_skip = r.get<bool>("xyz_skip");
   return o;
 }
 PanelDecoderOptions read_decoder(const Reader& r) {
   PanelDecoderOptions o;
-  o.code = r.get<int64_t>("code");
-  o.hidden = r.get<int64_t>("hidden");
-  o.layers = r.get<int64_t>("layers");
-  o.max_edges = r.get<int64_t>("max_edges");
-  o.edge_features = r.get<int64_t>("edge_features");
-  o.placement = r.get<int64_t>("placement");
+  o.code = r.integer("code", 1, kMaxWidth);
+  o.hidden = r.integer("hidden", 1, kMaxWidth);
+  o.layers = r.integer("layers", 1, kMaxLayers);
+  o.max_edges = r.integer("max_edges", 3, kMaxEdges);
+  o.edge_features = r.integer("edge_features", 4, 8);  // 4, or 8 with the baseline's stitch tags
+  if (o.edge_features != 4 && o.edge_features != 8) fail_at(r.where() + ".edge_features", "expected 4 or 8");
+  o.placement = r.integer("placement", 7, 7);
   return o;
 }
 
@@ -113,12 +175,17 @@ ShapeModelInfo read_shape_info(const Json& j, const fs::path& file) {
   ShapeModelInfo info;
   info.classes = PanelClasses::parse(r.at("panel_classes").json().dump(), file.string() + ": panel_classes");
   info.stats = parse_standardization(r.at("standardization").json().dump(), file.string());
-  info.presence_groups.groups = r.get<std::vector<std::vector<int>>>("presence_groups");
-  for (const auto& group : info.presence_groups.groups)
-    for (int slot : group)
-      if (slot < 0 || slot >= info.classes.size())
-        throw std::runtime_error(file.string() + ": presence_groups: slot " + std::to_string(slot) +
-                                 " is not one of the " + std::to_string(info.classes.size()) + " panel classes");
+  const Reader groups = r.at("presence_groups");
+  if (!groups.json().is_array()) fail_at(groups.where(), "expected a list of lists of panel slots");
+  for (std::size_t g = 0; g < groups.json().size(); ++g) {
+    const std::vector<int64_t> slots = whole_numbers(groups.json()[g], groups.where() + "[" + std::to_string(g) + "]",
+                                                     0, info.classes.size() - 1, std::size_t(info.classes.size()));
+    info.presence_groups.groups.emplace_back(slots.begin(), slots.end());
+  }
+  if (!info.stats.rotation_reference.empty() && int(info.stats.rotation_reference.size()) != info.classes.size())
+    throw std::runtime_error(file.string() + ": standardization.rotation_reference: " +
+                             std::to_string(info.stats.rotation_reference.size()) + " references for " +
+                             std::to_string(info.classes.size()) + " panel classes");
   info.training_json = r.at("training").json().dump();
   return info;
 }
@@ -234,8 +301,8 @@ LoadedNeuralTailor load_neuraltailor(const fs::path& folder) {
   const Reader sizes = Reader(j, file.string() + ":").at("sizes");
   NeuralTailorOptions o;
   o.encoder = read_encoder(sizes.at("encoder"));
-  o.attention_hidden = sizes.get<std::vector<int64_t>>("attention_hidden");
-  o.panel_classes = sizes.get<int64_t>("panel_classes");
+  o.attention_hidden = sizes.integers("attention_hidden", 1, kMaxWidth);
+  o.panel_classes = sizes.integer("panel_classes", 1, kMaxPanelClasses);
   o.decoder = read_decoder(sizes.at("decoder"));
   LoadedNeuralTailor out{NeuralTailor(o), read_shape_info(j, file)};
   read_weights(folder, *out.model);
@@ -248,8 +315,8 @@ LoadedLstmBaseline load_lstm_baseline(const fs::path& folder) {
   const Reader sizes = Reader(j, file.string() + ":").at("sizes");
   LstmBaselineOptions o;
   o.encoder = read_encoder(sizes.at("encoder"));
-  o.panel_classes = sizes.get<int64_t>("panel_classes");
-  o.pattern_lstm_layers = sizes.get<int64_t>("pattern_lstm_layers");
+  o.panel_classes = sizes.integer("panel_classes", 1, kMaxPanelClasses);
+  o.pattern_lstm_layers = sizes.integer("pattern_lstm_layers", 1, kMaxLayers);
   o.stitch_tags = sizes.get<bool>("stitch_tags");
   o.decoder = read_decoder(sizes.at("decoder"));
   LoadedLstmBaseline out{LstmBaseline(o), read_shape_info(j, file)};
@@ -261,12 +328,15 @@ LoadedStitchMlp load_stitch_mlp(const fs::path& folder) {
   const Json j = expect_architecture(folder, "stitch_mlp");
   const Reader r(j, (folder / kDescription).string() + ":");
   StitchMlpOptions o;
-  o.in = r.at("sizes").get<int64_t>("in");
-  o.hidden = r.at("sizes").get<std::vector<int64_t>>("hidden");
+  o.in = r.at("sizes").integer("in", 16, 16);
+  o.hidden = r.at("sizes").integers("hidden", 1, kMaxWidth);
   StitchModelInfo info;
-  info.feature_min = r.get<std::vector<double>>("feature_min");
-  info.feature_range = r.get<std::vector<double>>("feature_range");
+  info.feature_min = r.numbers("feature_min", std::size_t(o.in));
+  info.feature_range = r.numbers("feature_range", std::size_t(o.in));
+  for (std::size_t i = 0; i < info.feature_range.size(); ++i)
+    if (!(info.feature_range[i] > 0)) fail_at(r.where() + ".feature_range[" + std::to_string(i) + "]", "must be > 0");
   info.threshold = j.contains("threshold") ? r.get<double>("threshold") : 0.5;
+  if (!(info.threshold > 0 && info.threshold < 1)) fail_at(r.where() + ".threshold", "must lie between 0 and 1");
   info.training_json = r.at("training").json().dump();
   if (j.contains("seams")) {
     const std::string where = (folder / kDescription).string() + ": seams";

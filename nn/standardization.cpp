@@ -27,15 +27,18 @@ torch::Tensor apply(const torch::Tensor& x, const std::array<double, N>& shift, 
 double spread_or_one(double spread) { return spread > 1e-12 && std::isfinite(spread) ? spread : 1.0; }
 
 template <std::size_t N>
-void read_array(const nlohmann::json& object, const char* key, std::array<double, N>& out, const std::string& source) {
+void read_array(const nlohmann::json& object, const char* key, std::array<double, N>& out, const std::string& source,
+                bool positive = false) {
   const auto it = object.find(key);
   if (it == object.end() || !it->is_array() || it->size() != N)
     throw std::runtime_error(source + ": standardization." + key + ": expected a list of " + std::to_string(N) +
                              " numbers");
   for (std::size_t i = 0; i < N; ++i) {
-    if (!(*it)[i].is_number())
-      throw std::runtime_error(source + ": standardization." + key + "[" + std::to_string(i) + "]: expected a number");
-    out[i] = (*it)[i].get<double>();
+    const double x = (*it)[i].is_number() ? (*it)[i].get<double>() : std::nan("");
+    if (!std::isfinite(x) || (positive && !(x > 0)))
+      throw std::runtime_error(source + ": standardization." + key + "[" + std::to_string(i) + "]: expected a " +
+                               (positive ? "positive" : "finite") + " number, got " + (*it)[i].dump());
+    out[i] = x;
   }
 }
 
@@ -179,11 +182,11 @@ Standardization parse_standardization(const std::string& json_text, const std::s
   if (!j.is_object()) throw std::runtime_error(source + ": standardization: expected an object");
   Standardization s;
   read_array(j, "point_mean", s.point_mean, source);
-  read_array(j, "point_std", s.point_std, source);
+  read_array(j, "point_std", s.point_std, source, /*positive=*/true);
   read_array(j, "edge_mean", s.edge_mean, source);
-  read_array(j, "edge_std", s.edge_std, source);
+  read_array(j, "edge_std", s.edge_std, source, /*positive=*/true);
   read_array(j, "placement_min", s.placement_min, source);
-  read_array(j, "placement_range", s.placement_range, source);
+  read_array(j, "placement_range", s.placement_range, source, /*positive=*/true);
   if (j.contains("rotation_reference")) {
     const auto& refs = j["rotation_reference"];
     if (!refs.is_array()) throw std::runtime_error(source + ": standardization.rotation_reference: expected a list");

@@ -105,6 +105,47 @@ TEST(ModelFile, MismatchedSizesAreReported) {
   EXPECT_THROW(load_neuraltailor(dir.path() / "missing"), std::exception);
 }
 
+// Sizes come from a file anyone can edit: each is checked to be a whole number
+// in range before it sizes a network (a width of 10^9 would take all memory;
+// 12.5 would be cut to 12 silently), and the statistics to be finite.
+TEST(ModelFile, SizesAndStatisticsOutOfRangeAreRefusedNamingTheKey) {
+  test::ScratchDir dir;
+  NeuralTailor model(test::small_neuraltailor());
+  ShapeModelInfo info;
+  info.presence_groups.groups = {{0, 2}};
+  save_model(dir.path() / "m", model, info);
+  auto refusal = [&](const std::string& from, const std::string& to) {
+    test::ScratchDir copy;
+    std::filesystem::copy(dir.path() / "m", copy.path() / "m");
+    edit_description(copy.path() / "m", from, to);
+    try {
+      load_neuraltailor(copy.path() / "m");
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      const std::string file = (copy.path() / "m" / "model.json").string() + ":";
+      return what.rfind(file, 0) == 0 ? what.substr(file.size()) : what;
+    }
+    return std::string("loaded");
+  };
+  EXPECT_EQ(refusal("\"k\": 5", "\"k\": 1000000"),
+            ".sizes.encoder.k: expected a whole number from 1 to 128, got 1000000");
+  EXPECT_EQ(refusal("\"features\": 12", "\"features\": 12.5"),
+            ".sizes.encoder.features: expected a whole number from 1 to 2048, got 12.5");
+  EXPECT_EQ(refusal("\"layers\": 2", "\"layers\": -3"),
+            ".sizes.decoder.layers: expected a whole number from 1 to 16, got -3");
+  EXPECT_EQ(refusal("\"placement\": 7", "\"placement\": 6"),
+            ".sizes.decoder.placement: expected a whole number from 7 to 7, got 6");
+  EXPECT_EQ(refusal("\"panel_classes\": 23", "\"panel_classes\": 18446744073709551615"),
+            ".sizes.panel_classes: expected a whole number from 1 to 256, got 18446744073709551615");
+  EXPECT_EQ(refusal("[\n    [\n      0,\n      2", "[\n    [\n      0,\n      23"),
+            ".presence_groups[0][1]: expected a whole number from 0 to 22, got 23");
+  EXPECT_NE(refusal("\"point_std\": [\n      1.0", "\"point_std\": [\n      0.0")
+                .find("point_std[0]: expected a positive number, got 0.0"),
+            std::string::npos);
+  // The file as saved loads.
+  EXPECT_EQ(refusal("\"k\": 5", "\"k\": 5"), "loaded");
+}
+
 TEST(ModelFile, AModelOfTheEarlierRepresentationIsRefusedWithAClearError) {
   test::ScratchDir dir;
   NeuralTailor model(test::small_neuraltailor());
