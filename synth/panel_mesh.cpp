@@ -76,7 +76,11 @@ PanelTriangulation triangulate(const Panel& panel, const std::vector<int>& count
     throw PatternError("panel '" + panel.name + "': its sampled outline crosses itself and cannot be meshed");
   }
   // Boundary segments are never split: the stitches rely on their vertex counts.
-  CGAL::refine_Delaunay_mesh_2_without_edge_refinement(cdt, Criteria(o.aspect_bound, o.edge_cm * o.max_edge_ratio));
+  // The overload with seeds, given none (the same meshing): the one without
+  // reads CGAL's seed mark before setting it (undefined behaviour, UBSan).
+  const std::vector<Cdt::Point> no_seeds;
+  CGAL::refine_Delaunay_mesh_2_without_edge_refinement(cdt, no_seeds.begin(), no_seeds.end(),
+                                                       Criteria(o.aspect_bound, o.edge_cm * o.max_edge_ratio), false);
   for (auto v = cdt.finite_vertices_begin(); v != cdt.finite_vertices_end(); ++v) {
     if (index.count(v)) continue;
     index[v] = static_cast<int>(out.points.size());
