@@ -61,6 +61,12 @@ endif()
 
 if(NEURALTAILOR_WITH_PCL)
   find_package(PCL 1.12 REQUIRED COMPONENTS common io filters kdtree search sample_consensus surface)
+  # Debian's PCL is built as C++14, where Eigen gives its clouds and points a
+  # class operator new/delete (aligned malloc/free); in C++17 Eigen leaves
+  # them to the global ones. Code that includes PCL uses PCL's choice, or a
+  # cloud PCL allocates is freed by the other allocator (AddressSanitizer:
+  # alloc-dealloc-mismatch, in PCL's EarClipping).
+  list(APPEND PCL_DEFINITIONS -DEIGEN_HAS_CXX17_OVERALIGN=0)
   add_subdirectory(scan)
   add_subdirectory(stages)
   add_subdirectory(apps)
