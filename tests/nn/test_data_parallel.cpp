@@ -51,7 +51,7 @@ torch::Tensor gradient(DataParallel* parallel) {
   for (const auto& x : s) tensors.push_back(x.tensors), clouds.push_back(x.points);
   const Standardization stats = fit_standardization(tensors, clouds);
   torch::manual_seed(5);
-  ShapeModel model(NeuralTailor(test::small_neuraltailor()));
+  ShapeModel model{NeuralTailor(test::small_neuraltailor())};
   model.module().train();
   batch_gradients(model, s, {0, 1, 2, 3, 4}, stats, LossScale::of(tensors), PointDraw{48, 0, nullptr}, 0, {}, parallel);
   std::vector<torch::Tensor> grads;
