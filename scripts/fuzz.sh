@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
 # Builds the libFuzzer targets (fuzz/: the scan readers, specification.json,
-# pipeline YAML) with clang, AddressSanitizer and UBSan into build-fuzz/, and
+# pipeline YAML, model.json) with clang, AddressSanitizer and UBSan into build-fuzz/, and
 # runs each for SECONDS (default 30) from a seed corpus of the repository's
 # own files. Inputs that once crashed a reader (fuzz/regressions/<target>/)
 # are run first. A crash leaves its input in build-fuzz/artifacts/ and fails.
@@ -16,8 +16,8 @@ seconds=${1:-30}
 build=${FUZZ_BUILD_DIR:-build-fuzz}
 bash scripts/setup.sh
 CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DNEURALTAILOR_FUZZ=ON \
-  -DNEURALTAILOR_WITH_TORCH=OFF -DNEURALTAILOR_WITH_SYNTH=OFF -DNEURALTAILOR_BUILD_TESTS=ON > /dev/null
-targets=(fuzz_scan fuzz_specification fuzz_config)
+  -DNEURALTAILOR_WITH_TORCH=ON -DNEURALTAILOR_WITH_SYNTH=ON -DNEURALTAILOR_BUILD_TESTS=ON > /dev/null
+targets=(fuzz_scan fuzz_specification fuzz_config fuzz_model)
 cmake --build "$build" -j "${JOBS:-2}" --target "${targets[@]}"
 
 corpus=$build/corpus
@@ -41,6 +41,8 @@ for i, f in enumerate(sorted(glob.glob("tests/data/specs/*.json") + glob.glob("e
     put("fuzz_specification", "%03d.json" % i, open(f, "rb").read())
 for i, f in enumerate(sorted(glob.glob("configs/**/*.yaml", recursive=True) + glob.glob("tests/data/configs/*.yaml"))):
     put("fuzz_config", "%03d.yaml" % i, open(f, "rb").read())
+for i, f in enumerate(sorted(glob.glob("models/*/*/model.json"))):
+    put("fuzz_model", "%03d.json" % i, open(f, "rb").read())
 PY
 
 status=0
