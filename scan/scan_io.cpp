@@ -287,18 +287,26 @@ std::size_t obj_face_line(const fs::path& file, std::size_t face) {
 // PCL's OBJ reader takes the values of "v", "vn" and "vt" lines by position
 // without counting them: a vertex line with two numbers crashed it (found by
 // fuzz/fuzz_scan). Each such line must hold numbers, as many as the format
-// allows; a face, vertex references. Returns whether the file names material
-// libraries ("mtllib" lines), which PCL would go and read.
+// allows; a face, vertex references. Returns whether PCL must be given a
+// copy (ObjForPcl): when the file names material libraries ("mtllib" lines),
+// which PCL would go and read, or has a line of only blanks (" ", or "\r" in a
+// file with Windows line ends), which PCL's reader takes for the line before
+// it: a second vertex "v" line, written past the end of the cloud it sized
+// from the vertex count (heap corruption, found by fuzz/fuzz_scan).
 bool check_obj(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::string line, key, token;
   std::size_t number = 0;
-  bool materials = false;
+  bool copy = false;
   while (std::getline(in, line)) {
     ++number;
     std::istringstream words(line);
-    if (!(words >> key) || key[0] == '#') continue;
-    if (key.compare(0, 6, "mtllib") == 0) materials = true;
+    if (!(words >> key)) {
+      copy = copy || !line.empty();
+      continue;
+    }
+    if (key[0] == '#') continue;
+    if (key.compare(0, 6, "mtllib") == 0) copy = true;
     std::size_t least = 0, most = 0;
     if (key == "v")
       least = 3, most = 7;  // x y z [w], or x y z r g b [a]
@@ -324,16 +332,16 @@ bool check_obj(const fs::path& file) {
                       : least == most ? std::to_string(least)
                                       : std::to_string(least) + " to " + std::to_string(most)));
   }
-  return materials;
+  return copy;
 }
 
-// A copy of an OBJ with its "mtllib" lines made comments (same line numbers),
-// removed when it goes: the geometry needs no materials, and PCL's material
-// reader hung on a named file it could not make sense of (found by
-// fuzz/fuzz_scan).
-class ObjWithoutMaterials {
+// A copy of an OBJ for PCL's reader, removed when it goes, with the same line
+// numbers: "mtllib" lines made comments (the geometry needs no materials, and
+// PCL's material reader hung on a named file it could not make sense of) and
+// lines of only blanks made empty (see check_obj).
+class ObjForPcl {
  public:
-  explicit ObjWithoutMaterials(const fs::path& file) {
+  explicit ObjForPcl(const fs::path& file) {
     static std::atomic<unsigned> serial{0};
     path_ = fs::temp_directory_path() /
             ("neuraltailor_obj_" + std::to_string(::getpid()) + "_" + std::to_string(serial++) + ".obj");
@@ -341,18 +349,21 @@ class ObjWithoutMaterials {
     std::ofstream out(path_, std::ios::binary | std::ios::trunc);
     std::string line;
     while (std::getline(in, line)) {
-      const auto start = line.find_first_not_of(" \t");
-      if (start != std::string::npos && line.compare(start, 6, "mtllib") == 0) line = "#";
+      const auto start = line.find_first_not_of(" \t\r\v\f");
+      if (start == std::string::npos)
+        line.clear();
+      else if (line.compare(start, 6, "mtllib") == 0)
+        line = "#";
       out << line << '\n';
     }
-    if (!out.flush()) fail(file, "could not copy it without its material lines to " + path_.string());
+    if (!out.flush()) fail(file, "could not copy it for PCL's reader to " + path_.string());
   }
-  ~ObjWithoutMaterials() {
+  ~ObjForPcl() {
     std::error_code ec;
     fs::remove(path_, ec);
   }
-  ObjWithoutMaterials(const ObjWithoutMaterials&) = delete;
-  ObjWithoutMaterials& operator=(const ObjWithoutMaterials&) = delete;
+  ObjForPcl(const ObjForPcl&) = delete;
+  ObjForPcl& operator=(const ObjForPcl&) = delete;
   const fs::path& path() const { return path_; }
 
  private:
@@ -625,7 +636,7 @@ Scan read_scan(const fs::path& file, double to_cm) {
   pcl::PointCloud<pcl::PointXYZ> points;
   std::vector<pcl::Vertices> polygons;
   if (ext == ".ply" || ext == ".obj") {
-    std::optional<ObjWithoutMaterials> copy;
+    std::optional<ObjForPcl> copy;
     if (ext == ".ply")
       check_ply(file);
     else if (check_obj(file))

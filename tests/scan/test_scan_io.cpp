@@ -324,6 +324,25 @@ TEST(ScanIO, APcdHeaderIsCheckedBeforePclReadsIt) {
   EXPECT_EQ(read_scan(good).cloud->size(), 2u);
 }
 
+// PCL's OBJ reader takes a line of only blanks (" ", or "\r" between the
+// Windows line ends of an empty line) for the line before it: it read a
+// vertex twice and wrote the last one past the end of the cloud (heap
+// corruption, found by fuzz/fuzz_scan). Such lines reach PCL empty.
+TEST(ScanIO, BlankLinesOfAnObjWithWindowsLineEndsAreNotReadAsVertices) {
+  const fs::path dir = test::temp_dir("obj_blank_lines");
+  const fs::path file =
+      test::write_text(dir / "crlf.obj", "v 0 0 0\r\n\r\nv 10 0 0\r\n \r\nv 0 10 0\r\n\t\r\nv 0 0 10\r\n\r\n");
+  const Scan s = read_scan(file);
+  ASSERT_TRUE(s.cloud);
+  ASSERT_EQ(s.cloud->size(), 4u);
+  const float expected[4][3] = {{0, 0, 0}, {10, 0, 0}, {0, 10, 0}, {0, 0, 10}};
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_EQ((*s.cloud)[i].x, expected[i][0]) << i;
+    EXPECT_EQ((*s.cloud)[i].y, expected[i][1]) << i;
+    EXPECT_EQ((*s.cloud)[i].z, expected[i][2]) << i;
+  }
+}
+
 TEST(ScanIO, AFacelessObjIsACloud) {
   const Scan s = read_scan(data / "bad/no_faces.obj");
   EXPECT_FALSE(s.mesh);
