@@ -546,6 +546,11 @@ void check_pcd(const fs::path& file) {
       fail(file, "the PCD header's TYPE \"" + shortened(type) + "\" is not F, I or U");
     if (size != 1 && size != 2 && size != 4 && size != 8)
       fail(file, "the PCD header's SIZE " + std::to_string(size) + " is not 1, 2, 4 or 8");
+    // PCL writes each ASCII value with its TYPE's width: a 2-byte F wrote past
+    // the end of the cloud (heap corruption, found by fuzz/fuzz_scan).
+    if (type == "F" && size != 4 && size != 8)
+      fail(file, "the PCD header's field " + fields[f] + " is TYPE F (floating point) with SIZE " +
+                     std::to_string(size) + ", expected 4 or 8");
     point_bytes += size * count;
     values += count;
   }

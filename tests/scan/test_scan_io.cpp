@@ -319,6 +319,12 @@ TEST(ScanIO, APcdHeaderIsCheckedBeforePclReadsIt) {
                                           "VERSION 0.7\nFIELDS x y z\nSIZE 4 4\nTYPE F F F\n"
                                           "WIDTH 1\nHEIGHT 1\nDATA ascii\n1 2 3\n");
   EXPECT_EQ(error_of(sizes), sizes.string() + ": the PCD header's SIZE has 2 entries for 3 fields");
+  // A 2-byte float: PCL wrote 4 bytes per value past the cloud it sized (found by fuzz/fuzz_scan).
+  const fs::path half = test::write_text(dir / "half.pcd",
+                                         "VERSION 0.7\nFIELDS x y z\nSIZE 2 4 4\nTYPE F F F\n"
+                                         "WIDTH 2\nHEIGHT 1\nDATA ascii\n1 2 3\n4 5 6\n");
+  EXPECT_EQ(error_of(half),
+            half.string() + ": the PCD header's field x is TYPE F (floating point) with SIZE 2, expected 4 or 8");
   const fs::path good =
       test::write_text(dir / "good.pcd", head + "WIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n1 2 3\n4 5 6\n");
   EXPECT_EQ(read_scan(good).cloud->size(), 2u);
