@@ -45,6 +45,8 @@ for i, f in enumerate(sorted(glob.glob("models/*/*/model.json"))):
     put("fuzz_model", "%03d.json" % i, open(f, "rb").read())
 PY
 
+# -timeout=60: a pipeline with synth.drape loads the body once per process,
+# about 40 s under the sanitizers; a hang still fails.
 status=0
 for t in "${targets[@]}"; do
   regressions=fuzz/regressions/$t
@@ -59,7 +61,7 @@ for t in "${targets[@]}"; do
     limit=(-max_total_time="$seconds")
     echo "fuzz: $t for $seconds s"
   fi
-  if ! "$build/fuzz/$t" "$corpus/$t" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+  if ! "$build/fuzz/$t" "$corpus/$t" "${limit[@]}" -timeout=60 -rss_limit_mb=2048 -max_len=65536 \
         -artifact_prefix="$artifacts/$t-" -print_final_stats=1 > "$build/$t.log" 2>&1; then
     echo "fuzz: $t found a crash (log: $build/$t.log; input: $(ls "$artifacts"/$t-* 2>/dev/null | head -1))"
     status=1
