@@ -253,7 +253,9 @@ void check_ascii_ply_data(const fs::path& file, std::istream& in, const PlyHeade
 void check_ply(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   const PlyHeader h = read_ply_header(file, in);
-  if (!h.ended) return;  // not a header we can read: PCL says what is wrong
+  // PCL reads on without one and bound a reference to the first of no
+  // vertices (UBSan; found by fuzz/fuzz_scan).
+  if (!h.ended) fail(file, "its PLY header has no end_header line (in its first 64 KiB)");
   if (std::none_of(h.elements.begin(), h.elements.end(),
                    [](const PlyHeader::Element& e) { return e.name == "vertex"; }))
     fail(file, "its PLY header declares no vertex element (elements: " +

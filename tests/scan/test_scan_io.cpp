@@ -330,6 +330,15 @@ TEST(ScanIO, APcdHeaderIsCheckedBeforePclReadsIt) {
   EXPECT_EQ(read_scan(good).cloud->size(), 2u);
 }
 
+// PCL read on past a header with no end_header and bound a reference to the
+// first of no vertices (UBSan; found by fuzz/fuzz_scan).
+TEST(ScanIO, APlyHeaderWithoutEndHeaderIsRefused) {
+  const fs::path dir = test::temp_dir("ply_no_end");
+  const fs::path file =
+      test::write_text(dir / "open.ply", "ply\nformat ascii 1.0\nelement vertex 000\nobj_info float \n");
+  EXPECT_EQ(error_of(file), file.string() + ": its PLY header has no end_header line (in its first 64 KiB)");
+}
+
 // PCL's OBJ reader takes a line of only blanks (" ", or "\r" between the
 // Windows line ends of an empty line) for the line before it: it read a
 // vertex twice and wrote the last one past the end of the cloud (heap
