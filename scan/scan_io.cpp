@@ -32,6 +32,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <vector>
 #include <set>
@@ -72,15 +73,25 @@ int pcl_read(const fs::path& file, Read read) {
   }
 }
 
+std::string shortened(std::string line) {
+  if (line.size() > 60) line = line.substr(0, 57) + "...";
+  return line;
+}
+
 bool is_number(const std::string& token) {
   char* end = nullptr;
   std::strtod(token.c_str(), &end);
   return end != token.c_str() && *end == '\0';
 }
 
-std::string shortened(std::string line) {
-  if (line.size() > 60) line = line.substr(0, 57) + "...";
-  return line;
+// What is wrong with a number of a text scan, or "" when nothing is. PCL keeps
+// coordinates in 32-bit floats, and its readers turn a larger number into 0
+// or NaN without a word.
+std::string number_problem(const std::string& token) {
+  if (!is_number(token)) return "\"" + shortened(token) + "\" is not a number";
+  const double v = std::strtod(token.c_str(), nullptr);
+  if (std::isnan(v) || std::abs(v) <= double(std::numeric_limits<float>::max())) return "";
+  return "\"" + shortened(token) + "\" is beyond the range of the 32-bit numbers a scan is read into (3.4e38)";
 }
 
 // The columns of an ASCII cloud, from its first line; every line must hold
@@ -104,6 +115,8 @@ size_t ascii_columns(const fs::path& file) {
     bool numbers = true;
     while (tokens >> t) {
       ++n;
+      if (const std::string problem = number_problem(t); is_number(t) && !problem.empty())
+        fail(file, "line " + std::to_string(number) + ": " + problem);
       numbers = numbers && is_number(t);
     }
     if (columns == 0) columns = n;
@@ -113,6 +126,60 @@ size_t ascii_columns(const fs::path& file) {
     }
   }
   return columns;
+}
+
+// The x, y and z of every point of a PCL blob, whatever number type the file
+// gave them. pcl::fromPCLPointCloud2 maps only fields stored as float, and
+// leaves double coordinates (Open3D's PLY, a PCD of TYPE F SIZE 8) at 0.
+pcl::PointCloud<pcl::PointXYZ> xyz_of(const fs::path& file, const pcl::PCLPointCloud2& blob) {
+  const pcl::PCLPointField* axis[3] = {nullptr, nullptr, nullptr};
+  for (const auto& f : blob.fields)
+    for (int a = 0; a < 3; ++a)
+      if (f.name == std::string(1, char('x' + a))) axis[a] = &f;
+  if (!axis[0] || !axis[1] || !axis[2]) fail(file, "its points have no x, y and z");
+  auto value = [&](const std::uint8_t* at, const pcl::PCLPointField& f) -> double {
+    auto get = [at](auto v) {
+      std::memcpy(&v, at, sizeof v);
+      return double(v);
+    };
+    switch (f.datatype) {
+      case pcl::PCLPointField::INT8: return get(std::int8_t());
+      case pcl::PCLPointField::UINT8: return get(std::uint8_t());
+      case pcl::PCLPointField::INT16: return get(std::int16_t());
+      case pcl::PCLPointField::UINT16: return get(std::uint16_t());
+      case pcl::PCLPointField::INT32: return get(std::int32_t());
+      case pcl::PCLPointField::UINT32: return get(std::uint32_t());
+      case pcl::PCLPointField::FLOAT32: return get(float());
+      case pcl::PCLPointField::FLOAT64: return get(double());
+      default: fail(file, "field " + f.name + " has a number type PCL did not say");
+    }
+  };
+  const std::size_t size_of[] = {0, 1, 1, 2, 2, 4, 4, 4, 8};
+  for (const auto* f : axis)
+    if (f->datatype < 1 || f->datatype > 8 || f->offset + size_of[f->datatype] > blob.point_step)
+      fail(file, "field " + f->name + " does not fit in its point");
+  const std::size_t row = std::max<std::size_t>(blob.row_step, std::size_t(blob.width) * blob.point_step);
+  if (blob.data.size() < std::size_t(blob.height) * row)
+    fail(file, "the file is truncated: fewer point data than its header declares");
+  pcl::PointCloud<pcl::PointXYZ> cloud;
+  cloud.reserve(std::size_t(blob.width) * blob.height);
+  for (std::size_t r = 0; r < blob.height; ++r)
+    for (std::size_t c = 0; c < blob.width; ++c) {
+      const std::uint8_t* point = blob.data.data() + r * row + c * blob.point_step;
+      float xyz[3];
+      for (int a = 0; a < 3; ++a) {
+        const double v = value(point + axis[a]->offset, *axis[a]);
+        if (std::isfinite(v) && std::abs(v) > double(std::numeric_limits<float>::max())) {
+          std::ostringstream why;
+          why << "point " << cloud.size() << " has a coordinate (" << v
+              << ") beyond the range of the 32-bit numbers a scan is read into (3.4e38)";
+          fail(file, why.str());
+        }
+        xyz[a] = float(v);
+      }
+      cloud.push_back(pcl::PointXYZ(xyz[0], xyz[1], xyz[2]));
+    }
+  return cloud;
 }
 
 pcl::PointCloud<pcl::PointXYZ> read_ascii(const fs::path& file) {
@@ -137,9 +204,7 @@ pcl::PointCloud<pcl::PointXYZ> read_ascii(const fs::path& file) {
   int version = 0;
   if (pcl_read(file, [&] { return reader.read(file.string(), blob, origin, orientation, version); }) < 0)
     fail(file, "PCL could not read the points (malformed ASCII cloud)");
-  pcl::PointCloud<pcl::PointXYZ> cloud;
-  pcl::fromPCLPointCloud2(blob, cloud);
-  return cloud;
+  return xyz_of(file, blob);
 }
 
 struct PlyHeader {
@@ -235,9 +300,8 @@ void check_ascii_ply_data(const fs::path& file, std::istream& in, const PlyHeade
       if (!next_data_line()) return;  // fewer lines than declared: PCL's read fails and says so
       std::istringstream tokens(line);
       while (tokens >> token)
-        if (!is_number(token))
-          fail(file, "line " + std::to_string(number) + " (" + e.name + " " + std::to_string(k) + "): \"" +
-                         shortened(token) + "\" is not a number");
+        if (const std::string problem = number_problem(token); !problem.empty())
+          fail(file, "line " + std::to_string(number) + " (" + e.name + " " + std::to_string(k) + "): " + problem);
     }
   if (next_data_line())
     fail(file, "line " + std::to_string(number) + ": more data than its header declares (" + declared_counts(h) +
@@ -321,11 +385,11 @@ bool check_obj(const fs::path& file) {
     std::size_t n = 0;
     while (words >> token) {
       ++n;
-      const bool ok =
-          key == "f" ? (token.find_first_of("0123456789") == (token[0] == '-' ? 1u : 0u)) : is_number(token);
-      if (!ok)
-        fail(file, "line " + std::to_string(number) + ": \"" + shortened(token) + "\" is not " +
-                       (key == "f" ? "a vertex reference" : "a number"));
+      if (key == "f" && token.find_first_of("0123456789") != (token[0] == '-' ? 1u : 0u))
+        fail(file, "line " + std::to_string(number) + ": \"" + shortened(token) + "\" is not a vertex reference");
+      if (key != "f")
+        if (const std::string problem = number_problem(token); !problem.empty())
+          fail(file, "line " + std::to_string(number) + ": " + problem);
     }
     if (key == "f" ? n < 3 : (n < least || n > most))
       fail(file, "line " + std::to_string(number) + ": \"" + key + "\" with " + std::to_string(n) +
@@ -417,7 +481,7 @@ void check_stl(const fs::path& file) {
   auto numbers = [&](std::istringstream& words, const std::string& what, int expected) {
     int n = 0;
     while (words >> token) {
-      if (!is_number(token)) at("\"" + shortened(token) + "\" is not a number");
+      if (const std::string problem = number_problem(token); !problem.empty()) at(problem);
       ++n;
     }
     if (n != expected)
@@ -654,17 +718,17 @@ Scan read_scan(const fs::path& file, double to_cm) {
                            : pcl::io::loadOBJFile((copy ? copy->path() : file).string(), poly);
     });
     if (rc < 0) fail(file, "PCL could not read the file (malformed or truncated " + ext.substr(1) + ")");
-    if (poly.cloud.data.size() < size_t(poly.cloud.width) * poly.cloud.height * poly.cloud.point_step)
-      fail(file, "the file is truncated: fewer vertex data than its header declares");
-    pcl::fromPCLPointCloud2(poly.cloud, points);
+    points = xyz_of(file, poly.cloud);
     polygons = std::move(poly.polygons);
   } else if (ext == ".stl") {
     check_stl(file);
     read_stl(file, points, polygons);
   } else if (ext == ".pcd") {
     check_pcd(file);
-    if (pcl_read(file, [&] { return pcl::io::loadPCDFile(file.string(), points); }) < 0)
+    pcl::PCLPointCloud2 blob;
+    if (pcl_read(file, [&] { return pcl::io::loadPCDFile(file.string(), blob); }) < 0)
       fail(file, "PCL could not read the file (malformed or truncated pcd)");
+    points = xyz_of(file, blob);
   } else {
     points = read_ascii(file);
   }

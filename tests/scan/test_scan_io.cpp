@@ -188,6 +188,74 @@ TEST(ScanIO, APointTooFarForAGarmentIsRefused) {
                                 "any unit: a damaged file?");
 }
 
+// pcl::fromPCLPointCloud2 maps only float fields: coordinates a file stores
+// as double (Open3D writes its PLY clouds so) came out as zeros.
+TEST(ScanIO, CoordinatesStoredAsDoublesOrIntegersAreReadAsTheyAre) {
+  const fs::path dir = test::temp_dir("doubles");
+  const std::string points = "1.5 -2.25 3\n4 5 6.75\n-7 8 9\n";
+  const fs::path ply = test::write_text(dir / "double.ply",
+                                        "ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\n"
+                                        "property double y\nproperty double z\nend_header\n" + points);
+  const fs::path binary = dir / "double_binary.ply";
+  {
+    std::ofstream out(binary, std::ios::binary);
+    out << "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty double x\nproperty double y\n"
+           "property double z\nend_header\n";
+    const double v[9] = {1.5, -2.25, 3, 4, 5, 6.75, -7, 8, 9};
+    out.write(reinterpret_cast<const char*>(v), sizeof v);
+  }
+  const fs::path pcd = test::write_text(dir / "double.pcd",
+                                        "VERSION 0.7\nFIELDS x y z\nSIZE 8 8 8\nTYPE F F F\nCOUNT 1 1 1\n"
+                                        "WIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA ascii\n" + points);
+  const fs::path ints = test::write_text(dir / "int.pcd",
+                                         "VERSION 0.7\nFIELDS x y z\nSIZE 2 2 2\nTYPE I I I\nCOUNT 1 1 1\n"
+                                         "WIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA ascii\n1 -2 3\n4 5 6\n-7 8 9\n");
+  const float expected[9] = {1.5f, -2.25f, 3, 4, 5, 6.75f, -7, 8, 9};
+  for (const fs::path& f : {ply, binary, pcd, ints}) {
+    const Scan scan = read_scan(f);
+    ASSERT_TRUE(scan.cloud) << f;
+    ASSERT_EQ(scan.cloud->size(), 3u) << f;
+    for (int i = 0; i < 3; ++i) {
+      const auto& p = (*scan.cloud)[size_t(i)];
+      // The integer file holds the values cut to whole numbers.
+      auto want = [&](int k) { return f == ints ? std::trunc(expected[k]) : expected[k]; };
+      EXPECT_EQ(p.x, want(3 * i)) << f;
+      EXPECT_EQ(p.y, want(3 * i + 1)) << f;
+      EXPECT_EQ(p.z, want(3 * i + 2)) << f;
+    }
+  }
+}
+
+// PCL keeps coordinates in floats: it read 3e306 in an XYZ file as 0 and in
+// an ASCII PLY as NaN, and a binary double one overflowed in the conversion.
+TEST(ScanIO, NumbersBeyondWhatAFloatHoldsAreRefusedWhereTheyAre) {
+  const fs::path dir = test::temp_dir("beyond_float");
+  const fs::path xyz = test::write_text(dir / "big.xyz", "0 0 0\n3e306 1 2\n");
+  EXPECT_EQ(error_of(xyz), xyz.string() +
+                               ": line 2: \"3e306\" is beyond the range of the 32-bit numbers a scan is read "
+                               "into (3.4e38)");
+  const fs::path ply = test::write_text(dir / "big.ply",
+                                        "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\n"
+                                        "property float y\nproperty float z\nend_header\n0 0 0\n1 -3e306 2\n");
+  EXPECT_EQ(error_of(ply), ply.string() +
+                               ": line 9 (vertex 1): \"-3e306\" is beyond the range of the 32-bit numbers a "
+                               "scan is read into (3.4e38)");
+  const fs::path obj = test::write_text(dir / "big.obj", "v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n");
+  EXPECT_NE(error_of(obj).find("big.obj: line 2: \"1e39\" is beyond the range"), std::string::npos)
+      << error_of(obj);
+  const fs::path binary = dir / "big_binary.ply";
+  {
+    std::ofstream out(binary, std::ios::binary);
+    out << "ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty double x\nproperty double y\n"
+           "property double z\nend_header\n";
+    const double v[6] = {0, 0, 0, 1, 2, 3e306};
+    out.write(reinterpret_cast<const char*>(v), sizeof v);
+  }
+  EXPECT_EQ(error_of(binary), binary.string() +
+                                  ": point 1 has a coordinate (3e+306) beyond the range of the 32-bit numbers "
+                                  "a scan is read into (3.4e38)");
+}
+
 TEST(ScanIO, XyzLinesThatAreNotPointsAreRefusedWithTheirNumber) {
   const fs::path dir = test::temp_dir("xyz_lines");
   const fs::path text = test::write_text(dir / "text.xyz", "0 0 0\n1 2 3\nsee above\n4 5 6\n");
