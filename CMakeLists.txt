@@ -43,6 +43,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(Threads REQUIRED)
 
 add_subdirectory(garment)
+add_subdirectory(cutting)
 
 option(NEURALTAILOR_WITH_TORCH "Build the networks (nn/)" ON)
 if(NEURALTAILOR_WITH_TORCH AND EXISTS ${PROJECT_SOURCE_DIR}/nn/CMakeLists.txt)

@@ -14,7 +14,7 @@ install(TARGETS neuraltailor_config neuraltailor_core EXPORT neuraltailorTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The command's own libraries: installed for it, not exported (plugins need only the core).
 install(TARGETS neuraltailor_stages LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-foreach(lib neuraltailor_scan neuraltailor_synth neuraltailor_nn)
+foreach(lib neuraltailor_scan neuraltailor_cutting neuraltailor_synth neuraltailor_nn)
   if(TARGET ${lib})
     install(TARGETS ${lib} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   endif()

@@ -1,6 +1,8 @@
 # The default NeuralTailor pipeline: a garment scan in, its sewing pattern out.
 #   neuraltailor run configs/neuraltailor.yaml --input SCANS/ --output PATTERNS/
-# For each input: specification.json and pattern.svg (the pattern), panels.obj
+# For each input: specification.json, pattern.svg (the pattern with a 1 cm
+# seam allowance, notches and grain lines) and pattern.dxf (the same as
+# DXF-AAMA for pattern CAD), panels.obj
 # (the panels placed in 3D, in the input's frame, to overlay on the scan),
 # attention.ply (the points coloured by the panel each was pooled into) and
 # summary.json.
@@ -30,4 +32,4 @@ pipeline:
   - stage: post.symmetry
     with: {pairs: true, self: true, stitch_lengths: true}
   - stage: io.write_pattern
-    with: {formats: [json, svg, obj, attention, summary], source: prediction}
+    with: {formats: [json, svg, dxf, obj, attention, summary], source: prediction}

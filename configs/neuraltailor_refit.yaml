@@ -37,4 +37,4 @@ pipeline:
   - stage: post.refit
     with: {edge_cm: 1.75, cache: ../cache/body}
   - stage: io.write_pattern
-    with: {formats: [json, svg, obj, attention, summary], source: prediction}
+    with: {formats: [json, svg, dxf, obj, attention, summary], source: prediction}

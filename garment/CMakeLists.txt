@@ -1,9 +1,11 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The garment domain library: patterns, placement math, panel classes,
-# specification.json read/write, SVG drawing. Eigen and nlohmann-json only.
+# specification.json read/write, SVG drawing, the pieces of the cutting table.
+# Eigen and nlohmann-json only.
 add_library(neuraltailor_garment SHARED
   alignment.cpp
   chart.cpp
+  cutting.cpp
   atomic_file.cpp
   edge_loops.cpp
   geometry.cpp
@@ -41,6 +43,7 @@ set_target_properties(neuraltailor_garment PROPERTIES
 set(NT_GARMENT_PUBLIC_HEADERS
   alignment.hpp
   chart.hpp
+  cutting.hpp
   process_cache.hpp
   atomic_file.hpp
   edge_loops.hpp

@@ -74,6 +74,8 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& con
   commit_file_atomic(temporary, path);  // flushed to disk, then renamed
 }
 
+std::filesystem::path temporary_path_for(const std::filesystem::path& path) { return temporary_name(path); }
+
 void commit_file_atomic(const std::filesystem::path& temporary, const std::filesystem::path& path) {
   std::string step = "flushing " + temporary.string();
   int error = 0;

@@ -15,6 +15,10 @@ namespace nt {
 // failure the temporary file is removed and `path` is left as it was.
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 
+// A name in the folder of `path` for a library to write a temporary to,
+// never the same twice in a process, nor that of another process.
+std::filesystem::path temporary_path_for(const std::filesystem::path& path);
+
 // For a file another library wrote (PCL's PLY writer, say) to `temporary` in
 // the same folder, after the caller checked it is complete: flushes it to disk
 // and renames it over `path`. Throws nt::FileError naming `path`; on failure the

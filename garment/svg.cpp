@@ -2,6 +2,7 @@
 #include "garment/svg.hpp"
 
 #include "garment/atomic_file.hpp"
+#include "garment/cutting.hpp"
 #include "garment/geometry.hpp"
 
 #include <algorithm>
@@ -110,12 +111,14 @@ struct Layout {
 
 // Shelf packing: tallest panels first, rows about 1.5x as wide as a square of
 // the same area would be.
-Layout lay_out(const Pattern& pattern) {
+Layout lay_out(const Pattern& pattern, double allowance) {
   Layout layout;
   std::vector<Placement> items;
   double area = 0, widest = 0;
   for (const Panel& panel : pattern.panels) {
-    const Box box = panel_box(panel);
+    Box box = panel_box(panel);
+    box.low.array() -= allowance;
+    box.high.array() += allowance;
     items.push_back({&panel, box, Eigen::Vector2d::Zero()});
     area += (box.width() + 2 * kMarginCm) * (box.height() + 2 * kMarginCm);
     widest = std::max(widest, box.width() + 2 * kMarginCm);
@@ -143,7 +146,7 @@ Layout lay_out(const Pattern& pattern) {
 }
 
 void draw_panel(const Placement& placed, const std::map<std::pair<std::string, int>, int>& stitch_of_edge,
-                std::string& svg) {
+                const CuttingPiece* piece, double notch_depth, std::string& svg) {
   const Panel& panel = *placed.panel;
   const Box& box = placed.box;
   // Panel space has y up, the page y down: flip inside the box.
@@ -181,6 +184,24 @@ void draw_panel(const Placement& placed, const std::map<std::pair<std::string, i
               colour + "\">" + std::to_string(stitch->second + 1) + "</text>\n";
   }
   svg += labels;
+  if (piece) {
+    std::string cut;
+    for (const OutlinePoint& p : piece->cut_line) cut += (cut.empty() ? "M " : " L ") + point(local(p.at));
+    svg += "    <path class=\"cut-line\" d=\"" + cut + " Z\"/>\n";
+    for (const Notch& n : piece->notches)
+      svg += "    <path class=\"notch\" d=\"M " + point(local(n.at)) + " L " +
+             point(local(n.at + n.inward * notch_depth)) + "\"/>\n";
+    // An arrow at each end: the grain may be laid either way along the fabric.
+    const Eigen::Vector2d a = local(piece->grain_start), b = local(piece->grain_end);
+    const Eigen::Vector2d along = (b - a).norm() > 0 ? Eigen::Vector2d((b - a).normalized()) : Eigen::Vector2d(0, 1);
+    const Eigen::Vector2d across(-along.y(), along.x());
+    auto head = [&](const Eigen::Vector2d& tip, double sign) {
+      const Eigen::Vector2d back = tip - sign * along * 1.2;
+      return " M " + point(back + across * 0.6) + " L " + point(tip) + " L " + point(back - across * 0.6);
+    };
+    svg += "    <path class=\"grain-line\" d=\"M " + point(a) + " L " + point(b) + head(b, 1) + head(a, -1) +
+           "\"/>\n";
+  }
   const double name_size = std::clamp(std::min(box.width(), box.height()) * 0.15, 1.2, 4.0);
   svg += "    <text class=\"panel-name\" x=\"" + number(box.width() / 2) + "\" y=\"" + number(box.height() / 2) +
          "\" font-size=\"" + number(name_size) + "\">" + escaped(panel.name) + "</text>\n";
@@ -189,14 +210,25 @@ void draw_panel(const Placement& placed, const std::map<std::pair<std::string, i
 
 }  // namespace
 
-std::string draw_svg(const Pattern& pattern) {
+std::string draw_svg(const Pattern& pattern, const CuttingOptions* cutting) {
   std::map<std::pair<std::string, int>, int> stitch_of_edge;
   for (std::size_t k = 0; k < pattern.stitches.size(); ++k) {
     const Stitch& s = pattern.stitches[k];
     stitch_of_edge.emplace(std::make_pair(s.a.panel, s.a.edge), static_cast<int>(k));
     stitch_of_edge.emplace(std::make_pair(s.b.panel, s.b.edge), static_cast<int>(k));
   }
-  const Layout layout = lay_out(pattern);
+  // A prediction whose loops do not close has no cut line: it is drawn without.
+  std::vector<CuttingPiece> pieces;
+  if (cutting) {
+    try {
+      pieces = cutting_pieces(pattern, *cutting);
+    } catch (const std::invalid_argument&) {
+      pieces.clear();
+    }
+  }
+  const double allowance =
+      pieces.empty() ? 0.0 : std::max(cutting->seam_allowance_cm, cutting->hem_allowance_cm);
+  const Layout layout = lay_out(pattern, allowance);
   const std::string w = number(layout.width), h = number(layout.height);
 
   std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
@@ -210,9 +242,16 @@ std::string draw_svg(const Pattern& pattern) {
       "    .panel-fill { fill: #eef1f5; stroke: none; }\n"
       "    text { font-family: sans-serif; text-anchor: middle; dominant-baseline: middle; }\n"
       "    .stitch-label { font-size: 1.4px; font-weight: bold; }\n"
+      "    .cut-line { fill: none; stroke: #000000; stroke-width: 0.12; }\n"
+      "    .notch { fill: none; stroke: #000000; stroke-width: 0.2; }\n"
+      "    .grain-line { fill: none; stroke: #555555; stroke-width: 0.15; }\n"
       "  </style>\n";
   svg += "  <rect class=\"background\" width=\"" + w + "\" height=\"" + h + "\" fill=\"#ffffff\"/>\n";
-  for (const Placement& placed : layout.panels) draw_panel(placed, stitch_of_edge, svg);
+  for (const Placement& placed : layout.panels) {
+    const CuttingPiece* piece = nullptr;
+    if (!pieces.empty()) piece = &pieces[size_t(placed.panel - pattern.panels.data())];
+    draw_panel(placed, stitch_of_edge, piece, cutting ? cutting->notch_depth_cm : 0.0, svg);
+  }
 
   const double bar_y = layout.height - kScaleBandCm / 2, bar_x = kMarginCm;
   svg += "  <g class=\"scale-bar\">\n";
@@ -226,8 +265,8 @@ std::string draw_svg(const Pattern& pattern) {
   return svg;
 }
 
-void write_svg(const Pattern& pattern, const std::filesystem::path& file) {
-  write_file_atomic(file, draw_svg(pattern));
+void write_svg(const Pattern& pattern, const std::filesystem::path& file, const CuttingOptions* cutting) {
+  write_file_atomic(file, draw_svg(pattern, cutting));
 }
 
 }  // namespace nt

@@ -15,6 +15,7 @@
 //
 //   nt::write_svg(pattern, out_dir / "pattern.svg");
 
+#include "garment/cutting.hpp"
 #include "garment/pattern.hpp"
 
 #include <filesystem>
@@ -23,10 +24,13 @@
 namespace nt {
 
 // Edges must refer to existing vertices (std::out_of_range otherwise); loops
-// need not be closed, so broken predictions can be looked at too.
-std::string draw_svg(const Pattern& pattern);
+// need not be closed, so broken predictions can be looked at too. With
+// `cutting`, each closed panel also gets its cut line (<path class="cut-line">,
+// the seam allowance outside the edges), its notches (<path class="notch">)
+// and grain line (<path class="grain-line">), as nt::cutting_pieces gives them.
+std::string draw_svg(const Pattern& pattern, const CuttingOptions* cutting = nullptr);
 
 // Atomic, like write_file_atomic.
-void write_svg(const Pattern& pattern, const std::filesystem::path& file);
+void write_svg(const Pattern& pattern, const std::filesystem::path& file, const CuttingOptions* cutting = nullptr);
 
 }  // namespace nt

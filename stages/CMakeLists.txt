@@ -16,7 +16,7 @@ add_library(neuraltailor::stages ALIAS neuraltailor_stages)
 target_include_directories(neuraltailor_stages PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)
 target_include_directories(neuraltailor_stages SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(neuraltailor_stages PRIVATE ${PCL_DEFINITIONS})
-target_link_libraries(neuraltailor_stages PUBLIC neuraltailor_core PRIVATE neuraltailor_scan ${PCL_LIBRARIES})
+target_link_libraries(neuraltailor_stages PUBLIC neuraltailor_core PRIVATE neuraltailor_scan neuraltailor_cutting ${PCL_LIBRARIES})
 if(TARGET neuraltailor_synth)
   target_sources(neuraltailor_stages PRIVATE
     noise/scan_imitation.cpp post/refit.cpp synth/drape.cpp synth/sample_design.cpp synth/write_sample.cpp)

@@ -2,6 +2,7 @@
 set(NT_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/tests/data)
 
 add_subdirectory(garment)
+add_subdirectory(cutting)
 if(TARGET neuraltailor_nn AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/nn/CMakeLists.txt)
   add_subdirectory(nn)
 endif()

@@ -2,6 +2,7 @@
 // io.write_pattern: the pattern as specification.json and SVG, and, to look at
 // it against the input: the panels placed in 3D (OBJ), the input points
 // coloured by the attention that built each panel (PLY), and a short summary.
+#include "cutting/dxf.hpp"
 #include "garment/alignment.hpp"
 #include "garment/atomic_file.hpp"
 #include "garment/geometry.hpp"
@@ -83,12 +84,26 @@ class WritePattern : public Stage {
   std::vector<std::string> formats_;
   std::string source_, frame_;
   bool required_ = true;
+  double seam_allowance_cm_ = 1, hem_allowance_cm_ = 1, chord_tolerance_mm_ = 0.1;
+  bool notches_ = true;
 
   void declare(Params& p) override {
     p.add("formats", &formats_, {"json", "svg"},
-          "What to write: json (specification.json), svg (pattern.svg), obj (panels.obj: the panels placed in "
-          "3D), attention (attention.ply: the input points coloured by panel attention), summary (summary.json)")
-        .choices({"json", "svg", "obj", "attention", "summary"});
+          "What to write: json (specification.json), svg (pattern.svg), dxf (pattern.dxf: DXF-AAMA for pattern "
+          "CAD, in mm), obj (panels.obj: the panels placed in 3D), attention (attention.ply: the input points "
+          "coloured by panel attention), summary (summary.json)")
+        .choices({"json", "svg", "dxf", "obj", "attention", "summary"});
+    p.add("seam_allowance", &seam_allowance_cm_, 1.0,
+          "Seam allowance of stitched edges, cm: the cut line drawn this far outside the sew line in the SVG and "
+          "DXF (0: none)")
+        .range(0, 10);
+    p.add("hem_allowance", &hem_allowance_cm_, 1.0, "Allowance of edges of no stitch (hems, openings), cm")
+        .range(0, 10);
+    p.add("chord_tolerance", &chord_tolerance_mm_, 0.1,
+          "Curves written as polylines (DXF): farthest a chord may lie from its curve, mm")
+        .range(0.001, 10);
+    p.add("notches", &notches_, true,
+          "Notches at both ends of every stitched edge and at the middle of those longer than 15 cm");
     p.add_choice("source", &source_, "auto", {"auto", "prediction", "truth"},
                  "Which pattern: the prediction, the ground truth, or auto (the prediction when there is one)");
     p.add_choice("frame", &frame_, "input", {"input", "training"},
@@ -98,6 +113,15 @@ class WritePattern : public Stage {
           "An input without such a pattern is an error; false: write nothing for it and add a warning");
   }
   Needs needs() const override { return Needs::one_of(Data::Panels | Data::Truth); }
+
+  CuttingOptions cutting() const {
+    CuttingOptions c;
+    c.seam_allowance_cm = seam_allowance_cm_;
+    c.hem_allowance_cm = hem_allowance_cm_;
+    c.chord_tolerance_cm = chord_tolerance_mm_ / 10;
+    c.notches = notches_;
+    return c;
+  }
 
   void run(Packet& packet) const override {
     const Pattern* pattern = nullptr;
@@ -128,7 +152,11 @@ class WritePattern : public Stage {
     }
     for (const auto& f : formats_) {
       if (f == "json") write_specification(placed, output_file(packet, "specification.json"));
-      if (f == "svg") write_svg(*pattern, output_file(packet, "pattern.svg"));
+      if (f == "svg") {
+        const CuttingOptions options = cutting();
+        write_svg(*pattern, output_file(packet, "pattern.svg"), &options);
+      }
+      if (f == "dxf") write_dxf_aama(*pattern, cutting(), output_file(packet, "pattern.dxf"));
       if (f == "obj") write_file_atomic(output_file(packet, "panels.obj"), panels_obj(*pattern, to_output));
       if (f == "summary")
         write_file_atomic(output_file(packet, "summary.json"), summary_json(*pattern, packet, frame_));

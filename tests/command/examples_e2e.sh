@@ -16,7 +16,7 @@ right, rows = 0, []
 for t in sorted(os.listdir(examples)):
     truth = json.load(open(os.path.join(examples, t, "specification.json")))
     folder = os.path.join(out, t, t + "_scan")
-    for f in ("specification.json", "pattern.svg", "panels.obj", "summary.json", "attention.ply"):
+    for f in ("specification.json", "pattern.svg", "pattern.dxf", "panels.obj", "summary.json", "attention.ply"):
         assert os.path.getsize(os.path.join(folder, f)) > 0, (t, f)
     pred = json.load(open(os.path.join(folder, "specification.json")))
     n_true, n_pred = len(truth["pattern"]["panels"]), len(pred["pattern"]["panels"])

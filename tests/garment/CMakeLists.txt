@@ -2,6 +2,7 @@
 add_executable(test_garment
   test_atomic_file.cpp
   test_chart.cpp
+  test_cutting.cpp
   test_dataset.cpp
   test_edge_loops.cpp
   test_geometry.cpp

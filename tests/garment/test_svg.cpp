@@ -84,6 +84,48 @@ TEST(Svg, DrawsTheSkirt) {
   EXPECT_EQ(count(svg, ">2</text>"), 2u);
 }
 
+// The cut line lies the allowance outside the edges, in the panel's group;
+// notches and a grain line per panel; neighbours keep clear of the cut lines.
+TEST(Svg, DrawsTheCutLineNotchesAndGrainLineWhenAsked) {
+  Pattern pattern;
+  pattern.panels = {test::rectangle("a", 20, 30), test::rectangle("b", 20, 30)};
+  pattern.stitches = {{{"a", 1}, {"b", 3}}};
+  CuttingOptions options;
+  options.seam_allowance_cm = 1.5;
+  options.hem_allowance_cm = 4;
+  const std::string svg = draw_svg(pattern, &options);
+  EXPECT_EQ(count(svg, "class=\"cut-line\""), 2u);
+  EXPECT_EQ(count(svg, "class=\"notch\""), 6u);  // a 30 cm seam: both ends and the middle, on both sides
+  EXPECT_EQ(count(svg, "class=\"grain-line\""), 2u);
+  static const std::regex group(
+      R"re(<g class="panel" data-name="a" transform="translate\((-?[0-9.]+) (-?[0-9.]+)\)">([\s\S]*?)</g>)re");
+  std::smatch g;
+  ASSERT_TRUE(std::regex_search(svg, g, group));
+  const std::string body = g[3];
+  std::smatch edge, cut;
+  ASSERT_TRUE(std::regex_search(body, edge, std::regex(R"re(data-edge="0"[^>]* d="M ([-0-9.]+) ([-0-9.]+))re")));
+  ASSERT_TRUE(std::regex_search(body, cut, std::regex(R"re(class="cut-line" d="([^"]*)")re")));
+  const std::vector<double> c = numbers_in(cut[1]);
+  ASSERT_EQ(c.size(), 8u);
+  double low_x = 1e9, high_x = -1e9, low_y = 1e9, high_y = -1e9;
+  for (size_t i = 0; i < c.size(); i += 2) {
+    low_x = std::min(low_x, c[i]), high_x = std::max(high_x, c[i]);
+    low_y = std::min(low_y, c[i + 1]), high_y = std::max(high_y, c[i + 1]);
+  }
+  // Edge 0 starts at the panel's low-left corner (page y grows down): hems 4 cm, the seam (x = 20) 1.5 cm.
+  const double x0 = std::stod(edge[1]), y0 = std::stod(edge[2]);
+  EXPECT_NEAR(low_x, x0 - 4, 1e-3);
+  EXPECT_NEAR(high_x, x0 + 20 + 1.5, 1e-3);
+  EXPECT_NEAR(high_y, y0 + 4, 1e-3);
+  EXPECT_NEAR(low_y, y0 - 30 - 4, 1e-3);
+  EXPECT_GE(std::stod(g[1]) + low_x, 0);  // inside the page
+  EXPECT_GE(std::stod(g[2]) + low_y, 0);
+  // Without options, or for a loop that does not close, none of it.
+  EXPECT_EQ(count(draw_svg(pattern), "cut-line"), 1u);  // the style sheet's rule only
+  pattern.panels[1].edges[2].end = 0;
+  EXPECT_EQ(count(draw_svg(pattern, &options), "class=\"cut-line\""), 0u);
+}
+
 TEST(Svg, PanelsAreUprightAndDoNotOverlap) {
   Pattern pattern;
   const double sizes[][2] = {{60, 70}, {60, 70}, {25, 50}, {25, 50}, {80, 6}, {12, 12}, {40, 30}};
