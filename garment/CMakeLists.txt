@@ -13,6 +13,7 @@ add_library(neuraltailor_garment SHARED
   metrics.cpp
   panel_classes.cpp
   pattern.cpp
+  sheet_layout.cpp
   placement.cpp
   specification.cpp
   svg.cpp
@@ -53,6 +54,7 @@ set(NT_GARMENT_PUBLIC_HEADERS
   panel_classes.hpp
   pattern.hpp
   placement.hpp
+  sheet_layout.hpp
   specification.hpp
   svg.hpp
   validate.hpp

@@ -4,6 +4,7 @@
 #include "garment/atomic_file.hpp"
 #include "garment/cutting.hpp"
 #include "garment/geometry.hpp"
+#include "garment/sheet_layout.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -77,80 +78,11 @@ std::string stitch_colour(int stitch) {
   return text;
 }
 
-struct Box {
-  Eigen::Vector2d low = Eigen::Vector2d::Zero(), high = Eigen::Vector2d::Zero();
-  double width() const { return high.x() - low.x(); }
-  double height() const { return high.y() - low.y(); }
-};
-
-// Vertices and control points: a quadratic Bezier lies inside their hull.
-Box panel_box(const Panel& panel) {
-  Box box;
-  if (panel.vertices.empty()) return box;
-  box.low = box.high = panel.vertices.front();
-  auto grow = [&](const Eigen::Vector2d& p) {
-    box.low = box.low.cwiseMin(p);
-    box.high = box.high.cwiseMax(p);
-  };
-  for (const Eigen::Vector2d& v : panel.vertices) grow(v);
-  for (int e = 0; e < static_cast<int>(panel.edges.size()); ++e)
-    if (panel.edges[e].curved) grow(control_point(panel, e));
-  return box;
-}
-
-struct Placement {
-  const Panel* panel;
-  Box box;                 // in panel space
-  Eigen::Vector2d corner;  // page position of the box's top-left corner
-};
-
-struct Layout {
-  std::vector<Placement> panels;
-  double width = 0, height = 0;
-};
-
-// Shelf packing: tallest panels first, rows about 1.5x as wide as a square of
-// the same area would be.
-Layout lay_out(const Pattern& pattern, double allowance) {
-  Layout layout;
-  std::vector<Placement> items;
-  double area = 0, widest = 0;
-  for (const Panel& panel : pattern.panels) {
-    Box box = panel_box(panel);
-    box.low.array() -= allowance;
-    box.high.array() += allowance;
-    items.push_back({&panel, box, Eigen::Vector2d::Zero()});
-    area += (box.width() + 2 * kMarginCm) * (box.height() + 2 * kMarginCm);
-    widest = std::max(widest, box.width() + 2 * kMarginCm);
-  }
-  std::stable_sort(items.begin(), items.end(),
-                   [](const Placement& a, const Placement& b) { return a.box.height() > b.box.height(); });
-  const double row_width = std::max(widest, 1.5 * std::sqrt(area));
-  double x = 0, row_top = 0, row_height = 0;
-  for (Placement& item : items) {
-    const double cell_w = item.box.width() + 2 * kMarginCm, cell_h = item.box.height() + 2 * kMarginCm;
-    if (x > 0 && x + cell_w > row_width) {
-      row_top += row_height;
-      x = 0;
-      row_height = 0;
-    }
-    item.corner = {x + kMarginCm, row_top + kMarginCm};
-    x += cell_w;
-    row_height = std::max(row_height, cell_h);
-    layout.width = std::max(layout.width, x);
-  }
-  layout.width = std::max(layout.width, kScaleBarCm + 4 * kMarginCm);
-  layout.height = row_top + row_height + kScaleBandCm;
-  layout.panels = std::move(items);
-  return layout;
-}
-
-void draw_panel(const Placement& placed, const std::map<std::pair<std::string, int>, int>& stitch_of_edge,
+void draw_panel(const SheetPiece& placed, const std::map<std::pair<std::string, int>, int>& stitch_of_edge,
                 const CuttingPiece* piece, double notch_depth, std::string& svg) {
   const Panel& panel = *placed.panel;
-  const Box& box = placed.box;
   // Panel space has y up, the page y down: flip inside the box.
-  auto local = [&](const Eigen::Vector2d& p) { return Eigen::Vector2d(p.x() - box.low.x(), box.high.y() - p.y()); };
+  auto local = [&](const Eigen::Vector2d& p) { return placed.to_box(p); };
 
   svg += "  <g class=\"panel\" data-name=\"" + escaped(panel.name) + "\" transform=\"translate(" +
          point(placed.corner) + ")\">\n";
@@ -202,8 +134,8 @@ void draw_panel(const Placement& placed, const std::map<std::pair<std::string, i
     svg += "    <path class=\"grain-line\" d=\"M " + point(a) + " L " + point(b) + head(b, 1) + head(a, -1) +
            "\"/>\n";
   }
-  const double name_size = std::clamp(std::min(box.width(), box.height()) * 0.15, 1.2, 4.0);
-  svg += "    <text class=\"panel-name\" x=\"" + number(box.width() / 2) + "\" y=\"" + number(box.height() / 2) +
+  const double name_size = std::clamp(std::min(placed.width(), placed.height()) * 0.15, 1.2, 4.0);
+  svg += "    <text class=\"panel-name\" x=\"" + number(placed.width() / 2) + "\" y=\"" + number(placed.height() / 2) +
          "\" font-size=\"" + number(name_size) + "\">" + escaped(panel.name) + "</text>\n";
   svg += "  </g>\n";
 }
@@ -228,7 +160,9 @@ std::string draw_svg(const Pattern& pattern, const CuttingOptions* cutting) {
   }
   const double allowance =
       pieces.empty() ? 0.0 : std::max(cutting->seam_allowance_cm, cutting->hem_allowance_cm);
-  const Layout layout = lay_out(pattern, allowance);
+  SheetLayout layout = lay_out_sheet(pattern, allowance, kMarginCm);
+  layout.width = std::max(layout.width, kScaleBarCm + 4 * kMarginCm);
+  layout.height += kScaleBandCm;
   const std::string w = number(layout.width), h = number(layout.height);
 
   std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
@@ -247,7 +181,7 @@ std::string draw_svg(const Pattern& pattern, const CuttingOptions* cutting) {
       "    .grain-line { fill: none; stroke: #555555; stroke-width: 0.15; }\n"
       "  </style>\n";
   svg += "  <rect class=\"background\" width=\"" + w + "\" height=\"" + h + "\" fill=\"#ffffff\"/>\n";
-  for (const Placement& placed : layout.panels) {
+  for (const SheetPiece& placed : layout.pieces) {
     const CuttingPiece* piece = nullptr;
     if (!pieces.empty()) piece = &pieces[size_t(placed.panel - pattern.panels.data())];
     draw_panel(placed, stitch_of_edge, piece, cutting ? cutting->notch_depth_cm : 0.0, svg);

@@ -11,7 +11,7 @@ packages=(
   libyaml-cpp-dev libcli11-dev libgtest-dev libgmock-dev libbenchmark-dev nlohmann-json3-dev
   libassimp-dev assimp-testmodels libcgal-dev libembree-dev libpng-dev librsvg2-bin
   clang libclang-rt-14-dev
-  libdxflib-dev python3-ezdxf
+  libdxflib-dev libcairo2-dev python3-ezdxf poppler-utils
 )
 
 missing=()

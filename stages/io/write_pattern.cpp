@@ -3,6 +3,7 @@
 // it against the input: the panels placed in 3D (OBJ), the input points
 // coloured by the attention that built each panel (PLY), and a short summary.
 #include "cutting/dxf.hpp"
+#include "cutting/pdf.hpp"
 #include "garment/alignment.hpp"
 #include "garment/atomic_file.hpp"
 #include "garment/geometry.hpp"
@@ -86,13 +87,16 @@ class WritePattern : public Stage {
   bool required_ = true;
   double seam_allowance_cm_ = 1, hem_allowance_cm_ = 1, chord_tolerance_mm_ = 0.1;
   bool notches_ = true;
+  std::string paper_;
 
   void declare(Params& p) override {
     p.add("formats", &formats_, {"json", "svg"},
           "What to write: json (specification.json), svg (pattern.svg), dxf (pattern.dxf: DXF-AAMA for pattern "
-          "CAD, in mm), obj (panels.obj: the panels placed in 3D), attention (attention.ply: the input points "
-          "coloured by panel attention), summary (summary.json)")
-        .choices({"json", "svg", "dxf", "obj", "attention", "summary"});
+          "CAD, in mm), pdf (pattern.pdf: tiled pages to print at 1:1, with a test square and an overview), obj "
+          "(panels.obj: the panels placed in 3D), attention (attention.ply: the input points coloured by panel "
+          "attention), summary (summary.json)")
+        .choices({"json", "svg", "dxf", "pdf", "obj", "attention", "summary"});
+    p.add_choice("paper", &paper_, "a4", {"a4", "letter"}, "Paper of the tiled PDF");
     p.add("seam_allowance", &seam_allowance_cm_, 1.0,
           "Seam allowance of stitched edges, cm: the cut line drawn this far outside the sew line in the SVG and "
           "DXF (0: none)")
@@ -157,6 +161,11 @@ class WritePattern : public Stage {
         write_svg(*pattern, output_file(packet, "pattern.svg"), &options);
       }
       if (f == "dxf") write_dxf_aama(*pattern, cutting(), output_file(packet, "pattern.dxf"));
+      if (f == "pdf") {
+        PdfOptions pdf;
+        pdf.paper = paper_;
+        write_tiled_pdf(*pattern, cutting(), pdf, output_file(packet, "pattern.pdf"));
+      }
       if (f == "obj") write_file_atomic(output_file(packet, "panels.obj"), panels_obj(*pattern, to_output));
       if (f == "summary")
         write_file_atomic(output_file(packet, "summary.json"), summary_json(*pattern, packet, frame_));

@@ -18,6 +18,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <csignal>
 
 namespace fs = std::filesystem;
@@ -140,6 +142,36 @@ TEST(Stages, WritePatternWritesTheTruthWhenThereIsNoPrediction) {
           ": no predicted or ground-truth pattern to write (no prediction stage, and no specification.json beside "
           "the input)");
   EXPECT_FALSE(fs::exists(no_truth.output_dir / "specification.json"));
+}
+
+// The cutting-table formats take the stage's options: with no allowance the
+// DXF has no separate sew line (layer 14); Letter paper reaches the PDF.
+TEST(Stages, WritePatternWritesDxfAndPdfWithItsCuttingOptions) {
+  auto text_of = [](const fs::path& file) {
+    std::ifstream in(file, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  };
+  auto count = [](const std::string& text, const std::string& what) {
+    size_t n = 0;
+    for (size_t at = text.find(what); at != std::string::npos; at = text.find(what, at + 1)) ++n;
+    return n;
+  };
+  const std::string head = "pipeline:\n  - stage: io.load_scan\n  - stage: io.write_pattern\n    with: {formats: [dxf, pdf], ";
+  const Pipeline wide = pipeline(head + "seam_allowance: 2.5, paper: letter}\n");
+  const Pipeline none = pipeline(head + "seam_allowance: 0, hem_allowance: 0}\n");
+  Packet a = packet_for(data / "scans/skirt_sample/skirt_sample_sim.obj");
+  wide.run(a);
+  Packet b = packet_for(data / "scans/skirt_sample/skirt_sample_sim.obj");
+  b.output_dir = a.output_dir / "none";
+  fs::create_directories(b.output_dir);
+  none.run(b);
+  const std::string dxf = text_of(a.output_dir / "pattern.dxf"), plain = text_of(b.output_dir / "pattern.dxf");
+  EXPECT_EQ(dxf.substr(dxf.size() - 4), "EOF\n");
+  EXPECT_GT(count(dxf, "\n  8\n14\n"), 0u);
+  EXPECT_EQ(count(plain, "\n  8\n14\n"), 0u);
+  EXPECT_EQ(count(dxf, "Piece Name: "), 2u);
+  EXPECT_NE(text_of(a.output_dir / "pattern.pdf").find("/MediaBox [ 0 0 612 792 ]"), std::string::npos);
+  EXPECT_NE(text_of(b.output_dir / "pattern.pdf").find("/MediaBox [ 0 0 595.275591 841.889764 ]"), std::string::npos);
 }
 
 TEST(Stages, WriteCloudWritesAReadablePly) {
