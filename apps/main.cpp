@@ -44,6 +44,10 @@ usage:
         --overwrite     redo inputs whose output folder already exists
         --set S.O=V     override option O of stage S (repeatable)
         --quiet         no progress output
+  neuraltailor merge-reports OUTPUT
+      After a run or synth in shards (--shard, a Slurm job array): the shards'
+      reports (run_report.shard-I-of-N.json) as one run_report.json; an error
+      naming the shards with no report yet. Exit 1 when inputs failed.
   neuraltailor validate CONFIG [--set S.O=V ...]
       Check a configuration (stages, options, the chain) without running it.
   neuraltailor stages [--verbose]
@@ -172,6 +176,8 @@ struct Commands {
     c->add_option("--shard", a.shard);
     c->add_flag("--overwrite", a.overwrite);
     c->add_flag("-q,--quiet", a.quiet);
+    c = add("merge-reports");
+    one(c, "OUTPUT", a.positional[0]);
     c = add("validate");
     one(c, "CONFIG", a.positional[0]);
     overrides(c);
@@ -331,6 +337,12 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (command == "run") return run(a);
+    if (command == "merge-reports") {
+      const nt::MergedReport m = nt::merge_shard_reports(a.positional[0]);
+      std::printf("%d shards: %d ok, %d skipped, %d failed%s; report: %s\n", m.shards, m.ok, m.skipped, m.failed,
+                  m.not_run ? (", " + std::to_string(m.not_run) + " not run").c_str() : "", m.file.c_str());
+      return m.failed || m.not_run ? 1 : 0;
+    }
 #ifdef NT_WITH_NN
     if (command == "train")
       return nt::train_command(a.positional[0], a.output, a.overrides, a.nproc,

@@ -606,4 +606,81 @@ RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& mine, cons
   return summary;
 }
 
+MergedReport merge_shard_reports(const fs::path& output) {
+  std::map<int, fs::path> files;
+  int count = 0;
+  std::error_code ec;
+  for (fs::directory_iterator it(output, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    int index = -1, n = -1;
+    char tail = 0;
+    if (std::sscanf(name.c_str(), "run_report.shard-%d-of-%d.jso%c", &index, &n, &tail) != 3 || tail != 'n' ||
+        name != "run_report." + shard_name(index, n) + ".json")
+      continue;
+    if (count != 0 && n != count)
+      throw std::invalid_argument("the shard reports in " + output.string() + " are of runs in " +
+                                  std::to_string(count) + " and in " + std::to_string(n) +
+                                  " shards: remove those of the older run");
+    count = n;
+    files[index] = it->path();
+  }
+  if (ec) throw std::runtime_error("cannot read " + output.string() + ": " + ec.message());
+  if (files.empty())
+    throw std::invalid_argument("no shard reports (run_report.shard-I-of-N.json) in " + output.string());
+  std::vector<std::string> missing;
+  for (int i = 0; i < count; ++i)
+    if (!files.count(i)) missing.push_back(std::to_string(i));
+  if (!missing.empty())
+    throw std::invalid_argument("shard" + std::string(missing.size() > 1 ? "s " : " ") + join(missing) + " of " +
+                                std::to_string(count) + " in " + output.string() +
+                                " wrote no report yet (still running, or stopped before it could?)");
+  MergedReport merged;
+  merged.shards = count;
+  nlohmann::json report, inputs = nlohmann::json::array(), sources = nlohmann::json::array();
+  double seconds = 0;
+  bool interrupted = false;
+  for (const auto& [index, file] : files) {
+    nlohmann::json shard;
+    try {
+      std::ifstream in(file);
+      shard = nlohmann::json::parse(in);
+      if (!shard.contains("inputs") || !shard["inputs"].is_array() || !shard.contains("counts"))
+        throw std::runtime_error("no inputs and counts");
+    } catch (const std::exception& e) {
+      throw std::runtime_error(file.string() + ": not a run report (" + e.what() + ")");
+    }
+    if (report.is_null()) {
+      report = shard;
+      report.erase("inputs");
+      report.erase("seconds");
+    } else if (shard.value("config", "") != report.value("config", "")) {
+      throw std::invalid_argument(file.string() + " is of config " + shard.value("config", "?") + ", " +
+                                  files.begin()->second.string() + " of " + report.value("config", "?") +
+                                  ": not one run");
+    }
+    for (auto& entry : shard["inputs"]) inputs.push_back(entry);
+    const auto& c = shard["counts"];
+    merged.ok += c.value("ok", 0);
+    merged.skipped += c.value("skipped", 0);
+    merged.failed += c.value("failed", 0);
+    merged.not_run += c.value("not_run", 0);
+    seconds = std::max(seconds, shard.value("seconds", 0.0));
+    interrupted = interrupted || shard.value("interrupted", false);
+    sources.push_back(file.filename().string());
+  }
+  std::stable_sort(inputs.begin(), inputs.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+    return a.value("input", "") < b.value("input", "");
+  });
+  report["shard"] = {{"merged", count}};
+  report["merged_from"] = sources;
+  report["inputs"] = inputs;
+  report["counts"] = {{"ok", merged.ok}, {"skipped", merged.skipped}, {"failed", merged.failed}};
+  if (merged.not_run) report["counts"]["not_run"] = merged.not_run;
+  if (interrupted) report["interrupted"] = true;
+  report["seconds"] = seconds;  // the longest shard's
+  merged.file = output / "run_report.json";
+  write_file_atomic(merged.file, report.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n");
+  return merged;
+}
+
 }  // namespace nt

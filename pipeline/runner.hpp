@@ -114,6 +114,18 @@ struct Job {
   std::optional<Design> design;                 // copied into the packet
 };
 
+// The reports of a sharded run's shards (run_report.shard-I-of-N.json in
+// `output`) as one run_report.json: every input of every shard, sorted, and
+// the counts summed. Throws std::invalid_argument when there are no shard
+// reports, when some of the N are missing (naming them), or when they are of
+// different runs (another N, another config); std::runtime_error naming a
+// file that is not a report.
+struct MergedReport {
+  std::filesystem::path file;  // the run_report.json written
+  int shards = 0, ok = 0, skipped = 0, failed = 0, not_run = 0;
+};
+MergedReport merge_shard_reports(const std::filesystem::path& output);
+
 // Run the pipeline on each job, as run_folder does for files (threads, skip,
 // staging folders, progress, the report). `earlier` results are reported first.
 RunSummary run_jobs(const Pipeline& pipeline, const std::vector<Job>& jobs, const RunOptions& options,

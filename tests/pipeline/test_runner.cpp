@@ -373,6 +373,44 @@ TEST_F(RunnerTest, ShardsShareTheOutputButNotAShard) {
   EXPECT_THROW(run(false, 1, 2), std::runtime_error);
 }
 
+// A run in 3 shards merges into the report a single run writes: the same
+// inputs in the same order with the same statuses, the counts summed.
+TEST_F(RunnerTest, ShardReportsMergeIntoTheReportOfOneRun) {
+  for (const char* n : {"a.txt", "b.txt", "c.txt", "d.txt", "e.txt"}) test::write_text(in / n, "good");
+  test::write_text(in / "f.txt", "bad");
+  fs::create_directories(out);
+  EXPECT_EQ(message_of<std::invalid_argument>([&] { merge_shard_reports(out); }),
+            "no shard reports (run_report.shard-I-of-N.json) in " + out.string());
+  run(false, 0, 3);
+  run(false, 2, 3);
+  EXPECT_EQ(message_of<std::invalid_argument>([&] { merge_shard_reports(out); }),
+            "shard 1 of 3 in " + out.string() + " wrote no report yet (still running, or stopped before it could?)");
+  run(false, 1, 3);
+  const MergedReport m = merge_shard_reports(out);
+  EXPECT_EQ(m.shards, 3);
+  EXPECT_EQ(m.ok, 5);
+  EXPECT_EQ(m.failed, 1);
+  const auto merged = nlohmann::json::parse(read(out / "run_report.json"));
+  const fs::path single_out = dir / "single";
+  RunOptions o = options();
+  o.output = single_out;
+  run_folder(pipeline, o);
+  const auto single = nlohmann::json::parse(read(single_out / "run_report.json"));
+  ASSERT_EQ(merged["inputs"].size(), single["inputs"].size());
+  for (size_t i = 0; i < single["inputs"].size(); ++i) {
+    EXPECT_EQ(merged["inputs"][i]["input"], single["inputs"][i]["input"]);
+    EXPECT_EQ(merged["inputs"][i]["status"], single["inputs"][i]["status"]);
+    EXPECT_EQ(fs::path(merged["inputs"][i]["output"].get<std::string>()).lexically_relative(out),
+              fs::path(single["inputs"][i]["output"].get<std::string>()).lexically_relative(single_out));
+  }
+  EXPECT_EQ(merged["counts"], single["counts"]);
+  EXPECT_EQ(merged["merged_from"].size(), 3u);
+  // A shard report of another run beside them is refused, not mixed in.
+  test::write_text(out / "run_report.shard-0-of-2.json", "{}");
+  EXPECT_NE(message_of<std::invalid_argument>([&] { merge_shard_reports(out); }).find(": remove those of the older run"),
+            std::string::npos);
+}
+
 TEST_F(RunnerTest, AStopSignalFinishesTheInputInFlightAndReportsTheRest) {
   test::write_text(in / "1.txt", "one");
   test::write_text(in / "2.txt", "interrupt");  // SIGINT while this input runs
