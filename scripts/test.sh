@@ -14,3 +14,5 @@ ctest --output-on-failure -j "${JOBS:-2}"
 cd "$root"
 bash scripts/sanitize.sh
 FUZZ_RUNS=${FUZZ_RUNS:-50000} bash scripts/fuzz.sh
+# A real one-node Slurm cluster: job arrays of run and synth against one process.
+bash scripts/slurm_test.sh "$build/apps/neuraltailor"
