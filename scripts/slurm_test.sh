@@ -90,22 +90,37 @@ EOF
 mkdir -p "$work/state" "$work/spool"
 slurmctld
 slurmd
-for _ in $(seq 60); do
+for _ in $(seq 120); do
   sinfo -h -o %T 2>/dev/null | grep -qE "^idle" && break
-  sleep 1
+  sleep 0.5
 done
 sinfo -h -o "%P %D %T %c" | grep -q idle || { echo "slurm_test: the node did not come up"; tail -20 "$work"/slurm*.log; exit 1; }
 echo "slurm_test: cluster up ($host, $cpus CPUs)"
 
 status=0
-# One command as a 4-task array, then merged; the same command in one process.
-# Every file but the reports must be the same.
+# Waits for a job (all tasks of an array) to end, polling twice a second
+# (sbatch --wait backs off to half a minute); fails unless every task completed.
+wait_for() {
+  local job=$1 states
+  while :; do
+    states=$(scontrol -o show job "$job" 2>/dev/null | grep -o 'JobState=[A-Z_]*' | sort -u | tr '\n' ' ')
+    case "$states" in
+      *PENDING* | *RUNNING* | *CONFIGURING* | *COMPLETING* | "") sleep 0.5 ;;
+      *) break ;;
+    esac
+  done
+  [ "$states" = "JobState=COMPLETED " ] || { echo "slurm_test: job $job ended $states"; return 1; }
+}
+
+# One command as a 4-task array; the same command in one process. Every file
+# but the reports must be the same.
 array() {
   local name=$1
   shift
   local job
-  job=$(sbatch --parsable --wait --array=0-3 --chdir="$root" --output="$work/$name-%a.log" \
-    --export=ALL,NT="$nt",OUTPUT="$work/$name-sharded","$@" scripts/slurm/neuraltailor_array.sbatch) || {
+  job=$(sbatch --parsable --array=0-3 --chdir="$root" --output="$work/$name-%a.log" \
+    --export=ALL,NT="$nt",OUTPUT="$work/$name-sharded","$@" scripts/slurm/neuraltailor_array.sbatch)
+  wait_for "$job" || {
     echo "slurm_test: the $name array failed"
     cat "$work/$name"-*.log
     return 1
@@ -156,8 +171,9 @@ same run || status=1
 array synth COMMAND=synth,CONFIG=configs/synth/fresh_test.yaml,SYNTH_ARGS=--per-type=1 || status=1
 # The dataset's split.json and per-type properties are of every shard's samples
 # once all are done: one more synth over the folder (nothing left to drape) writes them.
-sbatch --quiet --wait --chdir="$root" --output="$work/synth-finish.log" \
-  --wrap "$nt synth configs/synth/fresh_test.yaml --output $work/synth-sharded --per-type 1 --quiet" || status=1
+job=$(sbatch --parsable --chdir="$root" --output="$work/synth-finish.log" \
+  --wrap "$nt synth configs/synth/fresh_test.yaml --output $work/synth-sharded --per-type 1 --quiet")
+wait_for "$job" || status=1
 merge synth || status=1
 "$nt" synth configs/synth/fresh_test.yaml --output "$work/synth-single" --per-type 1 --quiet
 same synth || status=1
