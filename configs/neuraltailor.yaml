@@ -1,11 +1,9 @@
 # The default NeuralTailor pipeline: a garment scan in, its sewing pattern out.
 #   neuraltailor run configs/neuraltailor.yaml --input SCANS/ --output PATTERNS/
-# For each input: specification.json, pattern.svg (the pattern with a 1 cm
-# seam allowance, notches and grain lines) and pattern.dxf (the same as
-# DXF-AAMA for pattern CAD), panels.obj
-# (the panels placed in 3D, in the input's frame, to overlay on the scan),
-# attention.ply (the points coloured by the panel each was pooled into) and
-# summary.json.
+# For each input: specification.json, pattern.svg (with seam allowance, notches,
+# grain lines) and pattern.dxf (DXF-AAMA) for the pattern, panels.obj (the panels
+# placed in 3D, in the input's frame), attention.ply (the points coloured by the
+# panel each was pooled into) and summary.json.
 pipeline:
   - stage: io.load_scan
     with: {units: cm}
