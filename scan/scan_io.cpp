@@ -607,6 +607,8 @@ void check_pcd(const fs::path& file) {
   for (std::size_t f = 0; f < fields.size(); ++f) {
     const unsigned long long size = whole(header["SIZE"][f], "SIZE", 8);
     const unsigned long long count = header["COUNT"].empty() ? 1 : whole(header["COUNT"][f], "COUNT", 1u << 20);
+    // PCL read past its list of fields for a field of no values (found by fuzz/fuzz_scan).
+    if (count == 0) fail(file, "the PCD header's COUNT for field " + fields[f] + " is 0: every field holds at least one value");
     const std::string& type = header["TYPE"][f];
     if (type != "F" && type != "I" && type != "U")
       fail(file, "the PCD header's TYPE \"" + shortened(type) + "\" is not F, I or U");

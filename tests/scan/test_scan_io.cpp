@@ -393,6 +393,12 @@ TEST(ScanIO, APcdHeaderIsCheckedBeforePclReadsIt) {
                                          "WIDTH 2\nHEIGHT 1\nDATA ascii\n1 2 3\n4 5 6\n");
   EXPECT_EQ(error_of(half),
             half.string() + ": the PCD header's field x is TYPE F (floating point) with SIZE 2, expected 4 or 8");
+  // A field of no values: PCL read past its list of fields (found by fuzz/fuzz_scan).
+  const fs::path none = test::write_text(dir / "none.pcd",
+                                         "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 0 1 1\n"
+                                         "WIDTH 2\nHEIGHT 1\nDATA ascii\n1 2\n4 5\n");
+  EXPECT_EQ(error_of(none),
+            none.string() + ": the PCD header's COUNT for field x is 0: every field holds at least one value");
   const fs::path good =
       test::write_text(dir / "good.pcd", head + "WIDTH 2\nHEIGHT 1\nPOINTS 2\nDATA ascii\n1 2 3\n4 5 6\n");
   EXPECT_EQ(read_scan(good).cloud->size(), 2u);
