@@ -13,6 +13,7 @@
 #include <cmath>
 #include <fstream>
 #include <set>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -188,6 +189,15 @@ TEST(ScanIO, APointTooFarForAGarmentIsRefused) {
                                 "any unit: a damaged file?");
 }
 
+// A binary little-endian PLY of vertices with double coordinates.
+fs::path write_double_ply(const fs::path& file, const std::vector<double>& xyz) {
+  std::ofstream out(file, std::ios::binary);
+  out << "ply\nformat binary_little_endian 1.0\nelement vertex " << xyz.size() / 3
+      << "\nproperty double x\nproperty double y\nproperty double z\nend_header\n";
+  out.write(reinterpret_cast<const char*>(xyz.data()), std::streamsize(xyz.size() * sizeof(double)));
+  return file;
+}
+
 // pcl::fromPCLPointCloud2 maps only float fields: coordinates a file stores
 // as double (Open3D writes its PLY clouds so) came out as zeros.
 TEST(ScanIO, CoordinatesStoredAsDoublesOrIntegersAreReadAsTheyAre) {
@@ -196,14 +206,7 @@ TEST(ScanIO, CoordinatesStoredAsDoublesOrIntegersAreReadAsTheyAre) {
   const fs::path ply = test::write_text(dir / "double.ply",
                                         "ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\n"
                                         "property double y\nproperty double z\nend_header\n" + points);
-  const fs::path binary = dir / "double_binary.ply";
-  {
-    std::ofstream out(binary, std::ios::binary);
-    out << "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty double x\nproperty double y\n"
-           "property double z\nend_header\n";
-    const double v[9] = {1.5, -2.25, 3, 4, 5, 6.75, -7, 8, 9};
-    out.write(reinterpret_cast<const char*>(v), sizeof v);
-  }
+  const fs::path binary = write_double_ply(dir / "double_binary.ply", {1.5, -2.25, 3, 4, 5, 6.75, -7, 8, 9});
   const fs::path pcd = test::write_text(dir / "double.pcd",
                                         "VERSION 0.7\nFIELDS x y z\nSIZE 8 8 8\nTYPE F F F\nCOUNT 1 1 1\n"
                                         "WIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA ascii\n" + points);
@@ -243,14 +246,7 @@ TEST(ScanIO, NumbersBeyondWhatAFloatHoldsAreRefusedWhereTheyAre) {
   const fs::path obj = test::write_text(dir / "big.obj", "v 0 0 0\nv 1e39 0 0\nv 0 1 0\nf 1 2 3\n");
   EXPECT_NE(error_of(obj).find("big.obj: line 2: \"1e39\" is beyond the range"), std::string::npos)
       << error_of(obj);
-  const fs::path binary = dir / "big_binary.ply";
-  {
-    std::ofstream out(binary, std::ios::binary);
-    out << "ply\nformat binary_little_endian 1.0\nelement vertex 2\nproperty double x\nproperty double y\n"
-           "property double z\nend_header\n";
-    const double v[6] = {0, 0, 0, 1, 2, 3e306};
-    out.write(reinterpret_cast<const char*>(v), sizeof v);
-  }
+  const fs::path binary = write_double_ply(dir / "big_binary.ply", {0, 0, 0, 1, 2, 3e306});
   EXPECT_EQ(error_of(binary), binary.string() +
                                   ": point 1 has a coordinate (3e+306) beyond the range of the 32-bit numbers "
                                   "a scan is read into (3.4e38)");
