@@ -30,7 +30,9 @@ struct Packet {
   std::string id;                    // unique within a run: the input path relative to the input root
   std::filesystem::path source;      // the input file
   std::filesystem::path output_dir;  // where stages write this packet's files (a staging folder during a run)
-  std::map<std::string, std::string> metadata;  // free-form, stages may add
+  // Free-form, stages may add. A key "note.NAME" is also said on the input's
+  // progress line when it finishes ("ok a.obj (1.0 s): refit: sewn, 0.9 cm ...").
+  std::map<std::string, std::string> metadata;
   std::vector<std::string> warnings;            // reported with the packet's result
   std::optional<Design> design;                 // Data::Design
 

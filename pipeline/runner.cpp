@@ -220,12 +220,16 @@ void walk(const fs::path& folder, const InputSelection& selection, InputList& ou
   }
 }
 
-// A finished input's warnings on its progress line: "2 warnings: a; b".
-std::string warnings_line(const std::vector<std::string>& warnings) {
-  if (warnings.empty()) return "";
-  std::string line = std::to_string(warnings.size()) + (warnings.size() == 1 ? " warning: " : " warnings: ");
-  line += join(warnings, "; ");
-  return line;
+// What a finished input's progress line says after its status: the
+// packet's notes (metadata "note.*"), then its warnings ("2 warnings: a; b").
+std::string result_line(const InputResult& r) {
+  std::vector<std::string> parts;
+  for (auto it = r.metadata.lower_bound("note."); it != r.metadata.end() && it->first.rfind("note.", 0) == 0; ++it)
+    parts.push_back(it->second);
+  if (!r.warnings.empty())
+    parts.push_back(std::to_string(r.warnings.size()) + (r.warnings.size() == 1 ? " warning: " : " warnings: ") +
+                    join(r.warnings, "; "));
+  return join(parts, "; ");
 }
 
 }  // namespace
@@ -492,7 +496,7 @@ void run_batch(const Pipeline& pipeline, const std::vector<Job>& jobs, size_t be
     InputResult& r = results[todo[k]];
     finish_packet(packets[k], errors[k], seconds, r);
     progress.done(jobs[todo[k]].id, status_name(r.status), r.seconds,
-                  r.error.empty() ? warnings_line(r.warnings) : r.error);
+                  r.error.empty() ? result_line(r) : r.error);
   }
 }
 

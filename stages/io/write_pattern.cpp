@@ -71,6 +71,7 @@ std::string summary_json(const Pattern& pattern, const Packet& packet, const std
   nlohmann::json j = {{"input", packet.source.string()},     {"panel_count", pattern.panels.size()}, {"panels", panels},
                       {"stitches", pattern.stitches.size()}, {"open_loops", packet.open_loops},      {"frame", frame}};
   for (const auto& [key, value] : packet.metadata) j["metadata"][key] = value;
+  for (const auto& [key, value] : packet.metrics) j["metrics"][key] = value;  // refit.chamfer_cm, say
   if (packet.to_training) {  // row by row
     const Eigen::Matrix4d& m = *packet.to_training;
     for (int r = 0; r < 4; ++r) j["to_training"].push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});

@@ -14,6 +14,7 @@
 #include "stages/synth/draped_mesh.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <optional>
 #include <sstream>
 
@@ -70,6 +71,10 @@ class Refit : public Stage {
       packet.metrics["refit.chamfer_cm"] = c.symmetric();
       packet.metrics["refit.input_to_draped_cm"] = c.a_to_b;
       packet.metrics["refit.draped_to_input_cm"] = c.b_to_a;
+      char note[96];
+      std::snprintf(note, sizeof note, "refit: %s, %.1f cm from the input (Chamfer)",
+                    failure.empty() ? "sewn" : "not sewn", c.symmetric());
+      packet.metadata["note.refit"] = note;
     }
     packet.metrics["refit.seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <regex>
 #include <cstdio>
 #include <fstream>
 
@@ -144,6 +145,26 @@ TEST(Command, ValidateKnowsWhatOnlySynthGives) {
                           "`neuraltailor synth`), which no earlier stage provides"),
             std::string::npos)
       << r.output;
+}
+
+// The fit check's result is said where a user looks: the input's console
+// line, summary.json and run_report.json.
+TEST(Command, TheFitCheckIsOnTheConsoleLineAndInTheSummaries) {
+  const auto out = nt::test::temp_dir("refit") / "out";
+  const fs::path root = fs::path(NT_TEST_DATA_DIR) / ".." / "..";
+  const Result r = nt_command("run " + (root / "configs/neuraltailor_refit.yaml").string() + " --input " +
+                              (root / "examples/tee").string() + " --output " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  const std::regex line(R"(\[1/1\] ok tee_scan\.obj \([0-9.]+ s\): refit: sewn, ([0-9.]+) cm from the input \(Chamfer\))");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output, m, line)) << r.output;
+  const auto summary = nlohmann::json::parse(read(out / "tee_scan" / "summary.json"));
+  const auto report = nlohmann::json::parse(read(out / "run_report.json"));
+  const double chamfer = summary["metrics"]["refit.chamfer_cm"].get<double>();
+  EXPECT_EQ(report["inputs"][0]["metrics"]["refit.chamfer_cm"].get<double>(), chamfer);
+  EXPECT_NEAR(std::stod(m[1]), chamfer, 0.05);
+  EXPECT_LT(chamfer, 5.0);
+  EXPECT_EQ(summary["metrics"]["refit.sewn"].get<double>(), 1.0);
 }
 
 TEST(Command, RunsTheFolderAndResumes) {

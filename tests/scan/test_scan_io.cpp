@@ -389,6 +389,17 @@ TEST(ScanIO, APcdHeaderIsCheckedBeforePclReadsIt) {
                                          "WIDTH 2\nHEIGHT 1\nDATA ascii\n1 2 3\n4 5 6\n");
   EXPECT_EQ(error_of(half),
             half.string() + ": the PCD header's field x is TYPE F (floating point) with SIZE 2, expected 4 or 8");
+  // ASCII data: PCL dropped a line of another length without a word, and read
+  // past its fields on " FIELDSDATA970" after the header (found by fuzz/fuzz_scan).
+  const std::string three = head + "WIDTH 3\nHEIGHT 1\nPOINTS 3\nDATA ascii\n";
+  const fs::path word = test::write_text(dir / "word.pcd", three + " FIELDSDATA970\n1 2 3\n4 5 6\n");
+  EXPECT_EQ(error_of(word), word.string() + ": line 10: \"FIELDSDATA970\" is not a number");
+  const fs::path two = test::write_text(dir / "two.pcd", three + "10 20 30\n40 50\n70 80 90\n");
+  EXPECT_EQ(error_of(two), two.string() + ": line 11: 2 values, but the header declares 3 per point");
+  const fs::path more = test::write_text(dir / "more.pcd", three + "1 2 3\n4 5 6\n7 8 9\n1 1 1\n");
+  EXPECT_EQ(error_of(more), more.string() + ": line 13: more points than its header declares (3)");
+  const fs::path fewer = test::write_text(dir / "fewer.pcd", three + "10 20 30\n40 50 60\n");
+  EXPECT_EQ(error_of(fewer), fewer.string() + ": its header declares 3 points, but it holds 2");
   // A field of no values: PCL read past its list of fields (found by fuzz/fuzz_scan).
   const fs::path none = test::write_text(dir / "none.pcd",
                                          "VERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nCOUNT 0 1 1\n"

@@ -45,6 +45,7 @@ TEST(Refit, APatternDrapesCloseToTheGarmentItWasMadeFrom) {
   refit("").run(p);
   EXPECT_EQ(p.metrics.at("refit.sewn"), 1);
   EXPECT_EQ(p.metadata.at("refit.sewn"), "yes");
+  EXPECT_EQ(p.metadata.at("note.refit").rfind("refit: sewn, ", 0), 0u) << p.metadata.at("note.refit");
   EXPECT_TRUE(p.warnings.empty());
   // The same simulator on the same pattern; the scan sees the outside only.
   EXPECT_LT(p.metrics.at("refit.input_to_draped_cm"), 1.0);
