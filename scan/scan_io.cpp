@@ -491,6 +491,10 @@ void check_stl(const fs::path& file) {
     ++number;
     if (std::any_of(line.begin(), line.end(), [](char c) { return (unsigned char)c < 32 && c != '\t' && c != '\r'; }))
       at("a control byte in ASCII STL");
+    // VTK takes a file with a byte beyond ASCII near its start for binary STL,
+    // and read a triangle count from the name (out of memory; found by fuzz/fuzz_scan).
+    if (std::any_of(line.begin(), line.end(), [](char c) { return (unsigned char)c >= 128; }))
+      at("a byte beyond ASCII (in a name?): ASCII STL is plain ASCII text");
     std::istringstream words(line);
     if (!(words >> key)) continue;
     key = lower(key);

@@ -109,6 +109,11 @@ TEST(ScanIO, AsciiStlFollowsItsGrammar) {
             "ASCII STL that ends inside a facet (truncated?)");
   EXPECT_EQ(error("text.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 zero 0\n"),
             "line 4: \"zero\" is not a number");
+  // VTK read a name with a byte beyond ASCII as a binary header, and its
+  // triangle count from the name (out of memory; found by fuzz/fuzz_scan).
+  EXPECT_EQ(error("name.stl", "solid \x8f\x8f tube\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\n"
+                              "vertex 0 1 0\nendloop\nendfacet\nendsolid tube\n"),
+            "line 1: a byte beyond ASCII (in a name?): ASCII STL is plain ASCII text");
 }
 
 TEST(ScanIO, AnObjNamingMaterialLibrariesIsReadWithoutThem) {
