@@ -105,6 +105,14 @@ std::string dxf_block_name(const std::string& panel_name) {
 
 void write_dxf_aama(const Pattern& pattern, const CuttingOptions& options, const std::filesystem::path& file) {
   const std::vector<CuttingPiece> pieces = cutting_pieces(pattern, options);
+  // Block names, unique: "a b" and "a_b" would both be a_b.
+  std::vector<std::string> names;
+  for (const CuttingPiece& piece : pieces) {
+    std::string name = dxf_block_name(piece.name);
+    for (int k = 2; std::find(names.begin(), names.end(), name) != names.end(); ++k)
+      name = dxf_block_name(piece.name) + "_" + std::to_string(k);
+    names.push_back(name);
+  }
   const std::filesystem::path temporary = temporary_path_for(file);
   {
     DL_Dxf dxf;
@@ -120,7 +128,7 @@ void write_dxf_aama(const Pattern& pattern, const CuttingOptions& options, const
     for (size_t k = 0; k < pieces.size(); ++k) {
       const CuttingPiece& piece = pieces[k];
       const Panel& panel = pattern.panels[k];
-      const std::string name = dxf_block_name(piece.name);
+      const std::string& name = names[k];
       dxf.writeBlock(*dw, DL_BlockData(name, 0, 0, 0, 0));
       polyline(dxf, *dw, piece.cut_line, kBoundary);
       points(dxf, *dw, piece.cut_line);
@@ -141,11 +149,12 @@ void write_dxf_aama(const Pattern& pattern, const CuttingOptions& options, const
 
     dw->sectionEntities();
     double x = 0, top = 0;
-    for (const CuttingPiece& piece : pieces) {
+    for (size_t k = 0; k < pieces.size(); ++k) {
+      const CuttingPiece& piece = pieces[k];
       Eigen::Vector2d low = piece.cut_line.front().at, high = low;
       for (const auto& p : piece.cut_line) low = low.cwiseMin(p.at), high = high.cwiseMax(p.at);
       const Eigen::Vector2d place(x - low.x(), -low.y());
-      dxf.writeInsert(*dw, DL_InsertData(dxf_block_name(piece.name), place.x() * kMm, place.y() * kMm, 0, 1, 1, 1, 0, 1, 1, 0, 0),
+      dxf.writeInsert(*dw, DL_InsertData(names[k], place.x() * kMm, place.y() * kMm, 0, 1, 1, 1, 0, 1, 1, 0, 0),
                       on(kBoundary));
       x += high.x() - low.x() + kGapCm;
       top = std::max(top, high.y() - low.y());

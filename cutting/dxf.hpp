@@ -28,7 +28,8 @@ namespace nt {
 void write_dxf_aama(const Pattern& pattern, const CuttingOptions& options, const std::filesystem::path& file);
 
 // DXF block names allow letters, digits, '_', '-' and '$': the panel name with
-// every other character made '_'.
+// every other character made '_' (write_dxf_aama adds "_2", "_3" where two
+// panels' names would still meet).
 std::string dxf_block_name(const std::string& panel_name);
 
 }  // namespace nt

@@ -180,6 +180,19 @@ TEST(Dxf, AnIndependentReaderSeesTheSamePieces) {
   }
 }
 
+TEST(Dxf, PanelNamesThatMeetAsBlockNamesStayApart) {
+  test::ScratchDir dir;
+  Pattern pattern;
+  pattern.panels = {test::rectangle("left front", 10, 20), test::rectangle("left_front", 10, 20)};
+  const fs::path file = dir.path() / "names.dxf";
+  write_dxf_aama(pattern, {}, file);
+  Reader reader;
+  DL_Dxf dxf;
+  ASSERT_TRUE(dxf.in(file.string(), &reader));
+  EXPECT_EQ(reader.inserts, (std::vector<std::string>{"left_front", "left_front_2"}));
+  EXPECT_EQ(reader.blocks["left_front_2"].texts.front(), "Piece Name: left_front");
+}
+
 TEST(Dxf, AFileThatCannotBeWrittenIsAFileErrorAndLeavesNothing) {
   test::ScratchDir dir;
   const Pattern pattern = read_specification(kExamples / "tee" / "specification.json");
