@@ -172,7 +172,6 @@ PdfTiling write_tiled_pdf(const Pattern& pattern, const CuttingOptions& cutting,
   // Rows as wide as a whole number of pages: of those, the layout that needs the fewest pages.
   SheetLayout layout;
   PdfTiling tiling;
-  double width = 0, height = 0;
   const double allowance = std::max(cutting.seam_allowance_cm, cutting.hem_allowance_cm);
   for (int pages_wide = 1; pages_wide <= 8; ++pages_wide) {
     SheetLayout candidate = lay_out_sheet(pattern, allowance, kSheetMarginCm, w.width + (pages_wide - 1) * w.step_x);
@@ -182,8 +181,6 @@ PdfTiling write_tiled_pdf(const Pattern& pattern, const CuttingOptions& cutting,
     if (pages_wide == 1 || t.rows * t.columns < tiling.rows * tiling.columns) {
       layout = std::move(candidate);
       tiling = t;
-      width = cw;
-      height = ch;
     }
   }
   // A page with nothing of the pattern on it is left out (the overview shows which).
@@ -247,11 +244,11 @@ PdfTiling write_tiled_pdf(const Pattern& pattern, const CuttingOptions& cutting,
     }
   // The overview: the whole sheet fitted to one page, with the page grid.
   {
-    cairo_save(cr);
-    cairo_scale(cr, kPointsPerCm, kPointsPerCm);
     const double grid_width = (tiling.columns - 1) * w.step_x + w.width;
     const double grid_height = (tiling.rows - 1) * w.step_y + w.height;
     const double scale = std::min(w.width / grid_width, (w.height - 1) / grid_height);
+    cairo_save(cr);
+    cairo_scale(cr, kPointsPerCm, kPointsPerCm);
     cairo_translate(cr, m, m + 1);
     cairo_scale(cr, scale, scale);
     draw_sheet(cr, pattern, layout, pieces, cutting, true);
@@ -273,8 +270,7 @@ PdfTiling write_tiled_pdf(const Pattern& pattern, const CuttingOptions& cutting,
     cairo_set_source_rgb(cr, 0, 0, 0);
     cairo_set_font_size(cr, 0.45);
     cairo_move_to(cr, m, m + 0.4);
-    const int percent = int(std::lround(100 * std::min(w.width / ((tiling.columns - 1) * w.step_x + w.width),
-                                                        (w.height - 1) / ((tiling.rows - 1) * w.step_y + w.height))));
+    const int percent = int(std::lround(100 * scale));
     cairo_show_text(cr, ("Overview at " + std::to_string(percent) + " %: " + std::to_string(tiling.printed) +
                          " pages in " + std::to_string(tiling.rows) + " rows of " + std::to_string(tiling.columns) +
                          " (unlabelled ones are blank and not printed)")
