@@ -11,7 +11,8 @@
 # sanitizers: what they do inside is not checked, what our code does with
 # them is. Left out, for time: the tests that drape for minutes under the
 # sanitizers (about 25 times slower there): the training and dataset smoke
-# tests and the re-draping fit check (about 10 of the 13 minutes the whole
+# tests and the re-draping fit check, its stage tests and its command test
+# (Command.TheFitCheck..., 70 s there; about 11 of the 14 minutes the whole
 # suite takes here).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -25,4 +26,4 @@ export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan_suppressions.txt:print_suppr
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 cd "$build"
-ctest --output-on-failure -j "${JOBS:-2}" -E '^(synth_smoke|train_smoke|Refit\.APattern(DrapesClose|ThatCannotBeSewn))' 
+ctest --output-on-failure -j "${JOBS:-2}" -E '^(synth_smoke|train_smoke|Refit\.APattern(DrapesClose|ThatCannotBeSewn)|Command\.TheFitCheck.*)' 
