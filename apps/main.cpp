@@ -248,6 +248,9 @@ nt::Shard choose_shard_or_usage(const std::string& text) {
 }
 
 int run(const Args& a) {
+  // Before the config and models load: a stop asked for then is a run that
+  // starts no input and says so, not a process ended without a report.
+  nt::install_stop_handlers();
   nt::Pipeline pipeline = nt::Pipeline::load(a.positional[0], a.overrides);
 #ifdef NT_WITH_NN
   nt::configure_inference_threads();
@@ -262,7 +265,6 @@ int run(const Args& a) {
   const nt::Shard shard = choose_shard_or_usage(a.shard);
   o.shard_index = shard.index;
   o.shard_count = shard.count;
-  nt::install_stop_handlers();
   nt::RunSummary s = nt::run_folder(pipeline, o);
   std::fprintf(stderr, "%d ok, %d skipped, %d failed; report: %s\n", s.ok, s.skipped, s.failed, s.report.c_str());
   if (s.not_run) {

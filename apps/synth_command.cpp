@@ -77,6 +77,7 @@ DatasetPlan read_plan(const ConfigValue& root) {
 }  // namespace
 
 int synth_command(const SynthArgs& a) {
+  install_stop_handlers();  // before the body and types load, as for run
   const ConfigValue root = read_yaml(a.config);
   const DatasetPlan plan = read_plan(root);
   const Pipeline pipeline = Pipeline::from_config(root, a.overrides, Data::Design, {"dataset"});
@@ -101,7 +102,6 @@ int synth_command(const SynthArgs& a) {
   if (a.quiet) o.progress = RunOptions::Progress::Quiet;
   o.shard_index = a.shard_index;
   o.shard_count = a.shard_count;
-  install_stop_handlers();
   const RunSummary summary = run_jobs(pipeline, shard(jobs, o.shard_index, o.shard_count), o);
 
   // What each type folder holds now (this run's samples and those of earlier runs).
