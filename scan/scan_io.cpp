@@ -577,9 +577,10 @@ void check_pcd(const fs::path& file) {
   std::ifstream in(file, std::ios::binary);
   std::map<std::string, std::vector<std::string>> header;
   std::string line;
-  std::size_t bytes = 0;
+  std::size_t bytes = 0, number = 0;  // number: of the last line read
   while (bytes < (1u << 16) && std::getline(in, line)) {
     bytes += line.size() + 1;
+    ++number;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
     std::istringstream words(line);
@@ -663,36 +664,26 @@ void check_pcd(const fs::path& file) {
   // PCL drops a line with another number of values without a word, and read
   // past its fields on some (found by fuzz/fuzz_scan): one point per line,
   // as many numbers as the header declares, as many lines as points.
-  std::size_t number = 0, read = 0, header_lines = 0;
-  {
-    std::ifstream again(file, std::ios::binary);
-    std::string h;
-    while (std::getline(again, h)) {
-      ++header_lines;
-      std::istringstream words(h);
-      std::string key;
-      if ((words >> key) && key == "DATA") break;
+  // `in` stands after the DATA line.
+  std::size_t read = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos) continue;
+    std::istringstream words(line);
+    std::string token;
+    unsigned long long n = 0;
+    while (words >> token) {
+      ++n;
+      if (const std::string problem = number_problem(token); !problem.empty())
+        fail(file, "line " + std::to_string(number) + ": " + problem);
     }
-    number = header_lines;
-    while (std::getline(again, line)) {
-      ++number;
-      if (!line.empty() && line.back() == '\r') line.pop_back();
-      if (line.find_first_not_of(" \t") == std::string::npos) continue;
-      std::istringstream words(line);
-      std::string token;
-      unsigned long long n = 0;
-      while (words >> token) {
-        ++n;
-        if (const std::string problem = number_problem(token); !problem.empty())
-          fail(file, "line " + std::to_string(number) + ": " + problem);
-      }
-      if (n != values)
-        fail(file, "line " + std::to_string(number) + ": " + std::to_string(n) + " values, but the header declares " +
-                       std::to_string(values) + " per point");
-      if (++read > points)
-        fail(file, "line " + std::to_string(number) + ": more points than its header declares (" +
-                       std::to_string(points) + ")");
-    }
+    if (n != values)
+      fail(file, "line " + std::to_string(number) + ": " + std::to_string(n) + " values, but the header declares " +
+                     std::to_string(values) + " per point");
+    if (++read > points)
+      fail(file, "line " + std::to_string(number) + ": more points than its header declares (" +
+                     std::to_string(points) + ")");
   }
   if (read < points)
     fail(file, "its header declares " + std::to_string(points) + " points, but it holds " + std::to_string(read));
