@@ -94,11 +94,7 @@ void draw_sheet(cairo_t* cr, const Pattern& pattern, const SheetLayout& layout,
     cairo_set_font_size(cr, 0.45);
     cairo_show_text(cr, "Test square: 10 cm x 5 cm when printed at 100 % (no \"fit to page\")");
   }
-  std::map<std::pair<std::string, int>, int> stitch_of_edge;
-  for (size_t k = 0; k < pattern.stitches.size(); ++k) {
-    stitch_of_edge.emplace(std::make_pair(pattern.stitches[k].a.panel, pattern.stitches[k].a.edge), int(k));
-    stitch_of_edge.emplace(std::make_pair(pattern.stitches[k].b.panel, pattern.stitches[k].b.edge), int(k));
-  }
+  const std::map<std::pair<std::string, int>, int> stitch_of_edge = stitch_of_edges(pattern);
   for (const SheetPiece& placed : layout.pieces) {
     const size_t k = size_t(placed.panel - pattern.panels.data());
     const CuttingPiece& piece = pieces[k];
@@ -138,16 +134,11 @@ void draw_sheet(cairo_t* cr, const Pattern& pattern, const SheetLayout& layout,
     centred_text(cr, middle + Eigen::Vector2d(0, -1.2), panel.name, std::clamp(placed.width() * 0.08, 0.5, 1.5));
     centred_text(cr, middle + Eigen::Vector2d(0, 0.2), "cut 1", 0.5);
     // Stitch numbers inside each stitched edge's middle: the edges of one number are sewn together.
-    const double inward = signed_area(panel) < 0 ? -1.0 : 1.0;
     for (int e = 0; e < int(panel.edges.size()); ++e) {
       const auto stitch = stitch_of_edge.find({panel.name, e});
       if (stitch == stitch_of_edge.end()) continue;
-      const Eigen::Vector2d s = panel.vertices[size_t(panel.edges[size_t(e)].start)];
-      const Eigen::Vector2d t = panel.vertices[size_t(panel.edges[size_t(e)].end)];
-      const Eigen::Vector2d d = t - s;
-      const Eigen::Vector2d normal = d.norm() > 0 ? Eigen::Vector2d(-d.y(), d.x()).normalized() : Eigen::Vector2d(0, 0);
-      centred_text(cr, placed.to_sheet(edge_point(panel, e, 0.5) + inward * 1.2 * normal) + shift,
-                   std::to_string(stitch->second + 1), 0.5);
+      centred_text(cr, placed.to_sheet(stitch_label_point(panel, e, 1.2)) + shift, std::to_string(stitch->second + 1),
+                   0.5);
     }
   }
 }

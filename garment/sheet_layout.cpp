@@ -8,6 +8,24 @@
 
 namespace nt {
 
+std::map<std::pair<std::string, int>, int> stitch_of_edges(const Pattern& pattern) {
+  std::map<std::pair<std::string, int>, int> out;
+  for (std::size_t k = 0; k < pattern.stitches.size(); ++k) {
+    const Stitch& s = pattern.stitches[k];
+    out.emplace(std::make_pair(s.a.panel, s.a.edge), static_cast<int>(k));
+    out.emplace(std::make_pair(s.b.panel, s.b.edge), static_cast<int>(k));
+  }
+  return out;
+}
+
+Eigen::Vector2d stitch_label_point(const Panel& panel, int edge, double inset_cm) {
+  const Edge& e = panel.edges[size_t(edge)];
+  const Eigen::Vector2d d = panel.vertices[size_t(e.end)] - panel.vertices[size_t(e.start)];
+  const Eigen::Vector2d normal = d.norm() > 0 ? Eigen::Vector2d(-d.y(), d.x()).normalized() : Eigen::Vector2d::Zero();
+  const double inward = signed_area(panel) < 0 ? -1.0 : 1.0;  // the left of a counter-clockwise loop
+  return edge_point(panel, edge, 0.5) + inward * inset_cm * normal;
+}
+
 SheetLayout lay_out_sheet(const Pattern& pattern, double allowance_cm, double margin_cm, double row_width_cm) {
   SheetLayout layout;
   std::vector<SheetPiece> items;

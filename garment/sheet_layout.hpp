@@ -11,6 +11,9 @@
 
 #include <Eigen/Core>
 
+#include <map>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace nt {
@@ -31,6 +34,14 @@ struct SheetLayout {
   std::vector<SheetPiece> pieces;  // tallest first
   double width = 0, height = 0;    // cm, margins included
 };
+
+// The stitch of each stitched edge, by (panel name, edge index): what the
+// drawings number the edges of one seam with.
+std::map<std::pair<std::string, int>, int> stitch_of_edges(const Pattern& pattern);
+
+// Where a stitched edge's number is written: `inset_cm` inside the panel
+// from the middle of the edge (panel space).
+Eigen::Vector2d stitch_label_point(const Panel& panel, int edge, double inset_cm);
 
 // Each panel's box (vertices and control points, grown by `allowance_cm` for
 // a cut line outside it) with `margin_cm` of free space around it, in rows

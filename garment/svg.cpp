@@ -94,7 +94,6 @@ void draw_panel(const SheetPiece& placed, const std::map<std::pair<std::string, 
   }
   if (!outline.empty()) svg += "    <polygon class=\"panel-fill\" points=\"" + outline + "\"/>\n";
 
-  const double inward = signed_area(panel) < 0 ? -1.0 : 1.0;  // the left of a counter-clockwise loop
   std::string labels;
   for (int e = 0; e < static_cast<int>(panel.edges.size()); ++e) {
     const Edge& edge = panel.edges[e];
@@ -108,10 +107,7 @@ void draw_panel(const SheetPiece& placed, const std::map<std::pair<std::string, 
     if (stitch != stitch_of_edge.end()) svg += " data-stitch=\"" + std::to_string(stitch->second) + "\"";
     svg += " stroke=\"" + colour + "\" d=\"" + d + "\"/>\n";
     if (stitch == stitch_of_edge.end()) continue;
-    const Eigen::Vector2d direction = t - s;
-    const Eigen::Vector2d normal =
-        direction.norm() > 0 ? Eigen::Vector2d(-direction.y(), direction.x()).normalized() : Eigen::Vector2d::Zero();
-    const Eigen::Vector2d at = local(edge_point(panel, e, 0.5) + inward * kLabelInsetCm * normal);
+    const Eigen::Vector2d at = local(stitch_label_point(panel, e, kLabelInsetCm));
     labels += "    <text class=\"stitch-label\" x=\"" + number(at.x()) + "\" y=\"" + number(at.y()) + "\" fill=\"" +
               colour + "\">" + std::to_string(stitch->second + 1) + "</text>\n";
   }
@@ -143,12 +139,7 @@ void draw_panel(const SheetPiece& placed, const std::map<std::pair<std::string, 
 }  // namespace
 
 std::string draw_svg(const Pattern& pattern, const CuttingOptions* cutting) {
-  std::map<std::pair<std::string, int>, int> stitch_of_edge;
-  for (std::size_t k = 0; k < pattern.stitches.size(); ++k) {
-    const Stitch& s = pattern.stitches[k];
-    stitch_of_edge.emplace(std::make_pair(s.a.panel, s.a.edge), static_cast<int>(k));
-    stitch_of_edge.emplace(std::make_pair(s.b.panel, s.b.edge), static_cast<int>(k));
-  }
+  const std::map<std::pair<std::string, int>, int> stitch_of_edge = stitch_of_edges(pattern);
   // A prediction whose loops do not close has no cut line: it is drawn without.
   std::vector<CuttingPiece> pieces;
   if (cutting) {
