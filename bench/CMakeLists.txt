@@ -17,3 +17,11 @@ if(TARGET neuraltailor_synth)
   target_link_libraries(bench_drape PRIVATE neuraltailor_synth benchmark::benchmark)
   target_compile_definitions(bench_drape PRIVATE NT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# drape_table: pass rate and CPU time per garment type, and how far another
+# build's or other settings' drapes lie from these (bench/results_drape.md).
+if(TARGET neuraltailor_synth)
+  add_executable(drape_table drape_table.cpp)
+  target_link_libraries(drape_table PRIVATE neuraltailor_synth)
+  target_compile_definitions(drape_table PRIVATE NT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
