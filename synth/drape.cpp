@@ -145,15 +145,21 @@ class Simulation {
   void run(DrapeResult& result) {
     const int sew_max_frames = static_cast<int>(std::ceil(s_.sew_max_s / s_.frame_s));
     int sewn_frame = cloth_.stitches.empty() ? 0 : -1;  // the first frame with gravity
-    std::vector<Vec> frame_start(n_);
+    // Motion is measured over the last two frames: a vertex that flips
+    // between two places from frame to frame (held between a seam and the
+    // body, as at a jumpsuit's crotch) is at rest. Measured frame by frame it
+    // kept about one jumpsuit in three draping until max_frames.
+    std::vector<Vec> frame_start = x_, previous_frame_start = x_;
     for (int frame = 0; frame < s_.max_frames; ++frame) {
+      std::swap(previous_frame_start, frame_start);
       frame_start = x_;
       if (sewn_frame < 0 && frame > 0 && (frame >= sew_max_frames || largest_gap() < s_.sewn_gap_cm))
         sewn_frame = frame;
       const bool sewing = sewn_frame < 0;
       for (int sub = 0; sub < s_.substeps; ++sub) substep(sewing);
       result.frames = frame + 1;
-      const std::size_t moving = frame_motion(frame_start, result);
+      const std::size_t moving =
+          frame_motion(frame == 0 ? frame_start : previous_frame_start, frame == 0 ? 1 : 2, result);
       if (!std::isfinite(result.max_speed_cm_s)) break;
       // At rest only with gravity fully on and the seams closed: a garment
       // held still by a seam stuck open is not done.
@@ -232,19 +238,20 @@ class Simulation {
     }
   }
 
-  // Speed over the whole frame (a vertex jittering between a stitch and the
-  // body in place is at rest) into `result`; returns how many vertices moved
-  // faster than the rest speed.
-  std::size_t frame_motion(const std::vector<Vec>& frame_start, DrapeResult& result) const {
+  // Speed over whole frames since `start`, `frames` ago (a vertex jittering
+  // between a stitch and the body in place is at rest) into `result`; returns
+  // how many vertices moved faster than the rest speed.
+  std::size_t frame_motion(const std::vector<Vec>& start, int frames, DrapeResult& result) const {
     double frame_speed2 = 0;
-    const double rest_move2 = std::pow(s_.rest_speed_cm_s * s_.frame_s, 2);
+    const double span_s = frames * s_.frame_s;
+    const double rest_move2 = std::pow(s_.rest_speed_cm_s * span_s, 2);
     std::size_t moving = 0;
     for (std::size_t i = 0; i < n_; ++i) {
-      const double moved2 = (x_[i] - frame_start[i]).squaredNorm();
+      const double moved2 = (x_[i] - start[i]).squaredNorm();
       if (moved2 > frame_speed2) frame_speed2 = moved2, result.fastest_vertex = static_cast<int>(i);
       moving += moved2 >= rest_move2;
     }
-    frame_speed2 /= s_.frame_s * s_.frame_s;
+    frame_speed2 /= span_s * span_s;
     result.max_speed_cm_s = std::sqrt(frame_speed2);
     return moving;
   }

@@ -19,10 +19,11 @@
 // and the stitches once more, so that the body cannot hold a seam open where
 // it pinches it (armpits, crotch). No self-collision: panels may pass through
 // each other.
-// Timing (one core, CPU time; bench/bench_drape.cpp): a tube skirt 0.2 s at
-// 2,000 vertices, 0.7 s at 4,000; a two-panel top 0.18 s / 0.4 s.
+// Timing (one core, CPU time; bench/drape_table.cpp, bench/results_drape.md):
+// 0.5 s per garment on average over the 19 garment types, 0.23 to 0.92 s.
 // Stops when, after sewing and the gravity ramp, (nearly) no vertex moved
-// faster than rest_speed over a frame and every seam is within the stitch
+// faster than rest_speed over the last two frames (a vertex flipping between
+// two places frame by frame is at rest) and every seam is within the stitch
 // gate; or at max_frames.
 
 #include "synth/cloth.hpp"
@@ -34,7 +35,10 @@ namespace nt::synth {
 
 struct DrapeSettings {
   double frame_s = 1.0 / 60;  // rest is checked once per frame
-  int substeps = 30;          // small steps converge the stiff stretch better than more passes per step
+  // Small steps converge the stiff stretch better than more passes per step.
+  // 15 drape every garment type as 30 did (the same gates passed, the mean
+  // edge strain within 0.7 points; bench/results_drape.md) in half the time.
+  int substeps = 15;
   // Stretch passes per substep, alternately forward and backward: an even
   // count is symmetric; one forward pass alone leaves a drift that flutters.
   int stretch_iterations = 2;
@@ -80,8 +84,8 @@ struct DrapeResult {
   int widest_stitch = -1;           // index into cloth.stitches of the pair with the largest gap
   double penetrating_fraction = 0;  // vertices deeper than penetration_depth_cm inside
   double top_sink_cm = 0;           // how far the highest vertex went down
-  double max_speed_cm_s = 0;        // at the end: largest displacement over the last frame / frame_s
-  int fastest_vertex = -1;          // the vertex that moved most over the last frame
+  double max_speed_cm_s = 0;        // at the end: largest displacement over the last two frames / their time
+  int fastest_vertex = -1;          // the vertex that moved most over the last two frames
   double mean_strain = 0;           // mean |edge length / rest length - 1| at the end
   double max_stretch = 0;           // largest edge length / rest length - 1 at the end
   double lowest_y_cm = 0;           // of the finite vertices

@@ -68,5 +68,18 @@ TEST(GarmentsDrape, TeeSewsItsSleevesOnAndRestsOnTheShoulders) {
   EXPECT_GT(sleeve_x / count, lm.bust_width / 2);
 }
 
+// This jumpsuit leaves one vertex at the crotch flipping between two places,
+// frame by frame, between a seam and the body. Measured over one frame its
+// "speed" (11.8 cm/s) stayed above the rest gate and the drape ran to
+// max_frames (400); measured over two frames it is at rest with the rest of
+// the garment.
+TEST(GarmentsDrape, AVertexFlippingInPlaceDoesNotKeepTheGarmentDraping) {
+  const DrapeResult r = drape_sample("jumpsuit_sleeveless", 1).result;
+  EXPECT_TRUE(r.passed) << r.failure;
+  EXPECT_TRUE(r.at_rest);
+  EXPECT_LT(r.frames, 150);
+  EXPECT_LT(r.max_speed_cm_s, DrapeSettings{}.rest_max_speed_cm_s);
+}
+
 }  // namespace
 }  // namespace nt::synth
