@@ -17,7 +17,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${FUZZ_BUILD_DIR:-build-fuzz}
-bash scripts/setup.sh
+bash scripts/setup.sh --tests
 CC=clang CXX=clang++ cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DNEURALTAILOR_FUZZ=ON \
   -DNEURALTAILOR_WITH_TORCH=ON -DNEURALTAILOR_WITH_SYNTH=ON -DNEURALTAILOR_BUILD_TESTS=ON > /dev/null
 cmake --build "$build" -j "${JOBS:-2}"

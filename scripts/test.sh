@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 root=$PWD
-bash scripts/build.sh
+bash scripts/build.sh --tests
 build=${BUILD_DIR:-build}
 cd "$build"
 ctest --output-on-failure -j "${JOBS:-2}"
