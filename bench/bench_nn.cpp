@@ -52,6 +52,12 @@ void train_step(benchmark::State& state) {
   targets.edges = torch::randn({batch, 23, 14, 4});
   targets.placement = torch::rand({batch, 23, 7});
   targets.edge_counts = torch::randint(0, 15, {batch, 23}, torch::kInt64);
+  targets.present = (targets.edge_counts > 0).to(torch::kFloat32);
+  targets.real_rows = (torch::arange(14).unsqueeze(0).unsqueeze(0) < targets.edge_counts.unsqueeze(-1)).to(torch::kFloat32);
+  targets.placement_min = torch::zeros({7});
+  targets.placement_range = torch::ones({7});
+  targets.scale = LossScale{targets.real_rows.sum().item<double>() / double(batch),
+                            targets.present.sum().item<double>() / double(batch)};
   for (auto _ : state) {
     adam.zero_grad();
     const ShapeLosses l = shape_losses(model->forward(points), targets);
