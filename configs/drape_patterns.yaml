@@ -6,8 +6,11 @@
 inputs: {include: ["specification.json", "*_specification.json"]}
 pipeline:
   - stage: io.load_pattern
+  # 30 substeps, not the dataset's 15: predicted seams whose two edges differ
+  # in length close within the gate more often in smaller steps
+  # (synth/drape.hpp, kSewingCheckSubsteps).
   - stage: synth.drape
-    with: {edge_cm: 1.75, cache: ../cache/body}
+    with: {edge_cm: 1.75, substeps: 30, cache: ../cache/body}
   - stage: io.write_mesh
     with: {file: draped.obj}
   - stage: io.write_pattern

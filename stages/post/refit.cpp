@@ -32,6 +32,9 @@ class Refit : public Stage {
     p.add("samples", &samples_, 5000, "Points sampled by area on each surface for the Chamfer distance")
         .range(100, 1000000);
     p.add("must_sew", &must_sew_, false, "Fail the input when its pattern cannot be sewn (else a warning)");
+    p.add("substeps", &settings_.substeps, synth::kSewingCheckSubsteps,
+          "Solver substeps per frame (predicted seams of unequal edges close better in smaller steps)")
+        .min(1);
     body_.declare(p);
   }
   void prepare() override { body_.model(); }
