@@ -109,12 +109,15 @@ TEST(Command, ValidateRefusesNnStagesOfTwoModels) {
     GTEST_SKIP() << "built without the networks (NEURALTAILOR_WITH_TORCH=OFF)";
   const fs::path root = data.parent_path().parent_path();
   const std::string config = (root / "configs/neuraltailor.yaml").string();
-  EXPECT_EQ(nt_command("validate " + config).code, 0);
+  // This test failed twice in full parallel runs of the suite and never alone:
+  // the outputs say why, should it again.
+  const Result same = nt_command("validate " + config);
+  EXPECT_EQ(same.code, 0) << same.output;
   // The panels of one model read from the codes of another validate and run
   // "ok" with meaningless patterns: refused before anything runs.
   const Result r =
       nt_command("validate " + config + " --set nn.decode_panels.model=" + (root / "models/lstm_baseline").string());
-  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("stage 'nn.decode_panels', option 'model': \"" + (root / "models/lstm_baseline").string() +
                           "\" differs from \""),
             std::string::npos)
