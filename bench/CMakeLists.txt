@@ -20,8 +20,8 @@ endif()
 
 # drape_table: pass rate and CPU time per garment type, and how far another
 # build's or other settings' drapes lie from these (bench/results_drape.md).
-if(TARGET neuraltailor_synth)
+if(TARGET neuraltailor_synth AND TARGET neuraltailor_scan)
   add_executable(drape_table drape_table.cpp)
-  target_link_libraries(drape_table PRIVATE neuraltailor_synth)
+  target_link_libraries(drape_table PRIVATE neuraltailor_synth neuraltailor_scan)
   target_compile_definitions(drape_table PRIVATE NT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()

@@ -11,6 +11,7 @@
 //
 //   drape_table --seeds 10 [--substeps S] [--stretch-iterations K] [--stitch-ramp S] [--gravity-ramp S] [--min-frames N] [--damping PER_S] [--max-frames N] [--save DIR] [--compare DIR]
 
+#include "scan/sampling.hpp"
 #include "synth/body.hpp"
 #include "synth/collision.hpp"
 #include "synth/drape.hpp"
@@ -25,7 +26,6 @@
 #include <fstream>
 #include <iostream>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 namespace {
@@ -45,42 +45,15 @@ void save(const fs::path& file, const Vertices& x) {
   out.write(reinterpret_cast<const char*>(rows.data()), std::streamsize(rows.size() * sizeof(double)));
 }
 
-// Mean distance from each vertex of `a` to the nearest of `b` (a grid of 2 cm
-// cells, searched ring by ring until the nearest found cannot be beaten).
-double mean_nearest(const Vertices& a, const Vertices& b) {
-  const double cell = 2;
-  std::unordered_map<std::int64_t, std::vector<int>> grid;
-  auto key = [](long i, long j, long k) { return (i * 73856093) ^ (j * 19349663) ^ (k * 83492791); };
-  for (int r = 0; r < b.rows(); ++r)
-    grid[key(std::lround(b(r, 0) / cell), std::lround(b(r, 1) / cell), std::lround(b(r, 2) / cell))].push_back(r);
-  double sum = 0;
-  for (int r = 0; r < a.rows(); ++r) {
-    const long ci = std::lround(a(r, 0) / cell), cj = std::lround(a(r, 1) / cell), ck = std::lround(a(r, 2) / cell);
-    double best2 = 1e300;
-    for (long ring = 0; ring < 64 && best2 > std::pow((double(ring) - 0.5) * cell, 2); ++ring)
-      for (long i = ci - ring; i <= ci + ring; ++i)
-        for (long j = cj - ring; j <= cj + ring; ++j)
-          for (long k = ck - ring; k <= ck + ring; ++k) {
-            if (std::max({std::labs(i - ci), std::labs(j - cj), std::labs(k - ck)}) != ring) continue;
-            const auto found = grid.find(key(i, j, k));
-            if (found == grid.end()) continue;
-            for (int q : found->second) best2 = std::min(best2, (a.row(r) - b.row(q)).squaredNorm());
-          }
-    sum += std::sqrt(best2);
-  }
-  return sum / double(a.rows());
-}
-
-// The symmetric Chamfer distance (the mean of both directions' mean nearest
-// distances) between this drape and the one saved in `file`; negative when the
+// The symmetric Chamfer distance (PCL's kd-tree, scan/sampling) between this
+// drape's vertices and the ones saved in `file`; negative when the
 // file is missing or of another size.
 double chamfer_to_saved(const fs::path& file, const Vertices& x) {
   std::ifstream in(file, std::ios::binary);
   Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor> rows(x.rows(), 3);
   if (!in || fs::file_size(file) != std::uintmax_t(rows.size() * sizeof(double))) return -1;
   in.read(reinterpret_cast<char*>(rows.data()), std::streamsize(rows.size() * sizeof(double)));
-  const Vertices saved = rows;
-  return 0.5 * (mean_nearest(x, saved) + mean_nearest(saved, x));
+  return nt::chamfer_distance(rows.cast<float>(), x.cast<float>()).symmetric();
 }
 
 double median(std::vector<double> v) {
@@ -129,7 +102,7 @@ int main(int argc, char** argv) {
   const Landmarks landmarks = measure_landmarks(body);
   const DistanceField field = DistanceField::build_cached(body.vertices, body.faces,
                                                           fs::temp_directory_path() / "neuraltailor_bench_cache");
-  std::printf("| type | garments | passed | median s | mean s | mean frames | of them sewing | mean strain % |%s\n",
+  std::printf("| type | garments | passed | median s | mean s | mean frames | of them sewing | mean strain %% |%s\n",
               compare_dir.empty() ? "" : " mean Chamfer to saved cm | largest cm |");
   std::printf("|---|---|---|---|---|---|---|---|%s\n", compare_dir.empty() ? "" : "---|---|");
   int all = 0, all_passed = 0;
