@@ -91,6 +91,27 @@ void average_pair(Panel& a, Panel& b, const Panel& b_mirrored, const std::vector
   }
 }
 
+// Mirror-average where two panels of a pair sit: `a`'s rotation becomes the
+// mean (as quaternions) of its own and that of `b` mirrored, its centre the
+// mean of its own and `b`'s mirrored; `b` takes the mirror image of both.
+// Each keeps its shape, so call it after average_pair.
+void average_placement(Panel& a, Panel& b) {
+  Eigen::Quaterniond qa = quaternion_from_rotation(panel_rotation(a));
+  Eigen::Quaterniond qb = quaternion_from_rotation(kMirror * panel_rotation(b) * kMirror);
+  if (qa.dot(qb) < 0) qb.coeffs() = -qb.coeffs();
+  const Eigen::Quaterniond q = Eigen::Quaterniond(qa.coeffs() + qb.coeffs()).normalized();
+  const Eigen::Vector3d c = 0.5 * (centre(a) + kMirror * centre(b));
+  auto place = [](Panel& p, const Eigen::Matrix3d& rotation, const Eigen::Vector3d& world_centre) {
+    Eigen::Vector2d local = Eigen::Vector2d::Zero();
+    for (const Edge& e : p.edges) local += p.vertices[size_t(e.start)];
+    local /= double(p.edges.size());
+    p.rotation_deg = euler_deg_from_rotation(rotation);
+    p.translation = world_centre - panel_rotation(p) * Eigen::Vector3d(local.x(), local.y(), 0);
+  };
+  place(a, q.toRotationMatrix(), c);
+  place(b, kMirror * q.toRotationMatrix() * kMirror, kMirror * c);
+}
+
 void scale_edge(Panel& p, int edge, double factor) {
   Eigen::Vector2d& s = p.vertices[size_t(p.edges[size_t(edge)].start)];
   Eigen::Vector2d& e = p.vertices[size_t(p.edges[size_t(edge)].end)];
@@ -175,6 +196,7 @@ SymmetryReport symmetrize(Pattern& pattern, const SymmetryOptions& o) {
       std::vector<int> map;
       const Panel b_mirrored = mirrored(b, &map);
       average_pair(a, b, b_mirrored, map);
+      if (o.placements) average_placement(a, b);
       report.pairs.emplace_back(a.name, b.name);
     } else if (o.self) {
       std::vector<int> map;

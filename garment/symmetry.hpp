@@ -17,6 +17,7 @@ namespace nt {
 
 struct SymmetryOptions {
   bool pairs = true;             // mirror-average left-right pairs of panels
+  bool placements = true;        // ... and where they sit in 3D (rotation and centre)
   bool self = true;              // make panels that are their own mirror image symmetric
   bool stitches = true;          // add the mirror image of a stitch where both its edges are free
   bool stitch_lengths = true;    // make the two edges of every stitch equally long
@@ -50,8 +51,10 @@ std::optional<EdgeRef> mirror_edge(const Pattern& pattern, const EdgeRef& edge, 
 // Panels and existing stitches keep their names, order and indices; vertex
 // positions and curvatures change, and mirror images of stitches may be
 // appended (`stitches`): a garment is sewn the same on both sides, and a
-// network that finds a seam on one side may miss it on the other. Rotations and the first vertex of each loop
-// (so each panel's place in 3D) are kept.
+// network that finds a seam on one side may miss it on the other. The two
+// panels of a pair are also placed as mirror images (`placements`); otherwise
+// rotations and the first vertex of each loop (so each panel's place in 3D)
+// are kept.
 SymmetryReport symmetrize(Pattern& pattern, const SymmetryOptions& options);
 
 }  // namespace nt

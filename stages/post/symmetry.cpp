@@ -12,6 +12,8 @@ class Symmetry : public Stage {
 
   void declare(Params& p) override {
     p.add("pairs", &o_.pairs, true, "Mirror-average left-right pairs of panels (by class and mirrored 3D place)");
+    p.add("placements", &o_.placements, true,
+          "Place the two panels of a pair as mirror images in 3D (the mean rotation and centre of both)");
     p.add("self", &o_.self, true, "Make panels that nearly are their own mirror image (fronts, backs) symmetric");
     p.add("stitches", &o_.stitches, true,
           "Add the mirror image of a stitch (the same seam on the other side) where both its edges are free");

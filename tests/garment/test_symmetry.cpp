@@ -86,7 +86,9 @@ TEST(Symmetry, PairIsAveragedIntoExactMirrorImages) {
   a.vertices[3] += Eigen::Vector2d(-0.4, 0.8);
   b.vertices[2] += Eigen::Vector2d(0.7, 0.5);
   pattern.panels = {a, b};
-  const SymmetryReport r = symmetrize(pattern, SymmetryOptions{});
+  SymmetryOptions shapes_only;
+  shapes_only.placements = false;
+  const SymmetryReport r = symmetrize(pattern, shapes_only);
   ASSERT_EQ(r.pairs.size(), 1u);
   const Panel& left = pattern.panels[0];
   const Panel& right = pattern.panels[1];
@@ -95,7 +97,7 @@ TEST(Symmetry, PairIsAveragedIntoExactMirrorImages) {
   // Closer to the truth than either input side.
   EXPECT_LT(gap(relative(left), relative(truth)), gap(relative(a), relative(truth)));
   EXPECT_LT(gap(relative(mirrored(right)), relative(truth)), gap(relative(mirrored(b)), relative(truth)));
-  // The first vertex of each loop stays where it was in 3D.
+  // Without `placements`, the first vertex of each loop stays where it was in 3D.
   EXPECT_NEAR((world(left)[size_t(left.edges[0].start)] - world(a)[size_t(a.edges[0].start)]).norm(), 0, 1e-9);
 
   // Not a pair when the 3D places do not mirror each other.
@@ -104,6 +106,48 @@ TEST(Symmetry, PairIsAveragedIntoExactMirrorImages) {
   apart.panels[1].translation.y() -= 40;
   EXPECT_TRUE(symmetrize(apart, SymmetryOptions{}).pairs.empty());
   EXPECT_EQ(apart.panels[0].vertices, a.vertices);
+}
+
+TEST(Symmetry, APairIsPlacedAsMirrorImagesBetweenItsTwoPredictions) {
+  const Panel truth = left_sleeve();
+  Panel a = truth, b = mirrored(truth);
+  b.name = b.panel_class = "sleeve_rf";
+  // Each side placed wrong in its own way: moved and turned.
+  a.translation += Eigen::Vector3d(1.5, -2.0, 0.8);
+  a.rotation_deg += Eigen::Vector3d(4, -3, 2);
+  b.translation += Eigen::Vector3d(-0.5, 3.0, -1.6);
+  b.rotation_deg += Eigen::Vector3d(-3, 5, -1);
+  Pattern pattern;
+  pattern.panels = {a, b};
+  ASSERT_EQ(symmetrize(pattern, SymmetryOptions{}).pairs.size(), 1u);
+  const Panel& left = pattern.panels[0];
+  const Panel& right = pattern.panels[1];
+  // Exact mirror images in 3D, vertex by vertex (the right one mirrored is the left).
+  const Panel right_mirrored = mirrored(right);
+  const auto wl = world(left);
+  double worst = 0, error = 0, error_a = 0, error_b = 0;
+  for (size_t k = 0; k < left.edges.size(); ++k) {
+    const Eigen::Vector3d l = wl[size_t(left.edges[k].start)];
+    const Eigen::Vector3d r = to_world(right_mirrored, right_mirrored.vertices[size_t(right_mirrored.edges[k].start)]);
+    worst = std::max(worst, (l - r).norm());
+    const Eigen::Vector3d t = to_world(truth, truth.vertices[size_t(truth.edges[k].start)]);
+    error += (l - t).norm();
+    error_a += (to_world(a, a.vertices[size_t(a.edges[k].start)]) - t).norm();
+    const Panel bm = mirrored(b);
+    error_b += (to_world(bm, bm.vertices[size_t(bm.edges[k].start)]) - t).norm();
+  }
+  EXPECT_LT(worst, 1e-9);
+  // Closer to where the truth is than either prediction.
+  EXPECT_LT(error, error_a);
+  EXPECT_LT(error, error_b);
+  // Its centre is the mean of the two predicted centres (the right one mirrored).
+  auto centre = [](const Panel& p) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    for (const auto& v : world(p)) sum += v;
+    return Eigen::Vector3d(sum / double(p.vertices.size()));
+  };
+  const Eigen::Vector3d expected = 0.5 * (centre(a) + Eigen::Vector3d(-1, 1, 1).asDiagonal() * centre(b));
+  EXPECT_LT((centre(left) - expected).norm(), 1e-9);
 }
 
 TEST(Symmetry, NearlySymmetricPanelBecomesSymmetricOthersStay) {
