@@ -44,7 +44,7 @@ namespace nt {
 namespace {
 
 struct TrainConfig {
-  fs::path data;
+  fs::path data, init;
   std::string input, architecture, sizes;
   int points = 2000, dense_points = 0, epochs = 350, batch = 30, patience = 50, seed = 1, threads = 2;
   int stitch_epochs = 60, stitch_patience = 15;
@@ -72,6 +72,9 @@ struct TrainConfig {
     p.add("max_hours", &max_hours, 0.0, "Stop the shape training after this many hours (0: no limit); resumable")
         .min(0);
     p.add("seed", &seed, 1, "Random seed").min(0);
+    p.add("init", &init, fs::path(),
+          "Start from this model folder's shape model, its weights and statistics (fine-tuning; relative to this "
+          "file); empty: new weights");
     p.add("threads", &threads, 2, "Torch threads").range(1, 256);
     p.add("stitch_epochs", &stitch_epochs, 60, "Epochs of the stitch model at most").min(1);
     p.add("stitch_patience", &stitch_patience, 15, "Stitch model: epochs without validation improvement").min(1);
@@ -97,6 +100,7 @@ std::string recipe(const TrainConfig& c, const std::string& config_file, size_t 
                       {"processes", processes},
                       {"jitter_cm", c.jitter_cm},
                       {"dense_points", c.dense_points},
+                      {"init", c.init.empty() ? std::string() : fs::absolute(c.init).string()},
                       {"machine", std::to_string(std::thread::hardware_concurrency()) + " CPU threads"}};
   return j.dump();
 }
@@ -127,6 +131,9 @@ int train_command(const std::string& config, const std::string& output, const st
   if (!fs::is_directory(c.data))
     throw ConfigError(block->get("data") ? block->get("data")->where : block->where, "train:", "data",
                       "dataset folder \"" + c.data.string() + "\" does not exist");
+  if (!c.init.empty() && !fs::is_directory(c.init / "shape"))
+    throw ConfigError(block->get("init") ? block->get("init")->where : block->where, "train:", "init",
+                      "\"" + c.init.string() + "\" is not a model folder (it has no shape/)");
   nn::configure_threads(c.threads);
   const auto start = std::chrono::steady_clock::now();
   std::vector<int> workers;
@@ -167,6 +174,7 @@ int train_command(const std::string& config, const std::string& output, const st
   so.patience = c.patience;
   so.max_hours = c.max_hours;
   so.seed = std::uint64_t(c.seed);
+  if (!c.init.empty()) so.init = c.init / "shape";
   so.recipe_json = recipe(c, config, train.size(), validation.size(), parallel ? parallel->world() : 1);
   so.parallel = parallel.get();
   so.progress = writer;

@@ -181,7 +181,14 @@ ShapeTrainingResult train_shape_model(const ShapeTrainingOptions& o, const std::
   std::vector<PatternTensors> train_tensors;
   for (const auto& s : train) train_tensors.push_back(s.tensors);
   const LossScale scale = LossScale::of(train_tensors);
-  if (!resume) {
+  if (!resume && !o.init.empty()) {
+    model = ShapeModel::load(o.init, &info);
+    if (model.architecture() != o.architecture)
+      throw std::runtime_error(o.init.string() + ": holds a " + model.architecture() + " model, not " +
+                               o.architecture + " (init)");
+    if (!(info.classes == classes))
+      throw std::runtime_error(o.init.string() + ": its panel classes are not those of the training data (init)");
+  } else if (!resume) {
     std::vector<torch::Tensor> clouds;
     for (const auto& s : train) clouds.push_back(s.points);
     info.stats = fit_standardization(train_tensors, clouds);  // from the training set only

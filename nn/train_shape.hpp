@@ -34,6 +34,10 @@ struct ShapeTrainingOptions {
   int patience = 50;     // epochs without validation improvement before stopping
   double max_hours = 0;  // stop after this much training time (0: no limit); resumable
   std::uint64_t seed = 1;
+  // Start from this shape model folder (its weights, standardization and
+  // presence groups: fine-tuning) instead of new weights; empty: from scratch.
+  // Its architecture must be `architecture`; its layer sizes are kept.
+  std::filesystem::path init;
   ShapeLossOptions loss{};
   bool progress = true;
   std::string recipe_json = "{}";  // recorded in the model's description (data, command, machine)

@@ -295,5 +295,59 @@ TEST(ShapeTraining, TrainsCheckpointsAndResumes) {
   fs::remove_all(root);
 }
 
+
+TEST(ShapeTraining, FineTuningStartsFromTheGivenModel) {
+  test::use_two_threads();
+  const fs::path root = tiny_dataset();
+  DataOptions data;
+  data.root = root;
+  data.points = 128;
+  data.progress = false;
+  const DatasetSplit split = read_dataset_split(root);
+  const auto train = load_samples(data, split.train);
+  const auto validation = load_samples(data, split.validation);
+  ShapeTrainingOptions o;
+  o.points = 128;
+  o.neuraltailor = test::small_neuraltailor();
+  o.epochs = 3;
+  o.batch = 4;
+  o.max_lr = 0.01;
+  o.progress = false;
+  train_shape_model(o, train, validation, PanelClasses::defaults(), root / "first");
+  ShapeModel first = ShapeModel::load(root / "first" / "model");
+
+  // A nearly zero learning rate: the tuned model keeps the weights it started
+  // from; a new model does not have them.
+  o.init = root / "first" / "model";
+  o.epochs = 1;
+  o.max_lr = 1e-9;
+  o.seed = 2;
+  train_shape_model(o, train, validation, PanelClasses::defaults(), root / "tuned");
+  o.init.clear();
+  train_shape_model(o, train, validation, PanelClasses::defaults(), root / "fresh");
+  ShapeModel tuned = ShapeModel::load(root / "tuned" / "model");
+  ShapeModel fresh = ShapeModel::load(root / "fresh" / "model");
+  const auto a = first.module().parameters(), b = tuned.module().parameters(), c = fresh.module().parameters();
+  ASSERT_EQ(a.size(), b.size());
+  double tuned_change = 0, fresh_change = 0;
+  for (size_t i = 0; i < a.size(); ++i) {
+    tuned_change = std::max(tuned_change, (a[i] - b[i]).abs().max().item<double>());
+    fresh_change = std::max(fresh_change, (a[i] - c[i]).abs().max().item<double>());
+  }
+  EXPECT_LT(tuned_change, 1e-5);
+  EXPECT_GT(fresh_change, 1e-2);
+
+  ShapeTrainingOptions baseline = o;  // the wrong architecture is refused, naming the folder
+  baseline.architecture = "lstm_baseline";
+  baseline.init = root / "first" / "model";
+  try {
+    train_shape_model(baseline, train, validation, PanelClasses::defaults(), root / "wrong");
+    ADD_FAILURE() << "an lstm_baseline training started from a neuraltailor model";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find((root / "first" / "model").string()), std::string::npos) << e.what();
+  }
+  fs::remove_all(root);
+}
+
 }  // namespace
 }  // namespace nt::nn
