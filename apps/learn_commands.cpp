@@ -669,9 +669,11 @@ int seams_command(const std::string& model_dir, const std::string& dataset) {
   }
   if (patterns.empty()) throw std::runtime_error(dataset + ": no seen-type garments (every sample is in \"unseen\")");
   stitch.info.seams = nn::seam_kinds(patterns);
+  stitch.info.garment_seams = nn::garment_seam_kinds(patterns);
   nn::save_model(folder, stitch.model, stitch.info);
-  std::fprintf(stderr, "%zu kinds of seam from %zu garments of %s written to %s\n", stitch.info.seams.size(),
-               patterns.size(), dataset.c_str(), (folder / "model.json").c_str());
+  std::fprintf(stderr, "%zu kinds of seam of %zu sets of panel classes from %zu garments of %s written to %s\n",
+               stitch.info.seams.size(), stitch.info.garment_seams.size(), patterns.size(), dataset.c_str(),
+               (folder / "model.json").c_str());
   return 0;
 }
 

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -283,10 +284,16 @@ void save_model(const fs::path& folder, StitchMlp& model, const StitchModelInfo&
   Json d = {{"architecture", "stitch_mlp"},    {"sizes", {{"in", o.in}, {"hidden", o.hidden}}},
             {"feature_min", info.feature_min}, {"feature_range", info.feature_range},
             {"threshold", info.threshold},     {"training", Json::parse(info.training_json)}};
-  if (!info.seams.empty()) {
-    d["seams"] = Json::array();
-    for (const SeamKind& k : info.seams)
-      d["seams"].push_back({k.class_a, k.edge_a, k.edges_a, k.class_b, k.edge_b, k.edges_b});
+  auto kinds = [](const std::set<SeamKind>& seams) {
+    Json list = Json::array();
+    for (const SeamKind& k : seams) list.push_back({k.class_a, k.edge_a, k.edges_a, k.class_b, k.edge_b, k.edges_b});
+    return list;
+  };
+  if (!info.seams.empty()) d["seams"] = kinds(info.seams);
+  if (!info.garment_seams.empty()) {
+    d["garment_seams"] = Json::array();
+    for (const auto& [classes, seams] : info.garment_seams)
+      d["garment_seams"].push_back({{"classes", classes}, {"seams", kinds(seams)}});
   }
   write_folder(folder, *model, d);
 }
@@ -324,6 +331,26 @@ LoadedLstmBaseline load_lstm_baseline(const fs::path& folder) {
   return out;
 }
 
+namespace {
+
+std::set<SeamKind> read_seam_kinds(const Json& list, const std::string& where) {
+  if (!list.is_array()) throw std::runtime_error(where + ": expected a list");
+  std::set<SeamKind> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const Json& e = list[i];
+    const bool ok = e.is_array() && e.size() == 6 && e[0].is_string() && e[3].is_string() && e[1].is_number_integer() &&
+                    e[2].is_number_integer() && e[4].is_number_integer() && e[5].is_number_integer();
+    if (!ok)
+      throw std::runtime_error(where + "[" + std::to_string(i) +
+                               "]: expected [class, edge, edges, class, edge, edges], got " + e.dump());
+    out.insert({e[0].get<std::string>(), e[1].get<int>(), e[2].get<int>(), e[3].get<std::string>(), e[4].get<int>(),
+                e[5].get<int>()});
+  }
+  return out;
+}
+
+}  // namespace
+
 LoadedStitchMlp load_stitch_mlp(const fs::path& folder) {
   const Json j = expect_architecture(folder, "stitch_mlp");
   const Reader r(j, (folder / kDescription).string() + ":");
@@ -338,19 +365,20 @@ LoadedStitchMlp load_stitch_mlp(const fs::path& folder) {
   info.threshold = j.contains("threshold") ? r.get<double>("threshold") : 0.5;
   if (!(info.threshold > 0 && info.threshold < 1)) fail_at(r.where() + ".threshold", "must lie between 0 and 1");
   info.training_json = r.at("training").json().dump();
-  if (j.contains("seams")) {
-    const std::string where = (folder / kDescription).string() + ": seams";
-    if (!j["seams"].is_array()) throw std::runtime_error(where + ": expected a list");
-    for (std::size_t i = 0; i < j["seams"].size(); ++i) {
-      const Json& e = j["seams"][i];
-      const bool ok = e.is_array() && e.size() == 6 && e[0].is_string() && e[3].is_string() &&
-                      e[1].is_number_integer() && e[2].is_number_integer() && e[4].is_number_integer() &&
-                      e[5].is_number_integer();
-      if (!ok)
-        throw std::runtime_error(where + "[" + std::to_string(i) +
-                                 "]: expected [class, edge, edges, class, edge, edges], got " + e.dump());
-      info.seams.insert({e[0].get<std::string>(), e[1].get<int>(), e[2].get<int>(), e[3].get<std::string>(),
-                         e[4].get<int>(), e[5].get<int>()});
+  const std::string file = (folder / kDescription).string();
+  if (j.contains("seams")) info.seams = read_seam_kinds(j["seams"], file + ": seams");
+  if (j.contains("garment_seams")) {
+    const std::string where = file + ": garment_seams";
+    if (!j["garment_seams"].is_array()) throw std::runtime_error(where + ": expected a list");
+    for (std::size_t i = 0; i < j["garment_seams"].size(); ++i) {
+      const Json& g = j["garment_seams"][i];
+      const std::string at = where + "[" + std::to_string(i) + "]";
+      const bool ok = g.is_object() && g.contains("classes") && g["classes"].is_array() && g.contains("seams") &&
+                      std::all_of(g["classes"].begin(), g["classes"].end(), [](const Json& c) { return c.is_string(); });
+      if (!ok) throw std::runtime_error(at + ": expected {\"classes\": [names], \"seams\": [kinds]}, got " + g.dump());
+      std::vector<std::string> classes = g["classes"].get<std::vector<std::string>>();
+      std::sort(classes.begin(), classes.end());
+      info.garment_seams[classes] = read_seam_kinds(g["seams"], at + ".seams");
     }
   }
   LoadedStitchMlp out{StitchMlp(o), info};

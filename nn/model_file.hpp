@@ -14,6 +14,7 @@
 #include "nn/standardization.hpp"
 
 #include <filesystem>
+#include <map>
 #include <set>
 #include <string>
 #include <tuple>
@@ -56,6 +57,10 @@ struct StitchModelInfo {
   // The kinds of seam the training garments have (model.json "seams"); two
   // panel shapes they sew together are sewn only by these (stitch_model.hpp).
   std::set<SeamKind> seams;
+  // Per set of panel classes a training garment has (sorted names), the kinds
+  // of seam of those garments (model.json "garment_seams"): a pattern with
+  // exactly such a set is sewn by these alone (stitch_model.hpp).
+  std::map<std::vector<std::string>, std::set<SeamKind>> garment_seams;
   std::string training_json = "{}";
 };
 

@@ -70,6 +70,21 @@ std::set<SeamKind> seam_kinds(const std::vector<Pattern>& patterns) {
   return out;
 }
 
+std::vector<std::string> class_set(const Pattern& pattern) {
+  std::set<std::string> names;
+  for (const Panel& p : pattern.panels) names.insert(p.panel_class.empty() ? p.name : p.panel_class);
+  return {names.begin(), names.end()};
+}
+
+std::map<std::vector<std::string>, std::set<SeamKind>> garment_seam_kinds(const std::vector<Pattern>& patterns) {
+  std::map<std::vector<std::string>, std::set<SeamKind>> out;
+  for (const Pattern& p : patterns) {
+    std::set<SeamKind>& kinds = out[class_set(p)];
+    for (const Stitch& s : p.stitches) kinds.insert(seam_kind(p, s.a, s.b));
+  }
+  return out;
+}
+
 std::vector<Stitch> predict_stitches(const StitchMlp& model, const StitchModelInfo& info, const Pattern& pattern,
                                      double threshold, std::vector<ScoredPair>* scores) {
   const std::vector<EdgePair> pairs = cross_panel_pairs(pattern);
@@ -91,17 +106,22 @@ std::vector<Stitch> select_stitches(const Pattern& pattern, const StitchModelInf
   // Two panel shapes the training garments sew together are sewn only as they
   // are there; two panels of classes they never sew together not at all; two
   // of those classes in shapes they never show together are left to the model.
+  // A pattern with the panel classes of some training garments is sewn as
+  // those garments are (a waistband dress's bodice to its waistband, not to
+  // its skirt as a dress without one has it).
+  const auto same_garments = info.garment_seams.find(class_set(pattern));
+  const std::set<SeamKind>& seams = same_garments != info.garment_seams.end() ? same_garments->second : info.seams;
   using Shape = std::pair<std::string, int>;  // panel class, edge count
   std::set<std::pair<Shape, Shape>> shapes;
   std::set<std::pair<std::string, std::string>> classes;
-  for (const SeamKind& k : info.seams) {
+  for (const SeamKind& k : seams) {
     shapes.insert({{k.class_a, k.edges_a}, {k.class_b, k.edges_b}});
     classes.insert({k.class_a, k.class_b});
   }
   auto refused = [&](const EdgePair& pair) {
-    if (info.seams.empty()) return false;
+    if (seams.empty()) return false;
     const SeamKind k = seam_kind(pattern, pair.a, pair.b);
-    if (shapes.count({{k.class_a, k.edges_a}, {k.class_b, k.edges_b}})) return !info.seams.count(k);
+    if (shapes.count({{k.class_a, k.edges_a}, {k.class_b, k.edges_b}})) return !seams.count(k);
     return !classes.count({k.class_a, k.class_b});
   };
   using EdgeKey = std::pair<std::string, int>;

@@ -12,7 +12,9 @@
 #include "nn/modules.hpp"
 
 #include <Eigen/Core>
+#include <map>
 #include <set>
+#include <string>
 #include <vector>
 
 namespace nt::nn {
@@ -42,10 +44,17 @@ struct ScoredPair {
 SeamKind seam_kind(const Pattern& pattern, const EdgeRef& a, const EdgeRef& b);
 // Every kind of seam the patterns' stitches make.
 std::set<SeamKind> seam_kinds(const std::vector<Pattern>& patterns);
+// The panel classes of a pattern (Panel::panel_class, or the name where it is
+// empty), sorted, each once.
+std::vector<std::string> class_set(const Pattern& pattern);
+// Per class set of the patterns (StitchModelInfo::garment_seams), the kinds
+// of seam the patterns with that set make.
+std::map<std::vector<std::string>, std::set<SeamKind>> garment_seam_kinds(const std::vector<Pattern>& patterns);
 
 // The stitches of `pattern` by the model; `scores` (optional) receives every
 // pair's probability. Where info.seams lists how two panel shapes (class and
-// edge count) are sewn together, those two are sewn in no other way; two
+// edge count) are sewn together, those two are sewn in no other way (where
+// info.garment_seams has the pattern's class set, that list instead); two
 // panels of classes it never sews together are not sewn; and two of classes
 // it sews together, in shapes it never shows together, are left to the model.
 // A garment is one piece: panels the pairs above the threshold leave apart

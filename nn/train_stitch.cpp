@@ -93,7 +93,7 @@ void sample_pairs(const StitchExample& ex, const StitchModelInfo& info, int coun
 }  // namespace
 
 StitchExample label_prediction(const Pattern& truth, const Pattern& predicted, const std::string& type) {
-  StitchExample ex{type, predicted, {}};
+  StitchExample ex{type, predicted, {}, class_set(truth) == class_set(predicted)};
   for (const auto& s : truth.stitches) {
     const Panel* ta = truth.find(s.a.panel);
     const Panel* tb = truth.find(s.b.panel);
@@ -153,9 +153,15 @@ StitchTrainingResult train_stitch_model(const StitchTrainingOptions& o, const st
   StitchModelInfo info = fit_feature_range(train);
   info.training_json = o.recipe_json;
   // The kinds of seam the training garments have, on the predicted panels.
-  for (const StitchExample& ex : train)
-    for (const auto& [a, b] : ex.stitched)
-      info.seams.insert(seam_kind(ex.predicted, {a.first, a.second}, {b.first, b.second}));
+  // Per class set, from the predictions that have their garment's classes.
+  for (const StitchExample& ex : train) {
+    std::set<SeamKind>* same = ex.classes_right ? &info.garment_seams[class_set(ex.predicted)] : nullptr;
+    for (const auto& [a, b] : ex.stitched) {
+      const SeamKind k = seam_kind(ex.predicted, {a.first, a.second}, {b.first, b.second});
+      info.seams.insert(k);
+      if (same) same->insert(k);
+    }
+  }
   StitchMlp model{StitchMlpOptions{}};
   torch::optim::Adam optimizer(model->parameters(), torch::optim::AdamOptions(o.max_lr));
   const long batches_per_epoch = long((train.size() + size_t(o.patterns_per_batch) - 1) / size_t(o.patterns_per_batch));

@@ -22,6 +22,7 @@ struct StitchExample {
   std::string type;
   Pattern predicted;
   std::set<std::pair<std::pair<std::string, int>, std::pair<std::string, int>>> stitched;  // ordered (a < b)
+  bool classes_right = false;  // the prediction has the truth's panel classes, no more, no fewer
 };
 
 // Labels of a predicted pattern from the truth: a true stitch between class A

@@ -74,8 +74,10 @@ TEST(ModelFile, BaselineAndStitchModelsReload) {
   info.feature_min[3] = -40;
   info.threshold = 0.35;
   info.seams = {{"top_back", 3, 6, "top_front", 1, 6}, {"sleeve_lf", 0, 4, "top_front", 5, 6}};
+  info.garment_seams[{"top_back", "top_front"}] = {{"top_back", 3, 6, "top_front", 1, 6}};
   save_model(dir.path() / "s", stitch, info);
   LoadedStitchMlp s = load_stitch_mlp(dir.path() / "s");
+  EXPECT_EQ(s.info.garment_seams, info.garment_seams);
   EXPECT_EQ(s.info.feature_min, info.feature_min);
   EXPECT_EQ(s.info.threshold, 0.35);
   ASSERT_EQ(s.info.seams.size(), 2u);
@@ -88,6 +90,16 @@ TEST(ModelFile, BaselineAndStitchModelsReload) {
     ADD_FAILURE() << "accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("model.json: seams[1]: expected [class, edge, edges, class, edge, edges]"),
+              std::string::npos)
+        << e.what();
+  }
+  save_model(dir.path() / "s2", stitch, info);
+  edit_description(dir.path() / "s2", "\"classes\": [", "\"classes\": [7, ");
+  try {
+    load_stitch_mlp(dir.path() / "s2");
+    ADD_FAILURE() << "accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("model.json: garment_seams[0]: expected {\"classes\": [names]"),
               std::string::npos)
         << e.what();
   }

@@ -180,6 +180,38 @@ TEST(StitchInference, OnlyKindsOfSeamTheTrainingGarmentsHaveAreStitched) {
     EXPECT_TRUE(s.a.panel == "top_front" || s.b.panel == "top_front") << s.a.panel << " " << s.b.panel;
 }
 
+TEST(StitchInference, APatternWithTheClassesOfTrainingGarmentsIsSewnAsThoseAre) {
+  const Pattern p = with_classes(test::three_panel_pattern());
+  StitchMlp model{StitchMlpOptions{}};
+  {
+    torch::NoGradGuard g;
+    for (auto& param : model->named_parameters())
+      param.value().fill_(param.key().find("bias") != std::string::npos ? 3.0 : 0.0);
+  }
+  // The kinds of all garments leave every pair to the model (other edge
+  // counts, as in the test above); the garments with this pattern's classes
+  // have exactly the truth's seams.
+  const std::set<SeamKind> kinds = seam_kinds({p});
+  StitchModelInfo info;
+  for (SeamKind k : kinds) {
+    k.edges_a += 1, k.edges_b += 1;
+    info.seams.insert(k);
+  }
+  const std::vector<std::string> classes = class_set(p);
+  EXPECT_EQ(classes, (std::vector<std::string>{"sleeve_lf", "top_back", "top_front"}));
+  info.garment_seams = garment_seam_kinds({p});
+  ASSERT_EQ(info.garment_seams.size(), 1u);
+  EXPECT_EQ(info.garment_seams.at(classes), kinds);
+  std::set<SeamKind> got;
+  for (const auto& s : predict_stitches(model, info, p, 0.5)) got.insert(seam_kind(p, s.a, s.b));
+  EXPECT_EQ(got, kinds);
+  // Garments of another class set do not decide for this one.
+  info.garment_seams = {{{"sleeve_lf", "top_front"}, kinds}};
+  const auto free = predict_stitches(model, info, p, 0.5);
+  EXPECT_EQ(free.size(), 5u);
+  EXPECT_NE(free.size(), kinds.size());
+}
+
 TEST(StitchInference, PanelsLeftApartAreJoinedIntoOnePiece) {
   const Pattern p = with_classes(test::three_panel_pattern());
   StitchMlp model{StitchMlpOptions{}};
