@@ -102,13 +102,15 @@ int main(int argc, char** argv) {
   const Landmarks landmarks = measure_landmarks(body);
   const DistanceField field = DistanceField::build_cached(body.vertices, body.faces,
                                                           fs::temp_directory_path() / "neuraltailor_bench_cache");
-  std::printf("| type | garments | passed | median s | mean s | mean frames | of them sewing | mean strain %% |%s\n",
+  std::printf(
+      "| type | garments | passed | median s | mean s | mean frames | of them sewing | mean strain %% | largest top "
+      "sink cm | largest median sink cm |%s\n",
               compare_dir.empty() ? "" : " mean Chamfer to saved cm | largest cm |");
-  std::printf("|---|---|---|---|---|---|---|---|%s\n", compare_dir.empty() ? "" : "---|---|");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|%s\n", compare_dir.empty() ? "" : "---|---|");
   int all = 0, all_passed = 0;
   std::vector<double> all_seconds, all_deviation;
   for (const GarmentType& type : load_garment_types(fs::path(NT_SOURCE_DIR) / "configs" / "synth" / "types")) {
-    std::vector<double> seconds, frames, sewing, strain, deviation;
+    std::vector<double> seconds, frames, sewing, strain, deviation, top_sink, median_sink;
     int passed = 0;
     for (int seed = 1; seed <= seeds; ++seed) {
       const ClothMesh cloth = cloth_mesh(mesh_pattern(sample_pattern(type, std::uint64_t(seed), landmarks)));
@@ -118,6 +120,8 @@ int main(int argc, char** argv) {
       frames.push_back(r.frames);
       sewing.push_back(r.sewing_frames);
       strain.push_back(r.mean_strain);
+      top_sink.push_back(r.top_sink_cm);
+      median_sink.push_back(r.median_sink_cm);
       passed += r.passed;
       const std::string name = type.name + "_" + std::to_string(seed) + ".bin";
       if (!save_dir.empty()) save(save_dir / name, r.positions);
@@ -126,14 +130,16 @@ int main(int argc, char** argv) {
     all += seeds, all_passed += passed;
     all_seconds.insert(all_seconds.end(), seconds.begin(), seconds.end());
     all_deviation.insert(all_deviation.end(), deviation.begin(), deviation.end());
-    std::printf("| %s | %d | %d | %.3f | %.3f | %.1f | %.1f | %.3f |", type.name.c_str(), seeds, passed, median(seconds),
-                mean(seconds), mean(frames), mean(sewing), 100 * mean(strain));
+    std::printf("| %s | %d | %d | %.3f | %.3f | %.1f | %.1f | %.3f | %.1f | %.1f |", type.name.c_str(), seeds, passed,
+                median(seconds), mean(seconds), mean(frames), mean(sewing), 100 * mean(strain),
+                *std::max_element(top_sink.begin(), top_sink.end()),
+                *std::max_element(median_sink.begin(), median_sink.end()));
     if (!compare_dir.empty())
       std::printf(" %.2f | %.2f |", mean(deviation), *std::max_element(deviation.begin(), deviation.end()));
     std::printf("\n");
     std::fflush(stdout);
   }
-  std::printf("| all | %d | %d | %.3f | %.3f | | | |", all, all_passed, median(all_seconds), mean(all_seconds));
+  std::printf("| all | %d | %d | %.3f | %.3f | | | | | |", all, all_passed, median(all_seconds), mean(all_seconds));
   if (!compare_dir.empty())
     std::printf(" %.2f | %.2f |", mean(all_deviation), *std::max_element(all_deviation.begin(), all_deviation.end()));
   std::printf("\n");

@@ -122,7 +122,7 @@ class Simulation {
     std::vector<ClothConstraints::Pair> stitch_pairs;
     for (const auto& [a, b] : cloth.stitches) stitch_pairs.push_back({a, b, (x_[a] - x_[b]).norm()});
     stitches_ = links(stitch_pairs, w_, 0);
-    for (const Vec& p : x_) initial_top_ = std::max(initial_top_, p.y());
+    for (const Vec& p : x_) initial_top_ = std::max(initial_top_, p.y()), initial_y_.push_back(p.y());
   }
 
   // Before the dynamics: rigid stretch, bending and collision on positions
@@ -198,6 +198,12 @@ class Simulation {
       result.mean_strain += std::abs(strain) / static_cast<double>(constraints_.stretch.size());
     }
     result.top_sink_cm = initial_top_ - hi.y();
+    std::vector<double> sink(n_);
+    for (std::size_t i = 0; i < n_; ++i) sink[i] = initial_y_[i] - x_[i].y();
+    if (n_ > 0) {
+      std::nth_element(sink.begin(), sink.begin() + std::ptrdiff_t(n_ / 2), sink.end());
+      result.median_sink_cm = sink[n_ / 2];
+    }
     result.lowest_y_cm = lo.y();
     const auto& body = collider_.mesh_bounds();
     result.fell = lo.y() < body(0, 1) + 1;
@@ -296,13 +302,17 @@ class Simulation {
   std::vector<double> w_, clearance_;
   const double h_;  // substep, s
   std::vector<Link> stretch_, bend_, stitches_;
+  std::vector<double> initial_y_;  // as placed
   double initial_top_ = -1e30, time_ = 0, gravity_time_ = 0;
 };
 
 }  // namespace
 
 void apply_gates(DrapeResult& result, const DrapeSettings& settings, const std::vector<std::string>& stitch_labels) {
-  result.on_body = result.finite && !result.fell && !result.left_bounds && result.top_sink_cm <= settings.max_sink_cm;
+  // Slid down: the garment as a whole (its median vertex), not a part that
+  // folds over (a hood falling onto the back drops its top 30 to 40 cm).
+  result.on_body =
+      result.finite && !result.fell && !result.left_bounds && result.median_sink_cm <= settings.max_sink_cm;
   std::ostringstream why;
   if (!result.finite) why << "positions are not finite; ";
   if (result.max_stitch_gap_cm > settings.max_stitch_gap_cm) {
@@ -317,8 +327,9 @@ void apply_gates(DrapeResult& result, const DrapeSettings& settings, const std::
   if (result.finite && result.fell) why << "the garment fell to the floor (lowest y " << result.lowest_y_cm << " cm); ";
   if (result.finite && result.left_bounds)
     why << "the garment left the body's bounding box by more than " << settings.bounds_slack_cm << " cm; ";
-  if (result.finite && result.top_sink_cm > settings.max_sink_cm)
-    why << "the garment slid down " << result.top_sink_cm << " cm > " << settings.max_sink_cm << " cm; ";
+  if (result.finite && result.median_sink_cm > settings.max_sink_cm)
+    why << "the garment slid down " << result.median_sink_cm << " cm (its median vertex) > " << settings.max_sink_cm
+        << " cm; ";
   result.failure = why.str();
   if (!result.failure.empty()) result.failure.resize(result.failure.size() - 2);
   result.passed = result.failure.empty();

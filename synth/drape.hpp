@@ -82,7 +82,7 @@ struct DrapeSettings {
   double max_stitch_gap_cm = 0.5;
   double penetration_depth_cm = 0.3;
   double max_penetrating_fraction = 0.01;
-  double max_sink_cm = 25;      // the garment's top may not drop more than this
+  double max_sink_cm = 25;      // the garment's median vertex may not drop more than this
   double bounds_slack_cm = 50;  // nor leave the body's bounding box by more than this
 };
 
@@ -92,6 +92,7 @@ struct DrapeResult {
   int widest_stitch = -1;           // index into cloth.stitches of the pair with the largest gap
   double penetrating_fraction = 0;  // vertices deeper than penetration_depth_cm inside
   double top_sink_cm = 0;           // how far the highest vertex went down
+  double median_sink_cm = 0;        // how far the median vertex went down from where it was placed
   double max_speed_cm_s = 0;        // at the end: largest displacement over the last two frames / their time
   int fastest_vertex = -1;          // the vertex that moved most over the last two frames
   double mean_strain = 0;           // mean |edge length / rest length - 1| at the end

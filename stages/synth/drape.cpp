@@ -39,9 +39,11 @@ class Drape : public Stage {
     const synth::PatternDrape d = synth::drape_pattern(*packet.truth, body_.model().field, settings_, mesh_options);
     const synth::DrapeResult& result = d.result;
     char stats[200];
-    std::snprintf(stats, sizeof stats, "%d vertices, %d frames, %.2f s, stitch gap %.3f cm, inside %.2f %%",
+    std::snprintf(stats, sizeof stats,
+                  "%d vertices, %d frames, %.2f s, stitch gap %.3f cm, inside %.2f %%, top down %.1f cm, median "
+                  "vertex down %.1f cm",
                   int(d.garment.vertices.size()), result.frames, result.seconds, result.max_stitch_gap_cm,
-                  100 * result.penetrating_fraction);
+                  100 * result.penetrating_fraction, result.top_sink_cm, result.median_sink_cm);
     packet.metadata["drape"] = stats;
     packet.metadata["drape_seconds"] = std::to_string(result.seconds);
     if (!result.passed) throw StageError("draping failed its quality gates: " + result.failure + " (" + stats + ")");

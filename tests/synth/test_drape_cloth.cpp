@@ -69,6 +69,9 @@ TEST(DrapeCloth, SheetOverhangingTheEdgeHangsDown) {
   EXPECT_LT(r.positions.col(0).maxCoeff(), 25 + 3);    // ... down, not out
   EXPECT_GT(r.positions.col(0).minCoeff(), -5 - 0.5);  // and did not slide off
   EXPECT_LT(r.max_stretch, 0.05);
+  // Two thirds lie on the table: the median vertex went down from 6 to the
+  // table's top plus the thickness, however far the rest hangs.
+  EXPECT_NEAR(r.median_sink_cm, 6 - (4 + DrapeSettings{}.thickness_cm), 0.3);
 }
 
 TEST(DrapeCloth, StitchedSheetsCloseTheirSeam) {
@@ -117,7 +120,7 @@ TEST(DrapeCloth, FailedGatesSayWhy) {
 TEST(DrapeGates, EachFailedGateIsNamedWithItsNumbers) {
   DrapeSettings s;
   DrapeResult ok;
-  ok.max_stitch_gap_cm = 0.4, ok.penetrating_fraction = 0.005, ok.top_sink_cm = 10;
+  ok.max_stitch_gap_cm = 0.4, ok.penetrating_fraction = 0.005, ok.top_sink_cm = 10, ok.median_sink_cm = 8;
   apply_gates(ok, s);
   EXPECT_TRUE(ok.passed);
   EXPECT_TRUE(ok.on_body);
@@ -131,12 +134,25 @@ TEST(DrapeGates, EachFailedGateIsNamedWithItsNumbers) {
   EXPECT_EQ(open.failure, "stitch gap 2.5 cm > 0.5 cm (widest at front.1:back.3)");
 
   DrapeResult down = ok;
-  down.fell = true, down.lowest_y_cm = -3, down.top_sink_cm = 80, down.penetrating_fraction = 0.02;
+  down.fell = true, down.lowest_y_cm = -3, down.top_sink_cm = 80, down.median_sink_cm = 70,
+  down.penetrating_fraction = 0.02;
   apply_gates(down, s);
   EXPECT_FALSE(down.on_body);
   EXPECT_EQ(down.failure,
             "2 % of vertices more than 0.3 cm inside the body > 1 %; the garment fell to the floor (lowest y -3 cm); "
-            "the garment slid down 80 cm > 25 cm");
+            "the garment slid down 70 cm (its median vertex) > 25 cm");
+
+  // A part that folds over (a hood falling onto the back: its top 40 cm
+  // lower) while the garment stays where it hangs is on the body.
+  DrapeResult hood = ok;
+  hood.top_sink_cm = 40, hood.median_sink_cm = 2;
+  apply_gates(hood, s);
+  EXPECT_TRUE(hood.passed) << hood.failure;
+  DrapeResult slid = ok;
+  slid.top_sink_cm = 30, slid.median_sink_cm = 28;
+  apply_gates(slid, s);
+  EXPECT_FALSE(slid.on_body);
+  EXPECT_EQ(slid.failure, "the garment slid down 28 cm (its median vertex) > 25 cm");
 
   DrapeResult away = ok;
   away.left_bounds = true;
