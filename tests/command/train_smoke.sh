@@ -141,21 +141,28 @@ if [ -d "$src/models/neuraltailor" ]; then
 fi
 # The kinds of seam of the dataset's seen-type garments go into the stitch model.
 "$nt" seams "$work/model" --input "$data" 2> "$work/seams.log"
-grep -q "kinds of seam from" "$work/seams.log" || { cat "$work/seams.log"; exit 1; }
+grep -q "kinds of seam of [0-9]* sets of panel classes from" "$work/seams.log" || { cat "$work/seams.log"; exit 1; }
 python3 - "$work/model/stitch/model.json" "$data" <<'PY'
 import glob, json, sys
-seams = json.load(open(sys.argv[1]))["seams"]
+model = json.load(open(sys.argv[1]))
+seams = model["seams"]
 assert seams and all(len(k) == 6 and k[:3] <= k[3:] for k in seams), seams
 unseen = set(json.load(open(sys.argv[2] + "/split.json"))["unseen"])
-kinds = set()
+kinds, by_set = set(), {}
 for f in glob.glob(sys.argv[2] + "/*/*/specification.json"):
     if "/".join(f.split("/")[-3:-1]) in unseen:
         continue
     p = json.load(open(f))["pattern"]
+    classes = tuple(sorted(set(q.get("panel_class", n) for n, q in p["panels"].items())))
+    mine = by_set.setdefault(classes, set())
     for s in p["stitches"]:
         a, b = [(p["panels"][e["panel"]].get("panel_class", e["panel"]), e["edge"], len(p["panels"][e["panel"]]["edges"])) for e in s]
         kinds.add(tuple(x for side in sorted([a, b]) for x in side))
+        mine.add(tuple(x for side in sorted([a, b]) for x in side))
 assert kinds == set(tuple(k) for k in seams), (sorted(kinds), seams)
+# Per set of panel classes, the kinds of seam of the garments with that set.
+got = {tuple(g["classes"]): set(tuple(k) for k in g["seams"]) for g in model["garment_seams"]}
+assert got == by_set, (sorted(got), sorted(by_set))
 PY
 if "$nt" seams "$work/model" --input "$work" 2> "$work/seams_bad.log"; then echo "seams of a non-dataset succeeded"; exit 1; fi
 grep -q "split.json" "$work/seams_bad.log" || { cat "$work/seams_bad.log"; exit 1; }
