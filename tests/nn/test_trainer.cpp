@@ -52,6 +52,15 @@ TEST(BalancedBatches, EveryBatchHoldsTheTypesInProportion) {
   for (int s : seen) EXPECT_EQ(s, 1);  // each sample once per epoch
 }
 
+// A stitch MLP that gives every pair the same logit (all weights 0, biases `bias`).
+StitchMlp constant_stitch_model(double bias) {
+  StitchMlp model{StitchMlpOptions{}};
+  torch::NoGradGuard g;
+  for (auto& param : model->named_parameters())
+    param.value().fill_(param.key().find("bias") != std::string::npos ? bias : 0.0);
+  return model;
+}
+
 Pattern with_classes(Pattern p) {
   for (auto& panel : p.panels) panel.panel_class = panel.name;
   return p;
@@ -70,13 +79,8 @@ TEST(StitchLabels, CarriedOverByClassAndEdgeIndex) {
 
 TEST(StitchInference, EachEdgeJoinsAtMostOneStitch) {
   const Pattern p = with_classes(test::three_panel_pattern());
-  StitchMlp model{StitchMlpOptions{}};
-  {
-    torch::NoGradGuard g;
-    // Every pair equally likely to be stitched (p = sigmoid(3)): only the rules decide.
-    for (auto& param : model->named_parameters())
-      param.value().fill_(param.key().find("bias") != std::string::npos ? 3.0 : 0.0);
-  }
+  // Every pair equally likely to be stitched (p = sigmoid(3)): only the rules decide.
+  StitchMlp model = constant_stitch_model(3.0);
   std::vector<ScoredPair> scores;
   const auto stitches = predict_stitches(model, StitchModelInfo{}, p, 0.5, &scores);
   EXPECT_EQ(scores.size(), size_t(5 * 4 + 5 * 3 + 4 * 3));  // every cross-panel pair
@@ -144,12 +148,7 @@ TEST(StitchInference, AStitchThatCutsAPanelOutGivesWayToTwo) {
 
 TEST(StitchInference, OnlyKindsOfSeamTheTrainingGarmentsHaveAreStitched) {
   const Pattern p = with_classes(test::three_panel_pattern());
-  StitchMlp model{StitchMlpOptions{}};
-  {
-    torch::NoGradGuard g;
-    for (auto& param : model->named_parameters())
-      param.value().fill_(param.key().find("bias") != std::string::npos ? 3.0 : 0.0);
-  }
+  StitchMlp model = constant_stitch_model(3.0);
   // The truth's own seams: their kinds, smaller side first.
   const std::set<SeamKind> kinds = seam_kinds({p});
   ASSERT_EQ(kinds.size(), p.stitches.size());
@@ -182,12 +181,7 @@ TEST(StitchInference, OnlyKindsOfSeamTheTrainingGarmentsHaveAreStitched) {
 
 TEST(StitchInference, APatternWithTheClassesOfTrainingGarmentsIsSewnAsThoseAre) {
   const Pattern p = with_classes(test::three_panel_pattern());
-  StitchMlp model{StitchMlpOptions{}};
-  {
-    torch::NoGradGuard g;
-    for (auto& param : model->named_parameters())
-      param.value().fill_(param.key().find("bias") != std::string::npos ? 3.0 : 0.0);
-  }
+  StitchMlp model = constant_stitch_model(3.0);
   // The kinds of all garments leave every pair to the model (other edge
   // counts, as in the test above); the garments with this pattern's classes
   // have exactly the truth's seams.
@@ -214,13 +208,8 @@ TEST(StitchInference, APatternWithTheClassesOfTrainingGarmentsIsSewnAsThoseAre) 
 
 TEST(StitchInference, PanelsLeftApartAreJoinedIntoOnePiece) {
   const Pattern p = with_classes(test::three_panel_pattern());
-  StitchMlp model{StitchMlpOptions{}};
-  {
-    torch::NoGradGuard g;
-    // Every pair equally unlikely (p = sigmoid(-3), below the threshold).
-    for (auto& param : model->named_parameters())
-      param.value().fill_(param.key().find("bias") != std::string::npos ? -3.0 : 0.0);
-  }
+  // Every pair equally unlikely (p = sigmoid(-3), below the threshold).
+  StitchMlp model = constant_stitch_model(-3.0);
   // Without the kinds: the fewest stitches that make one piece, 3 panels by 2.
   const auto any = predict_stitches(model, StitchModelInfo{}, p, 0.5);
   ASSERT_EQ(any.size(), 2u);
