@@ -171,24 +171,21 @@ ShapeTrainingResult train_shape_model(const ShapeTrainingOptions& o, const std::
   ShapeModel model;
   State state;
   const bool resume = fs::exists(checkpoint / "state.json");
-  if (resume) {
-    model = ShapeModel::load(checkpoint / "model", &info);
-    state = load_state(checkpoint / "state.json");
+  // A run starts from its own checkpoint, else from `init`, else from new weights.
+  const fs::path start = resume ? checkpoint / "model" : o.init;
+  if (!start.empty()) {
+    model = ShapeModel::load(start, &info);
     if (model.architecture() != o.architecture)
-      throw std::runtime_error(checkpoint.string() + ": holds a " + model.architecture() + " model, not " +
+      throw std::runtime_error(start.string() + ": holds a " + model.architecture() + " model, not " +
                                o.architecture);
+    if (!resume && !(info.classes == classes))
+      throw std::runtime_error(start.string() + ": its panel classes are not those of the training data");
   }
+  if (resume) state = load_state(checkpoint / "state.json");
   std::vector<PatternTensors> train_tensors;
   for (const auto& s : train) train_tensors.push_back(s.tensors);
   const LossScale scale = LossScale::of(train_tensors);
-  if (!resume && !o.init.empty()) {
-    model = ShapeModel::load(o.init, &info);
-    if (model.architecture() != o.architecture)
-      throw std::runtime_error(o.init.string() + ": holds a " + model.architecture() + " model, not " +
-                               o.architecture + " (init)");
-    if (!(info.classes == classes))
-      throw std::runtime_error(o.init.string() + ": its panel classes are not those of the training data (init)");
-  } else if (!resume) {
+  if (start.empty()) {
     std::vector<torch::Tensor> clouds;
     for (const auto& s : train) clouds.push_back(s.points);
     info.stats = fit_standardization(train_tensors, clouds);  // from the training set only

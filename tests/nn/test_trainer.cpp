@@ -264,16 +264,31 @@ fs::path tiny_dataset() {
   return root;
 }
 
-TEST(ShapeTraining, TrainsCheckpointsAndResumes) {
-  test::use_two_threads();
-  const fs::path root = tiny_dataset();
+// The tiny dataset's training and validation samples, 128 points each.
+std::pair<std::vector<TrainingSample>, std::vector<TrainingSample>> tiny_samples(const fs::path& root) {
   DataOptions data;
   data.root = root;
   data.points = 128;
   data.progress = false;
   const DatasetSplit split = read_dataset_split(root);
-  const auto train = load_samples(data, split.train);
-  const auto validation = load_samples(data, split.validation);
+  return {load_samples(data, split.train), load_samples(data, split.validation)};
+}
+
+// A small NeuralTailor trained quickly on it.
+ShapeTrainingOptions tiny_training() {
+  ShapeTrainingOptions o;
+  o.points = 128;
+  o.neuraltailor = test::small_neuraltailor();
+  o.batch = 4;
+  o.max_lr = 0.01;
+  o.progress = false;
+  return o;
+}
+
+TEST(ShapeTraining, TrainsCheckpointsAndResumes) {
+  test::use_two_threads();
+  const fs::path root = tiny_dataset();
+  const auto [train, validation] = tiny_samples(root);
   ASSERT_EQ(train.size(), 6u);
   ASSERT_EQ(validation.size(), 2u);
   EXPECT_EQ(train[0].points.sizes(), (std::vector<int64_t>{8 * 128, 3}));  // the dense cloud to draw from
@@ -284,13 +299,8 @@ TEST(ShapeTraining, TrainsCheckpointsAndResumes) {
   const Eigen::Vector3d truth_u = universal_translation(*train[0].truth.find("top_front"));
   for (int j = 0; j < 3; ++j) EXPECT_NEAR(u[front][4 + j].item<double>(), truth_u[j] - train[0].centroid[j], 1e-9);
 
-  ShapeTrainingOptions o;
-  o.points = 128;
-  o.neuraltailor = test::small_neuraltailor();
+  ShapeTrainingOptions o = tiny_training();
   o.epochs = 6;
-  o.batch = 4;
-  o.max_lr = 0.01;
-  o.progress = false;
   const fs::path out = root / "model";
   o.max_hours = 1e-9;  // stops after the first epoch, as a time budget would
   ShapeTrainingResult first = train_shape_model(o, train, validation, PanelClasses::defaults(), out);
@@ -316,24 +326,12 @@ TEST(ShapeTraining, TrainsCheckpointsAndResumes) {
   fs::remove_all(root);
 }
 
-
 TEST(ShapeTraining, FineTuningStartsFromTheGivenModel) {
   test::use_two_threads();
   const fs::path root = tiny_dataset();
-  DataOptions data;
-  data.root = root;
-  data.points = 128;
-  data.progress = false;
-  const DatasetSplit split = read_dataset_split(root);
-  const auto train = load_samples(data, split.train);
-  const auto validation = load_samples(data, split.validation);
-  ShapeTrainingOptions o;
-  o.points = 128;
-  o.neuraltailor = test::small_neuraltailor();
+  const auto [train, validation] = tiny_samples(root);
+  ShapeTrainingOptions o = tiny_training();
   o.epochs = 3;
-  o.batch = 4;
-  o.max_lr = 0.01;
-  o.progress = false;
   train_shape_model(o, train, validation, PanelClasses::defaults(), root / "first");
   ShapeModel first = ShapeModel::load(root / "first" / "model");
 
