@@ -9,7 +9,7 @@
 // reported too, so that
 // a faster solver can be checked to give the same garments.
 //
-//   drape_table --seeds 10 [--substeps S] [--stretch-iterations K] [--stitch-ramp S] [--gravity-ramp S] [--min-frames N] [--damping PER_S] [--max-frames N] [--save DIR] [--compare DIR]
+//   drape_table --seeds 10 [--substeps S] [--stretch-iterations K] [--stitch-ramp S] [--gravity-ramp S] [--min-frames N] [--damping PER_S] [--max-frames N] [--simd on|off] [--save DIR] [--compare DIR]
 
 #include "scan/sampling.hpp"
 #include "synth/body.hpp"
@@ -69,7 +69,7 @@ double mean(const std::vector<double>& v) {
 }
 
 int usage() {
-  std::cerr << "usage: drape_table [--seeds N] [--substeps S] [--stretch-iterations K] [--stitch-ramp S] [--gravity-ramp S] [--min-frames N] [--damping PER_S] [--max-frames N] [--save DIR] [--compare DIR]\n";
+  std::cerr << "usage: drape_table [--seeds N] [--substeps S] [--stretch-iterations K] [--stitch-ramp S] [--gravity-ramp S] [--min-frames N] [--damping PER_S] [--max-frames N] [--simd on|off] [--save DIR] [--compare DIR]\n";
   return 2;
 }
 
@@ -91,6 +91,7 @@ int main(int argc, char** argv) {
     else if (a == "--min-frames") settings.min_frames = std::atoi(v);
     else if (a == "--damping") settings.damping_per_s = std::atof(v);
     else if (a == "--max-frames") settings.max_frames = std::atoi(v);
+    else if (a == "--simd") settings.simd = std::string(v) != "off";
     else if (a == "--save") save_dir = v;
     else if (a == "--compare") compare_dir = v;
     else return usage();

@@ -54,3 +54,7 @@ if(NT_SYNTH_PARTS)
   target_link_libraries(neuraltailor_synth PUBLIC ${NT_SYNTH_PARTS})
   set_target_properties(neuraltailor_synth PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${NT_ABI_VERSION})
 endif()
+
+# The link projections give the same bits with and without AVX-512 only if no
+# multiply-add is fused (synth/drape_links.hpp).
+set_source_files_properties(drape_links.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -205,10 +205,11 @@ double DistanceField::distance(const Eigen::Vector3d& p, Eigen::Vector3d& gradie
   const double gy = (1 - t[2]) * (x1 - x0) + t[2] * (x3 - x2);
   const double gz = y1 - y0;
   gradient = Eigen::Vector3d(gx, gy, gz);
+  // Inside the grid (nearly always) no square root: it is on the cloth
+  // solver's critical path.
   const Eigen::Vector3d away = (q - clamped) * h_;
-  const double outside = away.norm();
-  if (outside > 0) {
-    d += outside;
+  if (const double outside2 = away.squaredNorm(); outside2 > 0) {
+    d += std::sqrt(outside2);
     gradient = away;
   }
   const double norm = gradient.norm();

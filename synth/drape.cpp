@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "synth/drape.hpp"
 
+#include "synth/drape_links.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,80 +12,10 @@
 namespace nt::synth {
 namespace {
 
-using Vec = Eigen::Vector3d;
-
-// A distance constraint with its XPBD weights folded in: one pass per
-// substep with the multiplier starting at zero moves a by -ka * C * n and b by
-// +kb * C * n, ka = wa / (wa + wb + alpha / dt^2).
-struct Link {
-  int a, b;
-  double rest, ka, kb, inverse_rest2;
-};
-
-std::vector<Link> links(const std::vector<ClothConstraints::Pair>& pairs, const std::vector<double>& w,
-                        double alpha_tilde) {
-  std::vector<Link> out;
-  out.reserve(pairs.size());
-  for (const auto& p : pairs) {
-    const double denominator = w[p.a] + w[p.b] + alpha_tilde;
-    if (denominator <= 0) continue;
-    out.push_back(
-        {p.a, p.b, p.rest, w[p.a] / denominator, w[p.b] / denominator, p.rest > 0 ? 1 / (p.rest * p.rest) : 0});
-  }
-  return out;
-}
-
-// Orders the links in groups that share no vertex (greedy colouring, each
-// group in mesh order): consecutive projections then do not wait on each
-// other's stores, which is most of the solver's time in plain mesh order.
-std::vector<Link> independent_groups(const std::vector<Link>& ls, std::size_t vertex_count) {
-  std::vector<int> group_of(ls.size());
-  std::vector<std::vector<bool>> used;  // used[g][v]: group g touches vertex v
-  for (std::size_t i = 0; i < ls.size(); ++i) {
-    std::size_t g = 0;
-    while (g < used.size() && (used[g][ls[i].a] || used[g][ls[i].b])) ++g;
-    if (g == used.size()) used.emplace_back(vertex_count, false);
-    used[g][ls[i].a] = used[g][ls[i].b] = true;
-    group_of[i] = static_cast<int>(g);
-  }
-  std::vector<Link> out;
-  out.reserve(ls.size());
-  for (std::size_t g = 0; g < used.size(); ++g)
-    for (std::size_t i = 0; i < ls.size(); ++i)
-      if (group_of[i] == static_cast<int>(g)) out.push_back(ls[i]);
-  return out;
-}
-
-inline void project(std::vector<Vec>& x, const Link& l, double rest, bool pull_only) {
-  Vec d = x[l.a] - x[l.b];
-  const double length2 = d.squaredNorm();
-  if (length2 < 1e-24) return;
-  const double length = std::sqrt(length2);
-  const double c = length - rest;
-  if (pull_only && c <= 0) return;
-  d *= c / length;
-  x[l.a] -= l.ka * d;
-  x[l.b] += l.kb * d;
-}
-
-// Near the rest length (within 20 %) C / length is replaced by its first-order
-// form (length^2 / rest^2 - 1) / 2, which has the same zero and needs no
-// square root or division: the solver's inner loop is bound by their latency.
-inline void project_near_rest(std::vector<Vec>& x, const Link& l) {
-  Vec d = x[l.a] - x[l.b];
-  const double t = d.squaredNorm() * l.inverse_rest2;
-  if (t < 0.64 || t > 1.44) return project(x, l, l.rest, false);
-  d *= 0.5 * (t - 1);
-  x[l.a] -= l.ka * d;
-  x[l.b] += l.kb * d;
-}
-
-void project_all(std::vector<Vec>& x, const std::vector<Link>& ls, bool backward) {
-  if (backward)
-    for (auto l = ls.rbegin(); l != ls.rend(); ++l) project_near_rest(x, *l);
-  else
-    for (const Link& l : ls) project_near_rest(x, l);
-}
+using detail::Link;
+using detail::LinkGroups;
+using detail::project;
+using detail::Vec;
 
 void check_settings(const DrapeSettings& s) {
   auto require = [](bool ok, const char* what) {
@@ -117,22 +49,22 @@ class Simulation {
       x_[i] = cloth.positions.row(static_cast<Eigen::Index>(i)).transpose();
       w_[i] = constraints_.mass[i] > 0 ? 1 / constraints_.mass[i] : 0;
     }
-    stretch_ = independent_groups(links(constraints_.stretch, w_, s_.stretch_compliance / (h_ * h_)), n_);
-    bend_ = independent_groups(links(constraints_.bend, w_, s_.bend_compliance / (h_ * h_)), n_);
+    stretch_ = LinkGroups(detail::links(constraints_.stretch, w_, s_.stretch_compliance / (h_ * h_)), n_);
+    bend_ = LinkGroups(detail::links(constraints_.bend, w_, s_.bend_compliance / (h_ * h_)), n_);
     std::vector<ClothConstraints::Pair> stitch_pairs;
     for (const auto& [a, b] : cloth.stitches) stitch_pairs.push_back({a, b, (x_[a] - x_[b]).norm()});
-    stitches_ = links(stitch_pairs, w_, 0);
+    stitches_ = detail::links(stitch_pairs, w_, 0);
     for (const Vec& p : x_) initial_top_ = std::max(initial_top_, p.y()), initial_y_.push_back(p.y());
   }
 
   // Before the dynamics: rigid stretch, bending and collision on positions
   // only, so that strain or overlap in the placement does not become velocity.
   void relax() {
-    const std::vector<Link> rigid_stretch = independent_groups(links(constraints_.stretch, w_, 0), n_);
+    const LinkGroups rigid_stretch(detail::links(constraints_.stretch, w_, 0), n_);
     for (int k = 0; k < s_.relax_iterations; ++k) {
       previous_ = x_;
-      project_all(x_, rigid_stretch, k % 2 == 1);
-      project_all(x_, bend_, false);
+      rigid_stretch.project_all(x_, k % 2 == 1, s_.simd);
+      bend_.project_all(x_, false, s_.simd);
       collide(previous_, s_.friction);
     }
   }
@@ -228,10 +160,11 @@ class Simulation {
     }
     const double closing = std::max(0.0, 1 - time_ / std::max(s_.stitch_ramp_s, 1e-9));
     for (int k = 0; k < s_.stretch_iterations; ++k) {
-      project_all(x_, stretch_, k % 2 == 1);  // the same order every substep: alternating it between substeps resonates
+      // The same order every substep: alternating it between substeps resonates.
+      stretch_.project_all(x_, k % 2 == 1, s_.simd);
       for (const Link& st : stitches_) project(x_, st, closing * st.rest, true);
     }
-    project_all(x_, bend_, false);
+    bend_.project_all(x_, false, s_.simd);
     collide(previous_, sewing ? 0.0 : s_.friction);
     // The seams have the last word: where the body pinches them (armpits,
     // crotch) collision alone would hold a pair apart by twice the thickness.
@@ -301,7 +234,8 @@ class Simulation {
   std::vector<Vec> x_, previous_, v_;
   std::vector<double> w_, clearance_;
   const double h_;  // substep, s
-  std::vector<Link> stretch_, bend_, stitches_;
+  LinkGroups stretch_, bend_;
+  std::vector<Link> stitches_;
   std::vector<double> initial_y_;  // as placed
   double initial_top_ = -1e30, time_ = 0, gravity_time_ = 0;
 };

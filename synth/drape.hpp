@@ -20,7 +20,8 @@
 // it pinches it (armpits, crotch). No self-collision: panels may pass through
 // each other.
 // Timing (one core, CPU time; bench/drape_table.cpp, bench/results_drape.md):
-// 0.5 s per garment on average over the 19 garment types, 0.23 to 0.92 s.
+// 0.38 s per garment on average over the 19 garment types, 0.18 to 0.58 s,
+// with the AVX-512 link projections (synth/drape_links.hpp; 0.44 s without).
 // Stops when, after sewing and the gravity ramp, (nearly) no vertex moved
 // faster than rest_speed over the last two frames (a vertex flipping between
 // two places frame by frame is at rest) and every seam is within the stitch
@@ -77,6 +78,9 @@ struct DrapeSettings {
   // only, so that strain or overlap in the initial placement does not turn
   // into velocity.
   int relax_iterations = 20;
+  // Project the stretch and bending links eight at a time with AVX-512 where
+  // the CPU has it; the positions are bit-identical to the scalar loop's.
+  bool simd = true;
 
   // Quality gates (FACTS.md / dataset generation)
   double max_stitch_gap_cm = 0.5;

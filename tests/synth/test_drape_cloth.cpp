@@ -3,6 +3,7 @@
 
 #include "synth/cloth_shapes.hpp"
 #include "synth/drape.hpp"
+#include "synth/drape_links.hpp"
 
 #include <gtest/gtest.h>
 
@@ -88,6 +89,18 @@ TEST(DrapeCloth, SameInputGivesIdenticalOutput) {
   const ClothMesh cloth = sewn_sheets();
   const DrapeResult a = drape(cloth, table()), b = drape(cloth, table());
   EXPECT_EQ(a.frames, b.frames);
+  EXPECT_TRUE((a.positions.array() == b.positions.array()).all());
+}
+
+TEST(DrapeCloth, VectorProjectionsGiveTheScalarLoopsPositions) {
+  if (!detail::simd_projections_available()) GTEST_SKIP() << "this CPU has no AVX-512";
+  const ClothMesh cloth = sewn_sheets();
+  DrapeSettings scalar;
+  scalar.simd = false;
+  const DrapeResult a = drape(cloth, table()), b = drape(cloth, table(), scalar);
+  EXPECT_EQ(a.frames, b.frames);
+  EXPECT_GT(a.frames, 20);
+  EXPECT_GT((a.positions - cloth.positions).rowwise().norm().maxCoeff(), 1.0);  // it did move
   EXPECT_TRUE((a.positions.array() == b.positions.array()).all());
 }
 
