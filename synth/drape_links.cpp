@@ -77,7 +77,9 @@ bool simd_projections_available() {
 
 // GCC 12's intrinsics start some results from _mm512_undefined_pd().
 #pragma GCC diagnostic push
+#if !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 
 namespace {
 
