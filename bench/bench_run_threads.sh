@@ -14,7 +14,7 @@ trap 'rm -rf "$work"' EXIT
 mkdir -p "$work/in"
 for i in $(seq 1 "$copies"); do cp -r examples "$work/in/copy$i"; done
 scans=$(find "$work/in" -name '*_scan.obj' | wc -l)
-declare -A rate
+declare -A rate inner
 for threads in 1 2; do
   for batch in 1 16; do
     out="$work/out_${threads}_$batch"
@@ -23,13 +23,22 @@ for threads in 1 2; do
       || { cat "$work/log"; exit 1; }
     end=$(date +%s.%N)
     rate[$threads,$batch]=$(python3 -c "print(f'{$scans / ($end - $start):.1f}')")
+    # The runner's own time (run_report.json): the scans, without the
+    # process's start (loading libtorch, PCL and VTK, about 2 s here).
+    inner[$threads,$batch]=$(python3 - "$out/run_report.json" "$scans" <<'PY'
+import json, sys
+print(f"{int(sys.argv[2]) / json.load(open(sys.argv[1]))['seconds']:.1f}")
+PY
+)
   done
 done
 best() { python3 -c "print(max(${rate[$1,1]}, ${rate[$1,16]}))"; }
+best_inner() { python3 -c "print(max(${inner[$1,1]}, ${inner[$1,16]}))"; }
 echo "$scans scans through $config"
 echo
-echo "| threads | --batch 1 scans/s | --batch 16 scans/s | best vs 1 thread |"
-echo "|---|---|---|---|"
+echo "| threads | --batch 1 scans/s | --batch 16 scans/s | best vs 1 thread | runner only: --batch 1 | --batch 16 | best vs 1 thread |"
+echo "|---|---|---|---|---|---|---|"
 for threads in 1 2; do
-  echo "| $threads | ${rate[$threads,1]} | ${rate[$threads,16]} | $(python3 -c "print(f'{$(best $threads) / $(best 1):.2f}x')") |"
+  echo "| $threads | ${rate[$threads,1]} | ${rate[$threads,16]} | $(python3 -c "print(f'{$(best $threads) / $(best 1):.2f}x')") |" \
+    "${inner[$threads,1]} | ${inner[$threads,16]} | $(python3 -c "print(f'{$(best_inner $threads) / $(best_inner 1):.2f}x')") |"
 done

@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <memory>
 
@@ -25,6 +27,28 @@ const char* const kCurvePoints = "3";
 const char* const kNotches = "4";
 const char* const kGrainLine = "7";
 const char* const kSewLine = "14";
+
+// dxflib's writer flushes its file after every real number: about 3,000
+// write calls for one pattern, most of the time of writing it. This one
+// formats the numbers the same way (16 decimals, trailing zeros cut, at
+// least one decimal) and leaves the flushing to the stream.
+class BufferedWriter : public DL_WriterA {
+ public:
+  using DL_WriterA::DL_WriterA;
+  void dxfReal(int gc, double value) const override {
+    char text[64];
+    std::snprintf(text, sizeof text, "%.16f", value);
+    char* dot = std::strchr(text, '.');
+    if (!dot) dot = std::strchr(text, ',');  // a locale's decimal comma
+    if (dot) {
+      *dot = '.';
+      char* end = text + std::strlen(text);
+      while (end > dot + 2 && end[-1] == '0') --end;
+      *end = '\0';
+    }
+    dxfString(gc, text);
+  }
+};
 
 DL_Attributes on(const char* layer) { return DL_Attributes(layer, 256, -1, "BYLAYER", 1.0); }  // colour BYLAYER
 
@@ -116,7 +140,10 @@ void write_dxf_aama(const Pattern& pattern, const CuttingOptions& options, const
   const std::filesystem::path temporary = temporary_path_for(file);
   {
     DL_Dxf dxf;
-    std::unique_ptr<DL_WriterA> dw(dxf.out(temporary.c_str(), DL_VERSION_R12));
+    // out() sets the version the entity writers follow; its own writer is
+    // not used (it opens the null device).
+    delete dxf.out("/dev/null", DL_VERSION_R12);
+    auto dw = std::make_unique<BufferedWriter>(temporary.c_str(), DL_VERSION_R12);
     if (!dw || dw->openFailed()) {
       std::error_code ignored;
       std::filesystem::remove(temporary, ignored);
