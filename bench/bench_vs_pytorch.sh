@@ -2,21 +2,24 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The paper-size NeuralTailor of nn/ (bench_nn) against a plain PyTorch eager
 # implementation of the same architecture (bench/pytorch_reference.py, on
-# Debian's python3-torch), one after the other in one run, one thread each,
+# Debian's python3-torch), one after the other in one run, one thread each
+# (THREADS=N: N torch threads each),
 # single-threaded BLAS. Prints a table with the ratios.
 #
 #   apt-get install python3-torch     # not part of scripts/setup.sh: benchmarks only
 #   bash bench/bench_vs_pytorch.sh [BUILD_DIR]
+#   THREADS=2 bash bench/bench_vs_pytorch.sh     # both sides on 2 torch threads
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${1:-build}
-export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=1 NT_BENCH_THREADS=1
+threads=${THREADS:-1}
+export OPENBLAS_NUM_THREADS=1 OMP_NUM_THREADS=$threads NT_BENCH_THREADS=$threads OMP_WAIT_POLICY=passive
 /usr/bin/python3 -c 'import torch' 2>/dev/null || {
   echo "bench_vs_pytorch: needs Debian's python3-torch (apt-get install python3-torch)" >&2
   exit 2
 }
 ours=$("$build/bench/bench_nn" --benchmark_filter='^(inference|train_step)' --benchmark_format=json 2>/dev/null)
-reference=$(/usr/bin/python3 bench/pytorch_reference.py --threads 1)
+reference=$(/usr/bin/python3 bench/pytorch_reference.py --threads "$threads")
 /usr/bin/python3 - "$ours" "$reference" <<'PY'
 import json, sys
 ours = {b["name"].split("/min_time")[0]: b for b in json.loads(sys.argv[1])["benchmarks"]}
