@@ -7,4 +7,4 @@ cd "$(dirname "$0")/.."
 bash scripts/build.sh neuraltailor
 build=${BUILD_DIR:-build}
 "$build/apps/neuraltailor" run configs/neuraltailor.yaml --input examples --output out/examples "$@"
-echo "results: out/examples (one folder per input: specification.json, pattern.svg, panels.obj, attention.ply, summary.json; run_report.json lists them)"
+echo "results: out/examples (one folder per input: specification.json, pattern.svg, pattern.dxf, panels.obj, attention.ply, summary.json; run_report.json lists them)"
