@@ -277,9 +277,9 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  // OpenMP reads its wait policy when it loads, before main: with the default
-  // (spinning) policy and a busy second core, torch ran 10x slower here. Start
-  // again with the passive policy unless the user chose one.
+  // OpenMP reads its wait policy when it loads, before main: the `neuraltailor`
+  // launcher (launcher.cpp) sets the passive one. Started directly, without a
+  // policy, the program starts itself again with it.
   if (!std::getenv("OMP_WAIT_POLICY")) {
     ::setenv("OMP_WAIT_POLICY", "passive", 1);
     ::execv("/proc/self/exe", argv);  // returns only on failure: carry on as we are

@@ -24,7 +24,7 @@ for threads in 1 2; do
     end=$(date +%s.%N)
     rate[$threads,$batch]=$(python3 -c "print(f'{$scans / ($end - $start):.1f}')")
     # The runner's own time (run_report.json): the scans, without the
-    # process's start (loading libtorch, PCL and VTK, about 2 s here).
+    # process's start (loading libtorch, about 0.85 s here).
     inner[$threads,$batch]=$(python3 - "$out/run_report.json" "$scans" <<'PY'
 import json, sys
 print(f"{int(sys.argv[2]) / json.load(open(sys.argv[1]))['seconds']:.1f}")

@@ -72,6 +72,23 @@ TEST(Command, VersionAndHelp) {
   EXPECT_EQ(bad.output, "neuraltailor: unknown command \"frobnicate\"\n(neuraltailor --help for usage)\n");
 }
 
+// OpenMP reads its wait policy once, while it loads: the command sets the
+// passive one before that (GOMP_SPINCOUNT 0 where the default spins 300,000
+// times), keeps a policy the user chose, and starts torch once.
+TEST(Command, OpenMpWaitsPassivelyUnlessTheUserChose) {
+  const Result chosen_by_us = nt_command("--version", "env -u OMP_WAIT_POLICY OMP_DISPLAY_ENV=verbose");
+  ASSERT_EQ(chosen_by_us.code, 0) << chosen_by_us.output;
+  if (chosen_by_us.output.find("GOMP_SPINCOUNT") == std::string::npos)
+    GTEST_SKIP() << "this build loads no OpenMP (built without the nn library)";
+  EXPECT_NE(chosen_by_us.output.find("GOMP_SPINCOUNT = '0'"), std::string::npos) << chosen_by_us.output;
+  const std::string begin = "OPENMP DISPLAY ENVIRONMENT BEGIN";
+  const auto first = chosen_by_us.output.find(begin);
+  EXPECT_EQ(chosen_by_us.output.find(begin, first + 1), std::string::npos) << "OpenMP loaded twice:\n"
+                                                                           << chosen_by_us.output;
+  const Result chosen_by_user = nt_command("--version", "OMP_WAIT_POLICY=active OMP_DISPLAY_ENV=verbose");
+  EXPECT_NE(chosen_by_user.output.find("OMP_WAIT_POLICY = 'ACTIVE'"), std::string::npos) << chosen_by_user.output;
+}
+
 TEST(Command, StagesVerboseListsEveryOption) {
   Result r = nt_command("stages --verbose");
   EXPECT_EQ(r.code, 0);
