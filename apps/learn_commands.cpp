@@ -48,7 +48,7 @@ struct TrainConfig {
   std::string input, architecture, sizes;
   int points = 2000, dense_points = 0, epochs = 350, batch = 30, patience = 50, seed = 1, threads = 2;
   int stitch_epochs = 60, stitch_patience = 15;
-  double max_lr = 0.002, max_hours = 0, jitter_cm = 0.1, stitch_noise_cm = 0.3;
+  double max_lr = 0.002, max_hours = 0, jitter_cm = 0.1, stitch_noise_cm = 0.3, outfits = 0;
 
   void declare(Params& p) {
     p.add("data", &data, fs::path(), "Dataset folder with split.json (relative to this file)");
@@ -58,6 +58,10 @@ struct TrainConfig {
           "Points sampled by area and cached per garment to draw from (0: 8 x points)")
         .min(0);
     p.add("jitter_cm", &jitter_cm, 0.1, "Gaussian jitter of the training points, cm").range(0, 10);
+    p.add("outfits", &outfits, 0.0,
+          "Outfits (two training garments worn together, nn/training_data.hpp) added to the shape model's "
+          "training garments, as a share of their number (0: none)")
+        .range(0, 4);
     p.add("stitch_noise_cm", &stitch_noise_cm, 0.3,
           "The stitch model also learns from predictions on clouds with this much Gaussian noise (0: clean only)")
         .range(0, 10);
@@ -99,10 +103,20 @@ std::string recipe(const TrainConfig& c, const std::string& config_file, size_t 
                       {"validation_samples", validation_count},
                       {"processes", processes},
                       {"jitter_cm", c.jitter_cm},
+                      {"outfits", c.outfits},
                       {"dense_points", c.dense_points},
                       {"init", c.init.empty() ? std::string() : fs::absolute(c.init).string()},
                       {"machine", std::to_string(std::thread::hardware_concurrency()) + " CPU threads"}};
   return j.dump();
+}
+
+// "N kinds: upper+lower, ..." of a list of outfits.
+std::string outfit_kinds(const std::vector<nn::TrainingSample>& outfits) {
+  std::set<std::string> kinds;
+  for (const auto& o : outfits) kinds.insert(o.type.substr(o.type.find(':') + 1));
+  std::string list = std::to_string(kinds.size()) + " kinds:";
+  for (const auto& k : kinds) list += " " + k + (k == *kinds.rbegin() ? "" : ",");
+  return list;
 }
 
 void replace_folder(const fs::path& from, const fs::path& to) {
@@ -163,6 +177,19 @@ int train_command(const std::string& config, const std::string& output, const st
                split.validation.size(), c.data.c_str());
   const auto train = nn::load_samples(data, split.train);
   const auto validation = nn::load_samples(data, split.validation);
+  // The shape model also learns from outfits; the stitch model learns from
+  // single garments, whose seams it is asked for.
+  std::vector<nn::TrainingSample> shape_train = train;
+  if (c.outfits > 0) {
+    const int count = int(std::lround(c.outfits * double(train.size())));
+    std::vector<nn::TrainingSample> outfits = nn::outfit_samples(train, count, data, std::uint64_t(c.seed) + 7);
+    if (writer && outfits.empty())
+      std::fprintf(stderr, "warning: outfits: no two garment types of the set can be worn together\n");
+    else if (writer)
+      std::fprintf(stderr, "adding %zu outfits of two training garments (%s)\n", outfits.size(),
+                   outfit_kinds(outfits).c_str());
+    shape_train.insert(shape_train.end(), std::make_move_iterator(outfits.begin()), std::make_move_iterator(outfits.end()));
+  }
 
   nn::ShapeTrainingOptions so;
   nn::choose_architecture(so, c.architecture, c.sizes);
@@ -175,14 +202,14 @@ int train_command(const std::string& config, const std::string& output, const st
   so.max_hours = c.max_hours;
   so.seed = std::uint64_t(c.seed);
   if (!c.init.empty()) so.init = c.init / "shape";
-  so.recipe_json = recipe(c, config, train.size(), validation.size(), parallel ? parallel->world() : 1);
+  so.recipe_json = recipe(c, config, shape_train.size(), validation.size(), parallel ? parallel->world() : 1);
   so.parallel = parallel.get();
   so.progress = writer;
   const fs::path out(output);
   if (writer)
     std::fprintf(stderr, "training the %s shape model (%s sizes)\n", so.architecture.c_str(), c.sizes.c_str());
   const nn::ShapeTrainingResult shape =
-      nn::train_shape_model(so, train, validation, data.classes, out / "training" / "shape");
+      nn::train_shape_model(so, shape_train, validation, data.classes, out / "training" / "shape");
   if (!writer) return 0;  // the other ranks' work ends with the shape model
   if (nn::wait_for_workers(workers) > 0) throw std::runtime_error("a data-parallel training process failed");
   replace_folder(out / "training" / "shape" / "model", out / "shape");

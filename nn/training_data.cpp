@@ -2,12 +2,15 @@
 #include "nn/training_data.hpp"
 
 #include "garment/errors.hpp"
+#include "garment/geometry.hpp"
 #include "garment/mesh_sampling.hpp"
 #include "garment/specification.hpp"
 
 #include <algorithm>
 #include <cstdio>
+#include <cmath>
 #include <map>
+#include <set>
 
 namespace fs = std::filesystem;
 
@@ -18,6 +21,19 @@ std::uint64_t id_seed(const std::string& id) {
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char c : id) h = (h ^ c) * 1099511628211ull;
   return h;
+}
+
+// Universal translations relative to `centroid` (absent classes stay zero).
+void centre_translations(PatternTensors& tensors, const Eigen::Vector3d& centroid) {
+  const torch::Tensor shift = torch::tensor({centroid.x(), centroid.y(), centroid.z()}, torch::kFloat64);
+  const torch::Tensor present = (tensors.edge_counts > 0).to(torch::kFloat64).unsqueeze(-1);
+  tensors.placement.narrow(-1, 4, 3).sub_(shift * present);
+}
+
+double pattern_area(const Pattern& pattern) {
+  double area = 0;
+  for (const Panel& p : pattern.panels) area += std::abs(signed_area(p));
+  return area;
 }
 
 }  // namespace
@@ -60,14 +76,83 @@ std::vector<TrainingSample> load_samples(const DataOptions& options, const std::
     Eigen::Matrix<float, Eigen::Dynamic, 3, Eigen::RowMajor> row_major =
         surface.points.rowwise() - surface.centroid.transpose().cast<float>();
     s.points = torch::from_blob(row_major.data(), {row_major.rows(), 3}, torch::kFloat32).clone();
-    // Universal translations relative to the centroid (absent classes stay zero).
-    const torch::Tensor shift =
-        torch::tensor({surface.centroid.x(), surface.centroid.y(), surface.centroid.z()}, torch::kFloat64);
-    const torch::Tensor present = (s.tensors.edge_counts > 0).to(torch::kFloat64).unsqueeze(-1);
-    s.tensors.placement.narrow(-1, 4, 3).sub_(shift * present);
+    centre_translations(s.tensors, surface.centroid);
     out.push_back(std::move(s));
     if (options.progress && (done % 500 == 0 || done == ids.size()))
       std::fprintf(stderr, "  read %zu/%zu samples\n", done, ids.size());
+  }
+  return out;
+}
+
+std::vector<TrainingSample> outfit_samples(const std::vector<TrainingSample>& samples, int count,
+                                           const DataOptions& options, std::uint64_t seed, double above_cm) {
+  struct TypeInfo {
+    std::vector<int> members;
+    std::vector<double> low, high;  // mesh extent in y (body frame) per member
+    std::set<int64_t> classes;      // slots present in any member
+  };
+  std::map<std::string, TypeInfo> types;
+  for (size_t i = 0; i < samples.size(); ++i) {
+    const TrainingSample& s = samples[i];
+    if (s.type.rfind("outfit:", 0) == 0 || s.points.size(0) == 0) continue;
+    TypeInfo& t = types[s.type];
+    t.members.push_back(int(i));
+    const torch::Tensor y = s.points.select(1, 1);
+    t.low.push_back(y.min().item<double>() + s.centroid.y());
+    t.high.push_back(y.max().item<double>() + s.centroid.y());
+    const auto counts = s.tensors.edge_counts.accessor<int64_t, 1>();
+    for (int64_t slot = 0; slot < counts.size(0); ++slot)
+      if (counts[slot] > 0) t.classes.insert(slot);
+  }
+  auto median = [](std::vector<double> v) {
+    std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  std::vector<std::pair<const std::string*, const std::string*>> pairs;  // (upper, lower)
+  for (const auto& [upper, u] : types)
+    for (const auto& [lower, l] : types) {
+      if (&upper == &lower) continue;
+      const bool disjoint = std::none_of(u.classes.begin(), u.classes.end(),
+                                         [&](int64_t c) { return l.classes.count(c) > 0; });
+      if (disjoint && median(u.low) >= median(l.low) + above_cm && median(u.high) >= median(l.high) + above_cm)
+        pairs.emplace_back(&upper, &lower);
+    }
+  std::vector<TrainingSample> out;
+  if (pairs.empty()) return out;
+  std::mt19937_64 rng(seed);
+  auto pick = [&](const std::vector<int>& v) {
+    return v[std::uniform_int_distribution<size_t>(0, v.size() - 1)(rng)];
+  };
+  for (int k = 0; k < count; ++k) {
+    const auto& [upper, lower] = pairs[std::uniform_int_distribution<size_t>(0, pairs.size() - 1)(rng)];
+    const TrainingSample& a = samples[size_t(pick(types.at(*upper).members))];
+    const TrainingSample& b = samples[size_t(pick(types.at(*lower).members))];
+    const double area_a = pattern_area(a.truth), area_b = pattern_area(b.truth);
+    const double share_a = area_a / (area_a + area_b);
+    TrainingSample o;
+    o.type = "outfit:" + *upper + "+" + *lower;
+    o.id = o.type + "/" + std::to_string(k) + ":" + a.id + "+" + b.id;
+    o.truth = a.truth;
+    o.truth.name = "outfit";
+    o.truth.panel_order.clear();
+    o.truth.panels.insert(o.truth.panels.end(), b.truth.panels.begin(), b.truth.panels.end());
+    o.truth.stitches.insert(o.truth.stitches.end(), b.truth.stitches.begin(), b.truth.stitches.end());
+    o.tensors = pattern_to_tensors(o.truth, options.classes, options.max_edges);
+    o.centroid = share_a * a.centroid + (1 - share_a) * b.centroid;
+    centre_translations(o.tensors, o.centroid);
+    // Both clouds in the pair's frame, in proportion to their areas, shuffled.
+    const int64_t dense = std::min(a.points.size(0), b.points.size(0));
+    const int64_t from_a = std::clamp<int64_t>(std::llround(share_a * double(dense)), 1, dense - 1);
+    auto moved = [&](const TrainingSample& s, int64_t n) {
+      const Eigen::Vector3d d = s.centroid - o.centroid;
+      return s.points.narrow(0, 0, n) + torch::tensor({float(d.x()), float(d.y()), float(d.z())});
+    };
+    const torch::Tensor both = torch::cat({moved(a, from_a), moved(b, dense - from_a)}, 0);
+    std::vector<int64_t> order(static_cast<size_t>(dense));
+    for (int64_t i = 0; i < dense; ++i) order[size_t(i)] = i;
+    std::shuffle(order.begin(), order.end(), rng);
+    o.points = both.index_select(0, torch::tensor(order, torch::kInt64)).contiguous();
+    out.push_back(std::move(o));
   }
   return out;
 }

@@ -34,7 +34,7 @@ struct TrainingSample {
   PatternTensors tensors;      // universal translations relative to `centroid`
   torch::Tensor points;        // [dense, 3] float32, cm, relative to `centroid`
   Eigen::Vector3d centroid;    // the mesh's area centroid, in the body's frame
-  std::filesystem::path mesh;  // the mesh the points come from
+  std::filesystem::path mesh;  // the mesh the points come from (empty for an outfit of two)
 };
 
 struct DataOptions {
@@ -54,6 +54,19 @@ struct DataOptions {
 std::vector<TrainingSample> load_samples(const DataOptions& options, const std::vector<std::string>& ids);
 
 DatasetSplit read_dataset_split(const std::filesystem::path& root);  // <root>/split.json, with a clear error
+
+// Outfits: two training garments worn together, so that the model also sees
+// panel classes side by side that no single garment type has (sleeves with
+// trousers, a top over a skirt), as scans of people in more than one garment
+// have them. A pair is two types with no panel class in common, one worn above
+// the other (its mesh's top and bottom both at least `above_cm` higher, by the
+// types' medians). Each outfit takes a random such pair of types, then a random
+// garment of each; its pattern is both patterns, its cloud both dense clouds
+// mixed in proportion to their pattern areas (in random order, so every prefix
+// is a uniform sample), centred on the pair's area centroid. Its type is
+// "outfit:<upper>+<lower>". None when no pair of types qualifies.
+std::vector<TrainingSample> outfit_samples(const std::vector<TrainingSample>& samples, int count,
+                                           const DataOptions& options, std::uint64_t seed, double above_cm = 10);
 
 // Batches of about `batch` samples in which every garment type appears as
 // evenly as the counts allow (types interleaved after a per-type shuffle).

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Outfits of two training garments (nn/training_data.hpp).
+#include "garment/geometry.hpp"
+#include "nn/training_data.hpp"
+#include "nn_test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+namespace nt::nn {
+namespace {
+
+Panel rectangle(const std::string& name, double w, double h, const Eigen::Vector3d& at) {
+  Panel p;
+  p.name = name;
+  p.vertices = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+  for (int i = 0; i < 4; ++i) p.edges.push_back({i, (i + 1) % 4, false, Eigen::Vector2d::Zero()});
+  p.translation = at;
+  return p;
+}
+
+// A garment of `type` whose cloud is `dense` points, evenly over y in [low, high]
+// at x = `x`, centred on its centroid as load_samples centres it.
+TrainingSample garment(const std::string& type, std::vector<Panel> panels, double low, double high, double x,
+                       int dense = 400) {
+  TrainingSample s;
+  s.type = type;
+  s.id = type + "/1";
+  s.truth.panels = std::move(panels);
+  s.tensors = pattern_to_tensors(s.truth, PanelClasses::defaults());
+  s.centroid = {x, 0.5 * (low + high), 0};
+  torch::Tensor pts = torch::zeros({dense, 3});
+  for (int i = 0; i < dense; ++i) {
+    pts[i][0] = 0.f;
+    pts[i][1] = float(low + (high - low) * (i + 0.5) / dense - s.centroid.y());
+  }
+  s.points = pts;
+  const torch::Tensor shift = torch::tensor({s.centroid.x(), s.centroid.y(), s.centroid.z()}, torch::kFloat64);
+  const torch::Tensor present = (s.tensors.edge_counts > 0).to(torch::kFloat64).unsqueeze(-1);
+  s.tensors.placement.narrow(-1, 4, 3).sub_(shift * present);
+  return s;
+}
+
+TEST(Outfits, PairTypesWithoutACommonClassOneAboveTheOther) {
+  const PanelClasses classes = PanelClasses::defaults();
+  std::vector<TrainingSample> set;
+  // A top (120 to 150 cm high), trousers (10 to 100), a jacket sharing the
+  // top's front class, and a skirt at the trousers' height.
+  set.push_back(garment("tee", {rectangle("top_front", 40, 60, {0, 120, 10}), rectangle("sleeve_lf", 20, 20, {30, 140, 0})},
+                        120, 150, 0));
+  set.push_back(garment("pants", {rectangle("pant_front_left", 30, 90, {10, 50, 10})}, 10, 100, 4));
+  set.push_back(garment("jacket", {rectangle("top_front", 42, 62, {0, 121, 11})}, 118, 152, 0));
+  set.push_back(garment("skirt", {rectangle("skirt_front", 50, 60, {0, 70, 10})}, 40, 100, 0));
+  DataOptions options;
+  const std::vector<TrainingSample> outfits = outfit_samples(set, 60, options, 5);
+  ASSERT_EQ(outfits.size(), 60u);
+  std::set<std::string> kinds;
+  for (const TrainingSample& o : outfits) kinds.insert(o.type);
+  // Not tee+jacket (a class in common), not pants+skirt (neither above the
+  // other), never the lower garment first.
+  EXPECT_EQ(kinds, (std::set<std::string>{"outfit:jacket+pants", "outfit:jacket+skirt", "outfit:tee+pants",
+                                          "outfit:tee+skirt"}));
+
+  const TrainingSample* tee_pants = nullptr;
+  for (const TrainingSample& o : outfits)
+    if (o.type == "outfit:tee+pants") tee_pants = &o;
+  ASSERT_NE(tee_pants, nullptr);
+  const TrainingSample& tee = set[0];
+  const TrainingSample& pants = set[1];
+  // Both patterns, both in the slots of their classes.
+  EXPECT_EQ(tee_pants->truth.panels.size(), 3u);
+  const auto counts = tee_pants->tensors.edge_counts.accessor<int64_t, 1>();
+  for (const char* c : {"top_front", "sleeve_lf", "pant_front_left"}) EXPECT_EQ(counts[*classes.index_of(c)], 4) << c;
+  EXPECT_EQ((tee_pants->tensors.edge_counts > 0).sum().item<int64_t>(), 3);
+  // The centroid weighs the two by their pattern areas (2,800 and 2,700 cm^2).
+  const double share = 2800.0 / (2800.0 + 2700.0);
+  const Eigen::Vector3d centroid = share * tee.centroid + (1 - share) * pants.centroid;
+  EXPECT_NEAR((tee_pants->centroid - centroid).norm(), 0, 1e-9);
+  // Translations relative to it: the tee's own, moved by its centroid's offset.
+  const int front = *classes.index_of("top_front"), leg = *classes.index_of("pant_front_left");
+  const Eigen::Vector3d to_tee = tee.centroid - centroid, to_pants = pants.centroid - centroid;
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_NEAR(tee_pants->tensors.placement[front][4 + k].item<double>(),
+                tee.tensors.placement[front][4 + k].item<double>() + to_tee[k], 1e-9);
+    EXPECT_NEAR(tee_pants->tensors.placement[leg][4 + k].item<double>(),
+                pants.tensors.placement[leg][4 + k].item<double>() + to_pants[k], 1e-9);
+  }
+  // The cloud: as many points as each garment's, in proportion to the areas,
+  // in the pair's frame (the trousers' points at x = 4 in the body's frame).
+  ASSERT_EQ(tee_pants->points.size(0), 400);
+  const torch::Tensor body_y = tee_pants->points.select(1, 1) + float(centroid.y());
+  const torch::Tensor body_x = tee_pants->points.select(1, 0) + float(centroid.x());
+  const int64_t from_pants = (body_x > 2).sum().item<int64_t>();
+  EXPECT_EQ(from_pants, std::llround((1 - share) * 400));
+  EXPECT_NEAR(body_x.max().item<double>(), 4, 1e-4);
+  EXPECT_GE(body_y.min().item<double>(), 10 - 1e-3);
+  EXPECT_LE(body_y.max().item<double>(), 150 + 1e-3);
+  // Shuffled: the first quarter holds both garments' points.
+  const int64_t pants_in_prefix = (body_x.narrow(0, 0, 100) > 2).sum().item<int64_t>();
+  EXPECT_GT(pants_in_prefix, 20);
+  EXPECT_LT(pants_in_prefix, 80);
+}
+
+TEST(Outfits, NoneWhenNoTwoTypesCanBeWornTogether) {
+  std::vector<TrainingSample> set;
+  set.push_back(garment("tee", {rectangle("top_front", 40, 60, {0, 120, 10})}, 120, 150, 0));
+  set.push_back(garment("jacket", {rectangle("top_front", 42, 62, {0, 121, 11})}, 100, 152, 0));
+  EXPECT_TRUE(outfit_samples(set, 10, DataOptions{}, 1).empty());
+}
+
+}  // namespace
+}  // namespace nt::nn
