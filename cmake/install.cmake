@@ -19,7 +19,8 @@ foreach(lib neuraltailor_scan neuraltailor_cutting neuraltailor_synth neuraltail
     install(TARGETS ${lib} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   endif()
 endforeach()
-install(TARGETS neuraltailor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The command: the launcher and the program it starts, side by side.
+install(TARGETS neuraltailor neuraltailor_main RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS neuraltailor_stage_crop_box LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/neuraltailor/plugins)
 
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/pipeline/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/neuraltailor/pipeline
