@@ -89,6 +89,17 @@ TEST(Command, OpenMpWaitsPassivelyUnlessTheUserChose) {
   EXPECT_NE(chosen_by_user.output.find("OMP_WAIT_POLICY = 'ACTIVE'"), std::string::npos) << chosen_by_user.output;
 }
 
+// The launcher alone, without the program beside it, says what it could not start.
+TEST(Command, TheLauncherNamesTheProgramItCannotStart) {
+  const fs::path dir = nt::test::temp_dir("launcher_alone");
+  fs::copy_file(NT_EXECUTABLE, dir / "neuraltailor", fs::copy_options::overwrite_existing);
+  const int status = std::system(((dir / "neuraltailor").string() + " --version > " + (dir / "out.txt").string() +
+                                  " 2>&1").c_str());
+  EXPECT_EQ(WEXITSTATUS(status), 127);
+  EXPECT_EQ(read(dir / "out.txt"), "neuraltailor: cannot start " + (dir / "neuraltailor-main").string() +
+                                       ": No such file or directory\n");
+}
+
 TEST(Command, StagesVerboseListsEveryOption) {
   Result r = nt_command("stages --verbose");
   EXPECT_EQ(r.code, 0);
