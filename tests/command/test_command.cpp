@@ -10,6 +10,8 @@
 
 #include <array>
 #include <regex>
+#include <set>
+#include <sstream>
 #include <cstdio>
 #include <fstream>
 
@@ -98,6 +100,58 @@ TEST(Command, TheLauncherNamesTheProgramItCannotStart) {
   EXPECT_EQ(WEXITSTATUS(status), 127);
   EXPECT_EQ(read(dir / "out.txt"), "neuraltailor: cannot start " + (dir / "neuraltailor-main").string() +
                                        ": No such file or directory\n");
+}
+
+// Two example scans written as one OBJ, a tee over trousers: the outfit
+// model (configs/neuraltailor_outfits.yaml) reads both garments, the default
+// model drops the tee's sleeves (models/neuraltailor_outfits/CARD.md).
+TEST(Command, TheOutfitModelReadsATeeOverTrousers) {
+  const fs::path root = fs::path(NT_TEST_DATA_DIR) / ".." / "..";
+  if (nt_command("stages").output.find("nn.encode") == std::string::npos)
+    GTEST_SKIP() << "built without the nn library";
+  const fs::path dir = nt::test::temp_dir("outfit_scan");
+  fs::create_directories(dir / "in");
+  std::ofstream obj(dir / "in" / "tee_over_trousers.obj");
+  std::vector<std::string> faces;
+  int offset = 0;
+  for (const char* scan : {"examples/tee/tee_scan.obj", "examples/pants_straight_sides/pants_straight_sides_scan.obj"}) {
+    std::ifstream in(root / scan);
+    int vertices = 0;
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("v ", 0) == 0) {
+        obj << line << "\n";
+        ++vertices;
+      } else if (line.rfind("f ", 0) == 0) {
+        std::istringstream corners(line.substr(2));
+        std::string face = "f";
+        for (std::string c; corners >> c;) face += " " + std::to_string(std::stoi(c) + offset);
+        faces.push_back(face);
+      }
+    }
+    offset += vertices;
+  }
+  for (const auto& f : faces) obj << f << "\n";
+  obj.close();
+  auto classes = [&](const std::string& config) {
+    const fs::path out = dir / config;
+    const Result r = nt_command("run " + (root / "configs" / (config + ".yaml")).string() + " --input " +
+                                (dir / "in").string() + " --output " + out.string() + " --quiet");
+    EXPECT_EQ(r.code, 0) << r.output;
+    std::set<std::string> found;
+    std::ifstream file(out / "tee_over_trousers" / "summary.json");
+    const nlohmann::json summary = nlohmann::json::parse(file);
+    for (const auto& panel : summary.at("panels")) found.insert(panel.at("class"));
+    return found;
+  };
+  const std::set<std::string> sleeves{"sleeve_lb", "sleeve_lf", "sleeve_rb", "sleeve_rf"};
+  const std::set<std::string> trousers{"pant_back_left", "pant_back_right", "pant_front_left", "pant_front_right"};
+  std::set<std::string> both{"top_back", "top_front"};
+  both.insert(sleeves.begin(), sleeves.end());
+  both.insert(trousers.begin(), trousers.end());
+  EXPECT_EQ(classes("neuraltailor_outfits"), both);
+  const std::set<std::string> by_default = classes("neuraltailor");
+  for (const auto& c : trousers) EXPECT_TRUE(by_default.count(c)) << c;
+  for (const auto& c : sleeves) EXPECT_FALSE(by_default.count(c)) << c;
 }
 
 TEST(Command, StagesVerboseListsEveryOption) {
