@@ -112,8 +112,9 @@ std::vector<TrainingSample> outfit_samples(const std::vector<TrainingSample>& sa
   for (const auto& [upper, u] : types)
     for (const auto& [lower, l] : types) {
       if (&upper == &lower) continue;
+      const std::set<int64_t>& lower_classes = l.classes;  // (a lambda may not capture a structured binding)
       const bool disjoint = std::none_of(u.classes.begin(), u.classes.end(),
-                                         [&](int64_t c) { return l.classes.count(c) > 0; });
+                                         [&](int64_t c) { return lower_classes.count(c) > 0; });
       if (disjoint && median(u.low) >= median(l.low) + above_cm && median(u.high) >= median(l.high) + above_cm)
         pairs.emplace_back(&upper, &lower);
     }
