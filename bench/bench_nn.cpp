@@ -2,6 +2,10 @@
 // The paper-size NeuralTailor on the CPU, 2 torch threads, single-threaded BLAS:
 // inference per garment at batch 1 and 16 (2000 points), training samples per
 // second (forward + backward + Adam step), and the two EdgeConv implementations.
+// The second argument of inference and train_step is how many of the 23 panel
+// slots are decoded: 5, as `run` and training decode a garment of the training
+// set (5.3 panels on average; nn::decode_present, the target's presence), or
+// all 23.
 //
 //   bench_nn --benchmark_counters_tabular=true
 
@@ -23,6 +27,13 @@ namespace {
 using namespace nt::nn;
 
 constexpr int64_t kPoints = 2000;
+constexpr int64_t kSlots = 23;
+
+// The first `present` slots of each garment, or undefined (decode all).
+torch::Tensor first_slots(int64_t batch, int64_t present) {
+  if (present >= kSlots) return {};
+  return (torch::arange(kSlots) < present).unsqueeze(0).expand({batch, kSlots}).contiguous();
+}
 
 void inference(benchmark::State& state) {
   const int64_t batch = state.range(0);
@@ -30,16 +41,17 @@ void inference(benchmark::State& state) {
   NeuralTailor model(NeuralTailorOptions{});
   model->eval();
   const torch::Tensor points = torch::randn({batch, kPoints, 3});
+  const torch::Tensor decoded = first_slots(batch, state.range(1));
   c10::InferenceMode guard;
   double seconds = 0;
   for (auto _ : state) {
     const auto start = std::chrono::steady_clock::now();
-    benchmark::DoNotOptimize(model->forward(points).edges.data_ptr());
+    benchmark::DoNotOptimize(model->forward(points, decoded).edges.data_ptr());
     seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   state.counters["ms_per_garment"] = 1e3 * seconds / static_cast<double>(state.iterations() * batch);
 }
-BENCHMARK(inference)->Arg(1)->Arg(16)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
+BENCHMARK(inference)->Args({1, 5})->Args({16, 5})->Args({1, kSlots})->Args({16, kSlots})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(2.0);
 
 void train_step(benchmark::State& state) {
   const int64_t batch = state.range(0);
@@ -51,7 +63,9 @@ void train_step(benchmark::State& state) {
   ShapeTargets targets;
   targets.edges = torch::randn({batch, 23, 14, 4});
   targets.placement = torch::rand({batch, 23, 7});
-  targets.edge_counts = torch::randint(0, 15, {batch, 23}, torch::kInt64);
+  // The first state.range(1) slots present, with 3 to 14 edges.
+  targets.edge_counts = torch::randint(3, 15, {batch, 23}, torch::kInt64) *
+                        (torch::arange(kSlots) < state.range(1)).to(torch::kInt64).unsqueeze(0);
   targets.present = (targets.edge_counts > 0).to(torch::kFloat32);
   targets.real_rows = (torch::arange(14).unsqueeze(0).unsqueeze(0) < targets.edge_counts.unsqueeze(-1)).to(torch::kFloat32);
   targets.placement_min = torch::zeros({7});
@@ -60,14 +74,14 @@ void train_step(benchmark::State& state) {
                             targets.present.sum().item<double>() / double(batch)};
   for (auto _ : state) {
     adam.zero_grad();
-    const ShapeLosses l = shape_losses(model->forward(points), targets);
+    const ShapeLosses l = shape_losses(model->forward(points, targets.present), targets);
     l.total.backward();
     adam.step();
   }
   state.counters["samples_per_s"] =
       benchmark::Counter(static_cast<double>(state.iterations() * batch), benchmark::Counter::kIsRate);
 }
-BENCHMARK(train_step)->Arg(8)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5.0);
+BENCHMARK(train_step)->Args({8, 5})->Args({8, kSlots})->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(5.0);
 
 // The second encoder layer (150 -> 150 features), batch 1, 2000 points.
 void edge_conv(benchmark::State& state, bool efficient, bool gradients) {

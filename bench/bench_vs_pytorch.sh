@@ -29,9 +29,12 @@ for line in sys.argv[2].splitlines():
     reference[(what, int(batch))] = float(value)
 print("| measure | neuraltailor (nn/) | PyTorch eager | ratio |")
 print("|---|---|---|---|")
-for batch in (1, 16):
-    a, b = ours[f"inference/{batch}"]["ms_per_garment"], reference[("inference_ms_per_garment", batch)]
-    print(f"| inference, batch {batch} (ms per garment) | {a:.1f} | {b:.1f} | {b / a:.2f}x |")
-a, b = ours["train_step/8"]["samples_per_s"], reference[("train_samples_per_s", 8)]
-print(f"| training step, batch 8 (samples/s) | {a:.2f} | {b:.2f} | {a / b:.2f}x |")
+# nn/ decodes the panels a garment has (5 of 23 slots, as run and training
+# do); the reference decodes all 23, as a plain implementation does. Both rows.
+for slots, how in ((5, "5 of 23 slots decoded"), (23, "all 23 slots decoded")):
+    for batch in (1, 16):
+        a, b = ours[f"inference/{batch}/{slots}"]["ms_per_garment"], reference[("inference_ms_per_garment", batch)]
+        print(f"| inference, batch {batch} (ms per garment), {how} | {a:.1f} | {b:.1f} | {b / a:.2f}x |")
+    a, b = ours[f"train_step/8/{slots}"]["samples_per_s"], reference[("train_samples_per_s", 8)]
+    print(f"| training step, batch 8 (samples/s), {how} | {a:.2f} | {b:.2f} | {a / b:.2f}x |")
 PY

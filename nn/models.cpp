@@ -14,9 +14,10 @@ EdgeConvOptions edge_conv_options(const PointEncoderOptions& o, int64_t in) {
   return e;
 }
 
-ShapePrediction decode(PanelDecoder& decoder, const torch::Tensor& codes) {
+ShapePrediction decode(PanelDecoder& decoder, const torch::Tensor& codes, const torch::Tensor& decoded) {
   const int64_t b = codes.size(0), p = codes.size(1);
-  const PanelOutput d = decoder->forward(codes.reshape({b * p, -1}));
+  const PanelOutput d =
+      decoder->forward(codes.reshape({b * p, -1}), decoded.defined() ? decoded.reshape({b * p}) : decoded);
   ShapePrediction out;
   out.edges = d.edges.reshape({b, p, d.edges.size(1), d.edges.size(2)});
   out.rows = d.rows.reshape({b, p, d.rows.size(1)});
@@ -49,11 +50,15 @@ std::pair<torch::Tensor, torch::Tensor> NeuralTailorImpl::encode(const torch::Te
   return attention_(encoder_(points));
 }
 
-ShapePrediction NeuralTailorImpl::decode_codes(const torch::Tensor& codes) { return decode(decoder_, codes); }
+ShapePrediction NeuralTailorImpl::decode_codes(const torch::Tensor& codes, const torch::Tensor& decoded) {
+  return decode(decoder_, codes, decoded);
+}
 
-ShapePrediction NeuralTailorImpl::forward(const torch::Tensor& points) {
+torch::Tensor NeuralTailorImpl::presence(const torch::Tensor& codes) { return decoder_->presence(codes); }
+
+ShapePrediction NeuralTailorImpl::forward(const torch::Tensor& points, const torch::Tensor& decoded) {
   auto [codes, weights] = encode(points);
-  ShapePrediction out = decode_codes(codes);
+  ShapePrediction out = decode_codes(codes, decoded);
   out.attention = weights;
   return out;
 }
@@ -77,8 +82,14 @@ torch::Tensor LstmBaselineImpl::encode(const torch::Tensor& points) {
   return std::get<0>(pattern_lstm_->forward(input));  // zero initial state
 }
 
-ShapePrediction LstmBaselineImpl::decode_codes(const torch::Tensor& codes) { return decode(decoder_, codes); }
+ShapePrediction LstmBaselineImpl::decode_codes(const torch::Tensor& codes, const torch::Tensor& decoded) {
+  return decode(decoder_, codes, decoded);
+}
 
-ShapePrediction LstmBaselineImpl::forward(const torch::Tensor& points) { return decode_codes(encode(points)); }
+torch::Tensor LstmBaselineImpl::presence(const torch::Tensor& codes) { return decoder_->presence(codes); }
+
+ShapePrediction LstmBaselineImpl::forward(const torch::Tensor& points, const torch::Tensor& decoded) {
+  return decode_codes(encode(points), decoded);
+}
 
 }  // namespace nt::nn

@@ -44,11 +44,14 @@ TORCH_MODULE(PointEncoder);
 class NeuralTailorImpl : public torch::nn::Module {
  public:
   explicit NeuralTailorImpl(const NeuralTailorOptions& options = {});
-  ShapePrediction forward(const torch::Tensor& points);
+  // `decoded` (bool [B, P], optional): the slots whose edge sequences are
+  // decoded (PanelDecoderImpl::forward); undefined = all.
+  ShapePrediction forward(const torch::Tensor& points, const torch::Tensor& decoded = {});
   // The two halves of forward: points [B, N, 3] -> {panel codes [B, P, code],
   // attention [B, N, P]}, and codes -> edges and placement.
   std::pair<torch::Tensor, torch::Tensor> encode(const torch::Tensor& points);
-  ShapePrediction decode_codes(const torch::Tensor& codes);
+  ShapePrediction decode_codes(const torch::Tensor& codes, const torch::Tensor& decoded = {});
+  torch::Tensor presence(const torch::Tensor& codes);  // presence logits [B, P] alone
   const NeuralTailorOptions& options() const { return options_; }
 
  private:
@@ -64,9 +67,10 @@ TORCH_MODULE(NeuralTailor);
 class LstmBaselineImpl : public torch::nn::Module {
  public:
   explicit LstmBaselineImpl(const LstmBaselineOptions& options = {});
-  ShapePrediction forward(const torch::Tensor& points);
-  torch::Tensor encode(const torch::Tensor& points);  // panel codes [B, P, code]
-  ShapePrediction decode_codes(const torch::Tensor& codes);
+  ShapePrediction forward(const torch::Tensor& points, const torch::Tensor& decoded = {});  // as NeuralTailor's
+  torch::Tensor encode(const torch::Tensor& points);                                        // panel codes [B, P, code]
+  ShapePrediction decode_codes(const torch::Tensor& codes, const torch::Tensor& decoded = {});
+  torch::Tensor presence(const torch::Tensor& codes);
   const LstmBaselineOptions& options() const { return options_; }
 
  private:

@@ -80,17 +80,29 @@ PanelDecoderImpl::PanelDecoderImpl(const PanelDecoderOptions& options) : options
   to_presence_ = register_module("to_presence", torch::nn::Linear(options.code, 1));
 }
 
-PanelOutput PanelDecoderImpl::forward(const torch::Tensor& codes) {
-  const int64_t steps = options_.max_edges;
-  const torch::Tensor per_step = map_row_blocks(codes, [&](const torch::Tensor& rows) {
-    const torch::Tensor input = rows.unsqueeze(1).expand({rows.size(0), steps, rows.size(1)}).contiguous();
-    // No initial state given: LibTorch starts from zeros, the same for every forward.
-    const torch::Tensor hidden = std::get<0>(lstm_->forward(input));
-    return to_edge_(hidden);
-  });
-  const int64_t f = options_.edge_features;
-  return {per_step.narrow(-1, 0, f), per_step.select(-1, f), to_presence_(codes).squeeze(-1), to_placement_(codes)};
+PanelOutput PanelDecoderImpl::forward(const torch::Tensor& codes, const torch::Tensor& decoded) {
+  const int64_t steps = options_.max_edges, f = options_.edge_features;
+  auto sequences = [&](const torch::Tensor& chosen) {
+    return map_row_blocks(chosen, [&](const torch::Tensor& rows) {
+      const torch::Tensor input = rows.unsqueeze(1).expand({rows.size(0), steps, rows.size(1)}).contiguous();
+      // No initial state given: LibTorch starts from zeros, the same for every forward.
+      const torch::Tensor hidden = std::get<0>(lstm_->forward(input));
+      return to_edge_(hidden);
+    });
+  };
+  torch::Tensor per_step;  // [M, steps, f + 1]
+  if (!decoded.defined()) {
+    per_step = sequences(codes);
+  } else {
+    const torch::Tensor index = decoded.to(torch::kBool).reshape({-1}).nonzero().squeeze(1);
+    torch::Tensor undecoded = torch::zeros({codes.size(0), steps, f + 1}, codes.options());
+    undecoded.select(-1, f).fill_(kUndecodedRowLogit);
+    per_step = index.numel() == 0 ? undecoded : undecoded.index_copy(0, index, sequences(codes.index_select(0, index)));
+  }
+  return {per_step.narrow(-1, 0, f), per_step.select(-1, f), presence(codes), to_placement_(codes)};
 }
+
+torch::Tensor PanelDecoderImpl::presence(const torch::Tensor& codes) { return to_presence_(codes).squeeze(-1); }
 
 StitchMlpImpl::StitchMlpImpl(const StitchMlpOptions& options) : options_(options) {
   std::vector<int64_t> sizes{options.in};

@@ -59,10 +59,19 @@ struct PanelOutput {
 // One panel code -> edge sequence (LSTM fed the code at every step, zero
 // initial state, Linear per step to the edge features and a row logit), and
 // from the code itself the placement and a presence logit (Linear each).
+//
+// With `decoded` (bool [M]) only those codes run through the LSTM, the part
+// that costs: the others get edges 0 and row logits kUndecodedRowLogit (all
+// padding). Their presence and placement are computed as always. Absent panels
+// have no edges to read and no edge loss, so training (decoded = the target's
+// presence) and inference (decoded = the read-out's presence decision) give
+// the same result for the decoded panels as decoding all.
 class PanelDecoderImpl : public torch::nn::Module {
  public:
+  static constexpr double kUndecodedRowLogit = -30;
   explicit PanelDecoderImpl(const PanelDecoderOptions& options);
-  PanelOutput forward(const torch::Tensor& codes);  // codes [M, code]
+  PanelOutput forward(const torch::Tensor& codes, const torch::Tensor& decoded = {});  // codes [M, code]
+  torch::Tensor presence(const torch::Tensor& codes);                                  // logits [M]
   const PanelDecoderOptions& options() const { return options_; }
 
  private:

@@ -175,6 +175,22 @@ PresenceGroups fit_presence_groups(const std::vector<PatternTensors>& patterns) 
   return out;
 }
 
+std::vector<bool> present_slots(const torch::Tensor& presence_logits, const PresenceGroups& groups, double threshold) {
+  const torch::Tensor p = torch::sigmoid(presence_logits.detach().to(torch::kFloat64).cpu()).contiguous();
+  const auto a = p.accessor<double, 1>();
+  std::vector<double> decided(static_cast<std::size_t>(a.size(0)));
+  for (int64_t s = 0; s < a.size(0); ++s) decided[static_cast<std::size_t>(s)] = a[s];
+  for (const auto& group : groups.groups) {
+    double mean = 0;
+    for (int s : group) mean += a[s];
+    mean /= static_cast<double>(group.size());
+    for (int s : group) decided[static_cast<std::size_t>(s)] = mean;
+  }
+  std::vector<bool> out(decided.size());
+  for (size_t s = 0; s < decided.size(); ++s) out[s] = decided[s] > threshold;
+  return out;
+}
+
 PredictedPattern pattern_from_prediction(const GarmentOutput& output, const Standardization& stats,
                                          const PanelClasses& classes, const PresenceGroups& groups,
                                          const PredictionReading& reading) {
@@ -183,25 +199,14 @@ PredictedPattern pattern_from_prediction(const GarmentOutput& output, const Stan
   const torch::Tensor place_raw =
       stats.unstandardize_placement(output.placement.detach().to(torch::kFloat64).cpu()).contiguous();
   const torch::Tensor row_p = torch::sigmoid(output.rows.detach().to(torch::kFloat64).cpu()).contiguous();
-  const torch::Tensor presence_p = torch::sigmoid(output.presence.detach().to(torch::kFloat64).cpu()).contiguous();
   const auto rows_a = raw.accessor<double, 3>();
   const auto row_pa = row_p.accessor<double, 2>();
-  const auto presence_a = presence_p.accessor<double, 1>();
   const int64_t slots = rows_a.size(0), max_rows = rows_a.size(1);
 
-  // Presence, group by group: the mean probability decides for all its slots.
-  std::vector<double> decided(static_cast<std::size_t>(slots));
-  for (int64_t s = 0; s < slots; ++s) decided[static_cast<std::size_t>(s)] = presence_a[s];
-  for (const auto& group : groups.groups) {
-    double mean = 0;
-    for (int s : group) mean += presence_a[s];
-    mean /= static_cast<double>(group.size());
-    for (int s : group) decided[static_cast<std::size_t>(s)] = mean;
-  }
-
+  const std::vector<bool> present = present_slots(output.presence, groups, reading.presence_threshold);
   PredictedPattern out;
   for (int64_t slot = 0; slot < slots; ++slot) {
-    if (!(decided[static_cast<std::size_t>(slot)] > reading.presence_threshold)) continue;
+    if (!present[static_cast<std::size_t>(slot)]) continue;
     int64_t n = 0;
     while (n < max_rows && row_pa[slot][n] > reading.row_threshold) ++n;
     n = std::min<int64_t>(max_rows, std::max<int64_t>(n, reading.min_edges));

@@ -80,6 +80,11 @@ struct PredictedPattern {
   std::vector<std::string> open_loops;
 };
 
+// Which of one garment's slots hold a panel: a group's slots where the mean
+// presence probability of the group is above `threshold`, a slot alone where
+// its own is. presence_logits [P].
+std::vector<bool> present_slots(const torch::Tensor& presence_logits, const PresenceGroups& groups, double threshold);
+
 // Panels from one garment's output: a panel exists where its group's presence
 // says so; its edges are the rows up to the first padding row (at least
 // min_edges); a loop that ends within the closure tolerance has its last edge

@@ -12,6 +12,12 @@ namespace nt::nn {
 // Garment `b` of a batch prediction, as pattern_from_prediction reads it.
 GarmentOutput garment_output(const ShapePrediction& prediction, int64_t b);
 
+// Panel codes [B, P, code] -> the network output, with only the slots that
+// pattern_from_prediction will read as present (present_slots) decoded: the
+// same patterns as decoding all, for the cost of the panels there are.
+ShapePrediction decode_present(const ShapeModel& model, const torch::Tensor& codes, const PresenceGroups& groups,
+                               const PredictionReading& reading = {});
+
 struct Prediction {
   PredictedPattern pattern;
   torch::Tensor attention;  // [N, P] (NeuralTailor), undefined for the baseline

@@ -29,8 +29,8 @@ void ShapeModel::save(const std::filesystem::path& folder, const ShapeModelInfo&
 }
 
 // The holders share their modules (ptr()), as LibTorch's module holders do.
-ShapePrediction ShapeModel::forward(const torch::Tensor& points) const {
-  return neuraltailor_ ? neuraltailor_.ptr()->forward(points) : baseline_.ptr()->forward(points);
+ShapePrediction ShapeModel::forward(const torch::Tensor& points, const torch::Tensor& decoded) const {
+  return neuraltailor_ ? neuraltailor_.ptr()->forward(points, decoded) : baseline_.ptr()->forward(points, decoded);
 }
 
 std::pair<torch::Tensor, torch::Tensor> ShapeModel::encode(const torch::Tensor& points) const {
@@ -38,8 +38,13 @@ std::pair<torch::Tensor, torch::Tensor> ShapeModel::encode(const torch::Tensor& 
   return {baseline_.ptr()->encode(points), torch::Tensor()};
 }
 
-ShapePrediction ShapeModel::decode(const torch::Tensor& codes) const {
-  return neuraltailor_ ? neuraltailor_.ptr()->decode_codes(codes) : baseline_.ptr()->decode_codes(codes);
+ShapePrediction ShapeModel::decode(const torch::Tensor& codes, const torch::Tensor& decoded) const {
+  return neuraltailor_ ? neuraltailor_.ptr()->decode_codes(codes, decoded)
+                       : baseline_.ptr()->decode_codes(codes, decoded);
+}
+
+torch::Tensor ShapeModel::presence(const torch::Tensor& codes) const {
+  return neuraltailor_ ? neuraltailor_.ptr()->presence(codes) : baseline_.ptr()->presence(codes);
 }
 
 torch::nn::Module& ShapeModel::module() {

@@ -23,10 +23,13 @@ class ShapeModel {
 
   // The forward passes read the model only (training mode, if wanted, is set
   // through module()), so threads may share one model for inference.
-  ShapePrediction forward(const torch::Tensor& points) const;
+  // `decoded` (bool [B, P], optional): only these slots' edge sequences are
+  // decoded, the others read as absent (PanelDecoderImpl::forward).
+  ShapePrediction forward(const torch::Tensor& points, const torch::Tensor& decoded = {}) const;
   // forward in two steps: panel codes (and attention, NeuralTailor only), then edges and placement.
   std::pair<torch::Tensor, torch::Tensor> encode(const torch::Tensor& points) const;
-  ShapePrediction decode(const torch::Tensor& codes) const;
+  ShapePrediction decode(const torch::Tensor& codes, const torch::Tensor& decoded = {}) const;
+  torch::Tensor presence(const torch::Tensor& codes) const;  // presence logits [B, P], without decoding
   torch::nn::Module& module();
   std::string architecture() const { return neuraltailor_ ? "neuraltailor" : "lstm_baseline"; }
   int64_t edge_features() const;

@@ -78,8 +78,9 @@ ShapeLosses evaluate_losses(ShapeModel& model, const std::vector<TrainingSample>
   for (size_t i = 0; i < mine.size(); i += size_t(batch)) {
     const std::vector<int> idx(mine.begin() + long(i), mine.begin() + long(std::min(mine.size(), i + size_t(batch))));
     const ShapeTargets targets = make_targets(batch_tensors(samples, idx), stats, torch::kFloat32, scale);
-    const ShapeLosses l = shape_losses(model.forward(batch_points(samples, idx, stats, PointDraw{points, 0, nullptr})),
-                                       targets, epoch, loss);
+    const ShapeLosses l = shape_losses(
+        model.forward(batch_points(samples, idx, stats, PointDraw{points, 0, nullptr}), targets.present),
+        targets, epoch, loss);
     const double w = double(idx.size());
     acc[0] += w * value(l.total), acc[1] += w * value(l.edge), acc[2] += w * value(l.loop);
     acc[3] += w * value(l.placement), acc[4] += w * extra(l), acc[5] += w;
@@ -100,7 +101,8 @@ ShapeLosses batch_gradients(ShapeModel& model, const std::vector<TrainingSample>
   ShapeLosses l;
   if (!mine.empty()) {
     const ShapeTargets targets = make_targets(batch_tensors(samples, mine), stats, torch::kFloat32, scale);
-    l = shape_losses(model.forward(batch_points(samples, mine, stats, draw)), targets, epoch, loss);
+    // Absent panels have no edge loss: only the present ones are decoded.
+    l = shape_losses(model.forward(batch_points(samples, mine, stats, draw), targets.present), targets, epoch, loss);
     l.total.backward();
   }
   if (!parallel) return l;

@@ -65,7 +65,8 @@ class DecodePanels : public Stage {
     }
     if (!good.empty()) {
       torch::NoGradGuard no_grad;
-      const nn::ShapePrediction p = without_torch_trace([&] { return m.shape.decode(torch::stack(codes)); });
+      const nn::ShapePrediction p = without_torch_trace(
+          [&] { return nn::decode_present(m.shape, torch::stack(codes), m.shape_info.presence_groups, reading_); });
       for (size_t k = 0; k < good.size(); ++k) {
         Packet& packet = *packets[good[k]];
         try {

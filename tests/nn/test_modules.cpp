@@ -2,6 +2,7 @@
 #include "nn/edge_conv.hpp"
 #include "nn/models.hpp"
 #include "nn/modules.hpp"
+#include "nn/predict.hpp"
 #include "nn/sparsemax.hpp"
 #include "nn_test_support.hpp"
 
@@ -59,6 +60,25 @@ TEST(EdgeConv, NeighboursIncludeThePointItself) {
   const torch::Tensor d = (x - x[0]).pow(2).sum(1);
   const torch::Tensor expected = std::get<0>(std::get<1>(d.topk(5, 0, false)).sort());
   EXPECT_TRUE(torch::equal(std::get<0>(idx[0].sort()), expected));
+}
+
+// Every row, in float and double, with ties (points on a coarse grid, some
+// repeated; integer coordinates make both distance formulas exact) and a width that is no multiple of the selection's blocks of 16:
+// the distances of the chosen neighbours are the k smallest, in ascending order.
+TEST(EdgeConv, NeighboursAreTheKNearestOfEveryPoint) {
+  torch::manual_seed(2);
+  for (const auto dtype : {torch::kFloat32, torch::kFloat64}) {
+    const torch::Tensor x = torch::cat({torch::randint(0, 6, {290, 3}), torch::zeros({3, 3})}).to(dtype);
+    for (const int64_t k : {1, 5, 20}) {
+      const torch::Tensor idx = nearest_neighbours(x, x, k);
+      const torch::Tensor d = (x.unsqueeze(1) - x.unsqueeze(0)).pow(2).sum(-1);  // [293, 293]
+      const torch::Tensor chosen = d.gather(1, idx);
+      const torch::Tensor expected = std::get<0>(d.topk(k, 1, /*largest=*/false, /*sorted=*/true));
+      EXPECT_TRUE(torch::equal(chosen, expected)) << "k = " << k;
+      EXPECT_TRUE(((idx >= 0) & (idx < 293)).all().item<bool>());
+      EXPECT_EQ(std::get<0>(idx.sort(1)).diff(1).eq(0).sum().item<int64_t>(), 0) << "a neighbour twice, k = " << k;
+    }
+  }
 }
 
 TEST(EdgeConv, DirectAndEfficientAgreeInValueAndGradient) {
@@ -176,6 +196,82 @@ TEST(StitchMlp, PaperSizesAndProbabilities) {
   const torch::Tensor p = mlp->probability(torch::randn({10, 16}));
   EXPECT_EQ(p.sizes(), (std::vector<int64_t>{10}));
   EXPECT_TRUE(((p > 0) & (p < 1)).all().item<bool>());
+}
+
+// Only the chosen codes run through the LSTM: their outputs and the gradients
+// of a loss on them are those of decoding every code; the others read as
+// padding with no edges.
+TEST(PanelDecoder, DecodesOnlyTheChosenCodesWithTheGradientsOfDecodingAll) {
+  torch::manual_seed(21);
+  PanelDecoderOptions o;
+  o.code = 12;
+  o.hidden = 10;
+  o.layers = 2;
+  o.max_edges = 6;
+  PanelDecoder decoder(o);
+  const torch::Tensor codes = torch::randn({7, 12});
+  const torch::Tensor chosen = torch::tensor({1, 0, 1, 1, 0, 0, 1}).to(torch::kBool);
+  const torch::Tensor rows = chosen.nonzero().squeeze(1), others = (~chosen).nonzero().squeeze(1);
+
+  auto loss_and_gradients = [&](const PanelOutput& out) {
+    const torch::Tensor m = chosen.to(torch::kFloat32);
+    const torch::Tensor loss = (out.edges.pow(2).sum({1, 2}) * m).sum() + (out.rows.sigmoid().sum(1) * m).sum() +
+                               out.presence.sum() + out.placement.pow(2).sum();
+    decoder->zero_grad();
+    loss.backward();
+    std::vector<torch::Tensor> grads;
+    for (const auto& p : decoder->parameters()) grads.push_back(p.grad().clone());
+    return std::make_pair(loss.item<double>(), grads);
+  };
+  const PanelOutput all = decoder->forward(codes);
+  const PanelOutput some = decoder->forward(codes, chosen);
+  EXPECT_TRUE(torch::allclose(some.edges.index_select(0, rows), all.edges.index_select(0, rows), 1e-5, 1e-6));
+  EXPECT_TRUE(torch::allclose(some.rows.index_select(0, rows), all.rows.index_select(0, rows), 1e-5, 1e-6));
+  EXPECT_TRUE(torch::equal(some.edges.index_select(0, others), torch::zeros({3, 6, 4})));
+  EXPECT_TRUE(torch::equal(some.rows.index_select(0, others),
+                           torch::full({3, 6}, float(PanelDecoderImpl::kUndecodedRowLogit))));
+  EXPECT_TRUE(torch::equal(some.presence, all.presence));
+  EXPECT_TRUE(torch::equal(some.placement, all.placement));
+
+  const auto [loss_all, grads_all] = loss_and_gradients(all);
+  const auto [loss_some, grads_some] = loss_and_gradients(some);
+  EXPECT_NEAR(loss_some, loss_all, 1e-5 * std::abs(loss_all));
+  ASSERT_EQ(grads_some.size(), grads_all.size());
+  for (size_t i = 0; i < grads_all.size(); ++i) {
+    EXPECT_GT(grads_all[i].abs().max().item<double>(), 0) << "parameter " << i;
+    EXPECT_TRUE(torch::allclose(grads_some[i], grads_all[i], 1e-4, 1e-6)) << "parameter " << i;
+  }
+}
+
+// decode_present decodes exactly the slots the read-out takes: a group's slots
+// together, by the group's mean presence.
+TEST(PanelDecoder, DecodePresentDecodesTheSlotsTheReadOutTakes) {
+  torch::manual_seed(22);
+  ShapeModel model(NeuralTailor(test::small_neuraltailor(6)));
+  model.module().eval();
+  torch::NoGradGuard no_grad;
+  const torch::Tensor codes = torch::randn({2, 6, 24}) * 3;
+  PresenceGroups groups;
+  groups.groups = {{1, 4}};
+  PredictionReading reading;
+  const ShapePrediction all = model.decode(codes);
+  const ShapePrediction present = decode_present(model, codes, groups, reading);
+  int decoded = 0;
+  for (int64_t b = 0; b < 2; ++b) {
+    const std::vector<bool> take = present_slots(all.presence[b], groups, reading.presence_threshold);
+    EXPECT_EQ(take[1], take[4]);
+    for (int64_t s = 0; s < 6; ++s) {
+      const torch::Tensor mine = present.edges[b][s], full = all.edges[b][s];
+      if (take[size_t(s)]) {
+        ++decoded;
+        EXPECT_TRUE(torch::allclose(mine, full, 1e-5, 1e-6)) << b << " " << s;
+      } else {
+        EXPECT_TRUE(torch::equal(mine, torch::zeros_like(mine))) << b << " " << s;
+      }
+    }
+  }
+  EXPECT_GT(decoded, 0);
+  EXPECT_LT(decoded, 12);
 }
 
 }  // namespace
