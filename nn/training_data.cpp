@@ -89,7 +89,8 @@ std::vector<TrainingSample> outfit_samples(const std::vector<TrainingSample>& sa
   struct TypeInfo {
     std::vector<int> members;
     std::vector<double> low, high;  // mesh extent in y (body frame) per member
-    std::set<int64_t> classes;      // slots present in any member
+    double median_low = 0, median_high = 0;
+    std::set<int64_t> classes;  // slots present in any member
   };
   std::map<std::string, TypeInfo> types;
   for (size_t i = 0; i < samples.size(); ++i) {
@@ -108,6 +109,10 @@ std::vector<TrainingSample> outfit_samples(const std::vector<TrainingSample>& sa
     std::nth_element(v.begin(), v.begin() + long(v.size() / 2), v.end());
     return v[v.size() / 2];
   };
+  for (auto& entry : types) {
+    entry.second.median_low = median(entry.second.low);
+    entry.second.median_high = median(entry.second.high);
+  }
   std::vector<std::pair<const std::string*, const std::string*>> pairs;  // (upper, lower)
   for (const auto& [upper, u] : types)
     for (const auto& [lower, l] : types) {
@@ -115,7 +120,7 @@ std::vector<TrainingSample> outfit_samples(const std::vector<TrainingSample>& sa
       const std::set<int64_t>& lower_classes = l.classes;  // (a lambda may not capture a structured binding)
       const bool disjoint = std::none_of(u.classes.begin(), u.classes.end(),
                                          [&](int64_t c) { return lower_classes.count(c) > 0; });
-      if (disjoint && median(u.low) >= median(l.low) + above_cm && median(u.high) >= median(l.high) + above_cm)
+      if (disjoint && u.median_low >= l.median_low + above_cm && u.median_high >= l.median_high + above_cm)
         pairs.emplace_back(&upper, &lower);
     }
   std::vector<TrainingSample> out;
