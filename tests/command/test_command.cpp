@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The neuraltailor command end to end on tests/data/.
 #include "../pipeline/fake_stages.hpp"
+#include "garment/mesh_io.hpp"
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -111,27 +112,17 @@ TEST(Command, TheOutfitModelReadsATeeOverTrousers) {
     GTEST_SKIP() << "built without the nn library";
   const fs::path dir = nt::test::temp_dir("outfit_scan");
   fs::create_directories(dir / "in");
-  std::ofstream obj(dir / "in" / "tee_over_trousers.obj");
-  std::vector<std::string> faces;
-  int offset = 0;
+  // The two scans as one mesh: the trousers' vertices after the tee's.
+  nt::TriangleMesh outfit;
   for (const char* scan : {"examples/tee/tee_scan.obj", "examples/pants_straight_sides/pants_straight_sides_scan.obj"}) {
-    std::ifstream in(root / scan);
-    int vertices = 0;
-    for (std::string line; std::getline(in, line);) {
-      if (line.rfind("v ", 0) == 0) {
-        obj << line << "\n";
-        ++vertices;
-      } else if (line.rfind("f ", 0) == 0) {
-        std::istringstream corners(line.substr(2));
-        std::string face = "f";
-        for (std::string c; corners >> c;) face += " " + std::to_string(std::stoi(c) + offset);
-        faces.push_back(face);
-      }
-    }
-    offset += vertices;
+    const nt::TriangleMesh mesh = nt::read_obj(root / scan);
+    const Eigen::Index v = outfit.vertices.rows(), f = outfit.faces.rows();
+    outfit.vertices.conservativeResize(v + mesh.vertices.rows(), 3);
+    outfit.vertices.bottomRows(mesh.vertices.rows()) = mesh.vertices;
+    outfit.faces.conservativeResize(f + mesh.faces.rows(), 3);
+    outfit.faces.bottomRows(mesh.faces.rows()) = mesh.faces.array() + int(v);
   }
-  for (const auto& f : faces) obj << f << "\n";
-  obj.close();
+  nt::write_obj(outfit, dir / "in" / "tee_over_trousers.obj");
   auto classes = [&](const std::string& config) {
     const fs::path out = dir / config;
     const Result r = nt_command("run " + (root / "configs" / (config + ".yaml")).string() + " --input " +
