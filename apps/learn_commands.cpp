@@ -48,7 +48,7 @@ struct TrainConfig {
   std::string input, architecture, sizes;
   int points = 2000, dense_points = 0, epochs = 350, batch = 30, patience = 50, seed = 1, threads = 2;
   int stitch_epochs = 60, stitch_patience = 15;
-  double max_lr = 0.002, max_hours = 0, jitter_cm = 0.1, stitch_noise_cm = 0.3, outfits = 0;
+  double max_lr = 0.002, max_hours = 0, jitter_cm = 0.1, stitch_noise_cm = 0.3, outfits = 0, parts = 0;
 
   void declare(Params& p) {
     p.add("data", &data, fs::path(), "Dataset folder with split.json (relative to this file)");
@@ -61,6 +61,11 @@ struct TrainConfig {
     p.add("outfits", &outfits, 0.0,
           "Outfits (two training garments worn together, nn/training_data.hpp) added to the shape model's "
           "training garments, as a share of their number (0: none)")
+        .range(0, 4);
+    p.add("parts", &parts, 0.0,
+          "Parts (training garments with a component taken away, such as a jacket without its sleeves; "
+          "nn/training_data.hpp) added to the training garments of both models, as a share of their number "
+          "(0: none)")
         .range(0, 4);
     p.add("stitch_noise_cm", &stitch_noise_cm, 0.3,
           "The stitch model also learns from predictions on clouds with this much Gaussian noise (0: clean only)")
@@ -104,16 +109,17 @@ std::string recipe(const TrainConfig& c, const std::string& config_file, size_t 
                       {"processes", processes},
                       {"jitter_cm", c.jitter_cm},
                       {"outfits", c.outfits},
+                      {"parts", c.parts},
                       {"dense_points", c.dense_points},
                       {"init", c.init.empty() ? std::string() : fs::absolute(c.init).string()},
                       {"machine", std::to_string(std::thread::hardware_concurrency()) + " CPU threads"}};
   return j.dump();
 }
 
-// "N kinds: upper+lower, ..." of a list of outfits.
-std::string outfit_kinds(const std::vector<nn::TrainingSample>& outfits) {
+// "N kinds: a, b, ..." of a list of outfits or parts (their types after "outfit:" or "part:").
+std::string sample_kinds(const std::vector<nn::TrainingSample>& samples) {
   std::set<std::string> kinds;
-  for (const auto& o : outfits) kinds.insert(o.type.substr(o.type.find(':') + 1));
+  for (const auto& o : samples) kinds.insert(o.type.substr(o.type.find(':') + 1));
   std::string list = std::to_string(kinds.size()) + " kinds:";
   for (const auto& k : kinds) list += " " + k + (k == *kinds.rbegin() ? "" : ",");
   return list;
@@ -175,10 +181,25 @@ int train_command(const std::string& config, const std::string& output, const st
   const DatasetSplit split = nn::read_dataset_split(c.data);
   std::fprintf(stderr, "reading %zu training and %zu validation samples of %s\n", split.train.size(),
                split.validation.size(), c.data.c_str());
-  const auto train = nn::load_samples(data, split.train);
+  nn::DataOptions train_data = data;
+  train_data.point_slots = c.parts > 0;
+  std::vector<nn::TrainingSample> train = nn::load_samples(train_data, split.train);
   const auto validation = nn::load_samples(data, split.validation);
+  // Parts are garments with their own seams: both models learn from them
+  // (added after the outfits, which pair single garments).
+  std::vector<nn::TrainingSample> parts;
+  if (c.parts > 0) {
+    std::vector<nn::PatternTensors> tensors;
+    for (const auto& s : train) tensors.push_back(s.tensors);
+    const int count = int(std::lround(c.parts * double(train.size())));
+    parts = nn::part_samples(train, count, nn::fit_presence_groups(tensors), data, std::uint64_t(c.seed) + 11);
+    if (writer && parts.empty())
+      std::fprintf(stderr, "warning: parts: no training garment has a component that can be taken away\n");
+    else if (writer)
+      std::fprintf(stderr, "adding %zu parts of training garments (%s)\n", parts.size(), sample_kinds(parts).c_str());
+  }
   // The shape model also learns from outfits; the stitch model learns from
-  // single garments, whose seams it is asked for.
+  // single garments and parts, whose seams it is asked for.
   std::vector<nn::TrainingSample> shape_train = train;
   if (c.outfits > 0) {
     const int count = int(std::lround(c.outfits * double(train.size())));
@@ -187,9 +208,11 @@ int train_command(const std::string& config, const std::string& output, const st
       std::fprintf(stderr, "warning: outfits: no two garment types of the set can be worn together\n");
     else if (writer)
       std::fprintf(stderr, "adding %zu outfits of two training garments (%s)\n", outfits.size(),
-                   outfit_kinds(outfits).c_str());
+                   sample_kinds(outfits).c_str());
     shape_train.insert(shape_train.end(), std::make_move_iterator(outfits.begin()), std::make_move_iterator(outfits.end()));
   }
+  shape_train.insert(shape_train.end(), parts.begin(), parts.end());
+  train.insert(train.end(), std::make_move_iterator(parts.begin()), std::make_move_iterator(parts.end()));
 
   nn::ShapeTrainingOptions so;
   nn::choose_architecture(so, c.architecture, c.sizes);

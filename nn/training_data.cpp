@@ -6,9 +6,13 @@
 #include "garment/mesh_sampling.hpp"
 #include "garment/specification.hpp"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cstdio>
 #include <cmath>
+#include <functional>
+#include <optional>
 #include <map>
 #include <set>
 
@@ -34,6 +38,69 @@ double pattern_area(const Pattern& pattern) {
   double area = 0;
   for (const Panel& p : pattern.panels) area += std::abs(signed_area(p));
   return area;
+}
+
+// Where each cached point of `s` lies, and the mesh's area per slot
+// (DataOptions::point_slots): the same draw as the cache's, with its faces.
+void label_points(TrainingSample& s, const DatasetSample& sample, int dense, std::uint64_t seed,
+                  const PanelClasses& classes) {
+  const TriangleMesh mesh = read_obj(sample.sim_mesh());
+  const std::vector<std::string> labels = read_segmentation_labels(sample.sim_segmentation());
+  if (labels.size() != size_t(mesh.vertices.rows()))
+    throw FileError(sample.sim_segmentation().string() + ": " + std::to_string(labels.size()) +
+                    " labels for the " + std::to_string(mesh.vertices.rows()) + " vertices of " +
+                    sample.sim_mesh().filename().string());
+  std::vector<int> vertex_slot(labels.size());
+  for (size_t v = 0; v < labels.size(); ++v) {
+    const std::optional<int> slot = classes.index_of(labels[v]);
+    vertex_slot[v] = slot ? *slot : -1;
+  }
+  s.slot_area = torch::zeros({classes.size()}, torch::kFloat64);
+  s.slot_moment = torch::zeros({classes.size(), 3}, torch::kFloat64);
+  auto area = s.slot_area.accessor<double, 1>();
+  auto moment = s.slot_moment.accessor<double, 2>();
+  std::vector<int> face_slot(size_t(mesh.faces.rows()));
+  s.area = 0;
+  for (Eigen::Index f = 0; f < mesh.faces.rows(); ++f) {
+    const int a = vertex_slot[size_t(mesh.faces(f, 0))], b = vertex_slot[size_t(mesh.faces(f, 1))],
+              c = vertex_slot[size_t(mesh.faces(f, 2))];
+    const int slot = (a == b || a == c) ? a : (b == c ? b : a);  // most corners' label
+    face_slot[size_t(f)] = slot;
+    const Eigen::Vector3d pa = mesh.vertices.row(mesh.faces(f, 0)).cast<double>();
+    const Eigen::Vector3d pb = mesh.vertices.row(mesh.faces(f, 1)).cast<double>();
+    const Eigen::Vector3d pc = mesh.vertices.row(mesh.faces(f, 2)).cast<double>();
+    const double face_area = 0.5 * (pb - pa).cross(pc - pa).norm();
+    s.area += face_area;
+    if (slot < 0) continue;
+    area[slot] += face_area;
+    const Eigen::Vector3d centre = (pa + pb + pc) / 3;
+    for (int k = 0; k < 3; ++k) moment[slot][k] += face_area * centre[k];
+  }
+  const SurfaceSample drawn = sample_surface(mesh, dense, seed);
+  if (drawn.points.rows() != s.points.size(0) ||
+      (drawn.points.row(0).cast<double>() - s.centroid.transpose() -
+       Eigen::RowVector3d(s.points[0][0].item<double>(), s.points[0][1].item<double>(), s.points[0][2].item<double>()))
+              .norm() > 1e-3)
+    throw std::runtime_error(sample.sim_mesh().string() + ": the cached points are not this mesh's draw " +
+                             "(remove the point cache and read the set again)");
+  s.point_slots = torch::empty({dense}, torch::kInt64);
+  auto point_slot = s.point_slots.accessor<int64_t, 1>();
+  for (int i = 0; i < dense; ++i) point_slot[i] = face_slot[size_t(drawn.faces[size_t(i)])];
+}
+
+// Whether panels `names` of `pattern` are one piece by its seams.
+bool one_piece(const Pattern& pattern, const std::set<std::string>& names) {
+  if (names.empty()) return false;
+  std::map<std::string, std::string> parent;
+  for (const auto& n : names) parent[n] = n;
+  std::function<std::string(const std::string&)> root = [&](const std::string& n) {
+    return parent[n] == n ? n : parent[n] = root(parent[n]);
+  };
+  for (const Stitch& st : pattern.stitches)
+    if (names.count(st.a.panel) && names.count(st.b.panel)) parent[root(st.a.panel)] = root(st.b.panel);
+  std::set<std::string> roots;
+  for (const auto& n : names) roots.insert(root(n));
+  return roots.size() == 1;
 }
 
 }  // namespace
@@ -77,6 +144,10 @@ std::vector<TrainingSample> load_samples(const DataOptions& options, const std::
         surface.points.rowwise() - surface.centroid.transpose().cast<float>();
     s.points = torch::from_blob(row_major.data(), {row_major.rows(), 3}, torch::kFloat32).clone();
     centre_translations(s.tensors, surface.centroid);
+    if (options.point_slots) {
+      if (options.input != "sim") throw std::invalid_argument("point slots are read for the sim meshes only");
+      label_points(s, sample, dense, id_seed(id), options.classes);
+    }
     out.push_back(std::move(s));
     if (options.progress && (done % 500 == 0 || done == ids.size()))
       std::fprintf(stderr, "  read %zu/%zu samples\n", done, ids.size());
@@ -159,6 +230,73 @@ std::vector<TrainingSample> outfit_samples(const std::vector<TrainingSample>& sa
     std::shuffle(order.begin(), order.end(), rng);
     o.points = both.index_select(0, torch::tensor(order, torch::kInt64)).contiguous();
     out.push_back(std::move(o));
+  }
+  return out;
+}
+
+std::vector<TrainingSample> part_samples(const std::vector<TrainingSample>& samples, int count,
+                                         const PresenceGroups& groups, const DataOptions& options,
+                                         std::uint64_t seed, double min_kept) {
+  auto slot_of = [&](const Panel& p) { return options.classes.index_of(p.name).value_or(-1); };
+  // The panels a part of `s` keeps when group `g` goes, empty when it may not go.
+  auto kept_panels = [&](const TrainingSample& s, const std::vector<int>& g) {
+    std::set<std::string> kept;
+    if (!s.point_slots.defined() || !(s.area > 0) || g.size() < 2) return kept;
+    const auto counts = s.tensors.edge_counts.accessor<int64_t, 1>();
+    double removed = 0;
+    for (int slot : g) {
+      if (counts[slot] == 0) return kept;
+      removed += s.slot_area[slot].item<double>();
+    }
+    if (1 - removed / s.area < min_kept) return kept;
+    for (const Panel& p : s.truth.panels)
+      if (std::find(g.begin(), g.end(), slot_of(p)) == g.end()) kept.insert(p.name);
+    const torch::Tensor going = torch::tensor(std::vector<int64_t>(g.begin(), g.end()), torch::kInt64);
+    const int64_t points_left = (~torch::isin(s.point_slots, going)).sum().item<int64_t>();
+    if (points_left < options.points || !one_piece(s.truth, kept)) kept.clear();
+    return kept;
+  };
+  std::map<std::pair<std::string, size_t>, std::vector<int>> kinds;  // (type, group) -> samples
+  for (size_t i = 0; i < samples.size(); ++i)
+    for (size_t g = 0; g < groups.groups.size(); ++g)
+      if (!kept_panels(samples[i], groups.groups[g]).empty()) kinds[{samples[i].type, g}].push_back(int(i));
+  std::vector<TrainingSample> out;
+  if (kinds.empty()) return out;
+  std::vector<const std::pair<const std::pair<std::string, size_t>, std::vector<int>>*> kind_list;
+  for (const auto& entry : kinds) kind_list.push_back(&entry);
+  std::mt19937_64 rng(seed);
+  for (int k = 0; k < count; ++k) {
+    const auto& [kind, members] = *kind_list[std::uniform_int_distribution<size_t>(0, kind_list.size() - 1)(rng)];
+    const TrainingSample& s = samples[size_t(members[std::uniform_int_distribution<size_t>(0, members.size() - 1)(rng)])];
+    const std::vector<int>& g = groups.groups[kind.second];
+    const std::set<std::string> kept = kept_panels(s, g);
+    TrainingSample p;
+    p.type = "part:" + s.type + "-" + options.classes.name(g.front());
+    p.id = p.type + "/" + std::to_string(k) + ":" + s.id;
+    p.truth = s.truth;
+    p.truth.panel_order.clear();
+    p.truth.panels.clear();
+    for (const Panel& panel : s.truth.panels)
+      if (kept.count(panel.name)) p.truth.panels.push_back(panel);
+    p.truth.stitches.clear();
+    for (const Stitch& st : s.truth.stitches)
+      if (kept.count(st.a.panel) && kept.count(st.b.panel)) p.truth.stitches.push_back(st);
+    p.tensors = pattern_to_tensors(p.truth, options.classes, options.max_edges);
+    // The area centroid of the mesh left: the whole's moment less the component's.
+    const torch::Tensor going = torch::tensor(std::vector<int64_t>(g.begin(), g.end()), torch::kInt64);
+    const double removed_area = s.slot_area.index_select(0, going).sum().item<double>();
+    const torch::Tensor removed_moment = s.slot_moment.index_select(0, going).sum(0);
+    p.area = s.area - removed_area;
+    for (int c = 0; c < 3; ++c)
+      p.centroid[c] = (s.area * s.centroid[c] - removed_moment[c].item<double>()) / p.area;
+    centre_translations(p.tensors, p.centroid);
+    const torch::Tensor left = (~torch::isin(s.point_slots, going)).nonzero().squeeze(1);
+    const Eigen::Vector3d d = s.centroid - p.centroid;
+    p.points = (s.points.index_select(0, left) + torch::tensor({float(d.x()), float(d.y()), float(d.z())})).contiguous();
+    p.point_slots = s.point_slots.index_select(0, left);
+    p.slot_area = s.slot_area.index_fill(0, going, 0.0);
+    p.slot_moment = s.slot_moment.index_fill(0, going, 0.0);
+    out.push_back(std::move(p));
   }
   return out;
 }

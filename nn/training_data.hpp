@@ -34,7 +34,13 @@ struct TrainingSample {
   PatternTensors tensors;      // universal translations relative to `centroid`
   torch::Tensor points;        // [dense, 3] float32, cm, relative to `centroid`
   Eigen::Vector3d centroid;    // the mesh's area centroid, in the body's frame
-  std::filesystem::path mesh;  // the mesh the points come from (empty for an outfit of two)
+  std::filesystem::path mesh;  // the mesh the points come from (empty for an outfit of two or a part)
+  // With DataOptions::point_slots: the panel class slot each cached point lies
+  // on (int64 [dense]; -1 where the mesh's segmentation names no class), the
+  // mesh's area on each slot (float64 [P], cm^2) and its first moment (area x
+  // area centroid, body frame, float64 [P, 3]), and the mesh's whole area.
+  torch::Tensor point_slots, slot_area, slot_moment;
+  double area = 0;
 };
 
 struct DataOptions {
@@ -46,6 +52,10 @@ struct DataOptions {
   PanelClasses classes = PanelClasses::defaults();
   int64_t max_edges = 14;
   bool progress = true;  // a line now and then while reading
+  // Also read where each cached point lies: the sim mesh's per-vertex
+  // segmentation (`_sim_segmentation.txt`), a face taking the label most of its
+  // corners have. For part_samples; only with input "sim".
+  bool point_slots = false;
 };
 
 // The samples named by `ids` (entries of split.json). Samples whose files are
@@ -67,6 +77,24 @@ DatasetSplit read_dataset_split(const std::filesystem::path& root);  // <root>/s
 // "outfit:<upper>+<lower>". None when no pair of types qualifies.
 std::vector<TrainingSample> outfit_samples(const std::vector<TrainingSample>& samples, int count,
                                            const DataOptions& options, std::uint64_t seed, double above_cm = 10);
+
+// Parts: training garments with one of their components taken away (its
+// points and its panels, and the seams to them), so that the model learns that
+// a component is there when its points are, not because the rest of the
+// garment usually comes with it (a jacket without its sleeves, a waistband
+// dress without its top). A component is a presence group of two or more
+// slots (`groups`, as fit_presence_groups finds them: the panels that come and
+// go together, such as a pair of sleeves or a hood); it may go when the panels
+// left are one piece by the garment's seams and cover at least `min_kept` of
+// its mesh's area. Each part takes a random kind (garment type and component),
+// then a random garment of it; its cloud is the dense points not on the
+// component, in their order, centred on the area centroid of the mesh left.
+// Its type is "part:<type>-<first class of the component>". Needs samples
+// loaded with DataOptions::point_slots; none when no garment has a component
+// that may go.
+std::vector<TrainingSample> part_samples(const std::vector<TrainingSample>& samples, int count,
+                                         const PresenceGroups& groups, const DataOptions& options,
+                                         std::uint64_t seed, double min_kept = 0.5);
 
 // Batches of about `batch` samples in which every garment type appears as
 // evenly as the counts allow (types interleaved after a per-type shuffle).
