@@ -54,6 +54,13 @@ inline Panel rectangle(const std::string& name, double w, double h) {
   return p;
 }
 
+// The same, unrotated, its low-left corner at `at` in 3D.
+inline Panel rectangle(const std::string& name, double w, double h, const Eigen::Vector3d& at) {
+  Panel p = rectangle(name, w, h);
+  p.translation = at;
+  return p;
+}
+
 // The message of the exception `f` throws; fails the test if it throws none.
 template <typename Exception, typename F>
 std::string message_of(F f) {

@@ -11,14 +11,7 @@
 namespace nt::nn {
 namespace {
 
-Panel rectangle(const std::string& name, double w, double h, const Eigen::Vector3d& at) {
-  Panel p;
-  p.name = name;
-  p.vertices = {{0, 0}, {w, 0}, {w, h}, {0, h}};
-  for (int i = 0; i < 4; ++i) p.edges.push_back({i, (i + 1) % 4, false, Eigen::Vector2d::Zero()});
-  p.translation = at;
-  return p;
-}
+using test::rectangle;
 
 // A garment of `type` whose cloud is `dense` points, evenly over y in [low, high]
 // at x = `x`, centred on its centroid as load_samples centres it.

@@ -4,10 +4,9 @@
 #include "garment/mesh_io.hpp"
 #include "garment/specification.hpp"
 #include "nn/training_data.hpp"
+#include "nn_test_support.hpp"
 
 #include <gtest/gtest.h>
-
-#include <unistd.h>
 
 #include <cmath>
 #include <set>
@@ -17,14 +16,7 @@ namespace fs = std::filesystem;
 namespace nt::nn {
 namespace {
 
-Panel rectangle(const std::string& name, double w, double h, const Eigen::Vector3d& at) {
-  Panel p;
-  p.name = name;
-  p.vertices = {{0, 0}, {w, 0}, {w, h}, {0, h}};
-  for (int i = 0; i < 4; ++i) p.edges.push_back({i, (i + 1) % 4, false, Eigen::Vector2d::Zero()});
-  p.translation = at;
-  return p;
-}
+using test::rectangle;
 
 // A top (front and back, 40 x 60 cm each) and two sleeves (20 x 30 cm), each
 // flat in its own plane z = const, as one mesh of two triangles per panel
@@ -47,9 +39,8 @@ Garment tee(bool front_to_back) {
   return g;
 }
 
-fs::path write_dataset(const Garment& g, const std::string& tag) {
-  const fs::path root = fs::temp_directory_path() / ("nt_parts_" + tag + "_" + std::to_string(::getpid()));
-  fs::remove_all(root);
+// The garment as a dataset of one training sample in `root`.
+void write_dataset(const Garment& g, const fs::path& root) {
   const fs::path folder = root / "tee_1" / "tee_00000";
   fs::create_directories(folder);
   write_specification(g.pattern, folder / "specification.json");
@@ -73,7 +64,6 @@ fs::path write_dataset(const Garment& g, const std::string& tag) {
   DatasetSplit split;
   split.train = {"tee_1/tee_00000"};
   write_split(split, root / "split.json");
-  return root;
 }
 
 DataOptions options_for(const fs::path& root) {
@@ -89,8 +79,9 @@ const PresenceGroups kGroups{{{0, 2}, {3, 5}}};  // the top, the sleeves (defaul
 
 TEST(Parts, EveryCachedPointKnowsItsPanel) {
   const Garment g = tee(true);
-  const fs::path root = write_dataset(g, "slots");
-  const DataOptions o = options_for(root);
+  const test::ScratchDir root;
+  write_dataset(g, root.path());
+  const DataOptions o = options_for(root.path());
   const std::vector<TrainingSample> samples = load_samples(o, {"tee_1/tee_00000"});
   ASSERT_EQ(samples.size(), 1u);
   const TrainingSample& s = samples[0];
@@ -114,13 +105,13 @@ TEST(Parts, EveryCachedPointKnowsItsPanel) {
   EXPECT_NEAR(s.slot_moment[sleeve][0].item<double>(), 600 * 30, 1e-2);
   EXPECT_NEAR(s.slot_moment[sleeve][1].item<double>(), 600 * 145, 1e-2);
   EXPECT_NEAR(s.slot_moment[sleeve][2].item<double>(), 600 * 2, 1e-2);
-  fs::remove_all(root);
 }
 
 TEST(Parts, TakeAwayAComponentWhoseRestIsOnePiece) {
   const Garment g = tee(true);
-  const fs::path root = write_dataset(g, "take");
-  const DataOptions o = options_for(root);
+  const test::ScratchDir root;
+  write_dataset(g, root.path());
+  const DataOptions o = options_for(root.path());
   const std::vector<TrainingSample> samples = load_samples(o, {"tee_1/tee_00000"});
   ASSERT_EQ(samples.size(), 1u);
   const TrainingSample& s = samples[0];
@@ -157,15 +148,14 @@ TEST(Parts, TakeAwayAComponentWhoseRestIsOnePiece) {
   // The top must keep half of the area, and be one piece without the sleeves.
   EXPECT_TRUE(part_samples(samples, 5, kGroups, o, 3, 0.9).empty());
   const Garment apart = tee(false);
-  const fs::path root_apart = write_dataset(apart, "apart");
-  const DataOptions o_apart = options_for(root_apart);
+  const test::ScratchDir root_apart;
+  write_dataset(apart, root_apart.path());
+  const DataOptions o_apart = options_for(root_apart.path());
   EXPECT_TRUE(part_samples(load_samples(o_apart, {"tee_1/tee_00000"}), 5, kGroups, o_apart, 3).empty());
   // Samples read without their points' slots have no parts.
   DataOptions plain = o;
   plain.point_slots = false;
   EXPECT_TRUE(part_samples(load_samples(plain, {"tee_1/tee_00000"}), 5, kGroups, plain, 3).empty());
-  fs::remove_all(root);
-  fs::remove_all(root_apart);
 }
 
 }  // namespace
