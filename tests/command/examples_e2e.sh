@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
 # The shipped model on the shipped examples, through the default pipeline:
-# the panel count is right on at least 6 of the 8 (the model card: 94 % on
-# seen types, 14 % on unseen ones; two of the examples are unseen types); a scan turned to Z-up, in
+# the panel count is right on at least 6 of the 8 (the model card: 98 % on
+# seen types, 46 % on unseen ones; two of the examples are unseen types); a scan turned to Z-up, in
 # metres and moved on every axis gives the same pattern, placed as the scan
 # was, once pcl.align is told its axes.
 set -euo pipefail
