@@ -52,16 +52,20 @@ SurfaceSample sample_surface(const TriangleMesh& mesh, int n, std::uint64_t seed
   return out;
 }
 
+FaceArea face_area(const TriangleMesh& mesh, Eigen::Index f) {
+  const Eigen::Vector3d a = mesh.vertices.row(mesh.faces(f, 0)).cast<double>();
+  const Eigen::Vector3d b = mesh.vertices.row(mesh.faces(f, 1)).cast<double>();
+  const Eigen::Vector3d c = mesh.vertices.row(mesh.faces(f, 2)).cast<double>();
+  return {0.5 * (b - a).cross(c - a).norm(), (a + b + c) / 3};
+}
+
 Eigen::Vector3d area_centroid(const TriangleMesh& mesh) {
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   double total = 0;
   for (Eigen::Index f = 0; f < mesh.faces.rows(); ++f) {
-    const Eigen::Vector3d a = mesh.vertices.row(mesh.faces(f, 0)).cast<double>();
-    const Eigen::Vector3d b = mesh.vertices.row(mesh.faces(f, 1)).cast<double>();
-    const Eigen::Vector3d c = mesh.vertices.row(mesh.faces(f, 2)).cast<double>();
-    const double area = 0.5 * (b - a).cross(c - a).norm();
-    sum += area * (a + b + c) / 3;
-    total += area;
+    const FaceArea face = face_area(mesh, f);
+    sum += face.area * face.centre;
+    total += face.area;
   }
   if (!(total > 0)) throw std::runtime_error("the mesh's faces have no area (no centroid)");
   return sum / total;

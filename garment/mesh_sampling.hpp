@@ -19,6 +19,13 @@ struct SurfaceSample {
 // `n` points, seeded. Throws when the mesh has no faces of positive area.
 SurfaceSample sample_surface(const TriangleMesh& mesh, int n, std::uint64_t seed);
 
+// Face f of `mesh`: its area and its centre (the mean of its corners).
+struct FaceArea {
+  double area;
+  Eigen::Vector3d centre;
+};
+FaceArea face_area(const TriangleMesh& mesh, Eigen::Index f);
+
 // The centroid of the surface (each triangle weighted by its area): where the
 // networks' frame has its origin, the same for a mesh however it is tessellated.
 // Throws when the mesh has no faces of positive area.

@@ -66,15 +66,11 @@ void label_points(TrainingSample& s, const DatasetSample& sample, int dense, std
               c = vertex_slot[size_t(mesh.faces(f, 2))];
     const int slot = (a == b || a == c) ? a : (b == c ? b : a);  // most corners' label
     face_slot[size_t(f)] = slot;
-    const Eigen::Vector3d pa = mesh.vertices.row(mesh.faces(f, 0)).cast<double>();
-    const Eigen::Vector3d pb = mesh.vertices.row(mesh.faces(f, 1)).cast<double>();
-    const Eigen::Vector3d pc = mesh.vertices.row(mesh.faces(f, 2)).cast<double>();
-    const double face_area = 0.5 * (pb - pa).cross(pc - pa).norm();
-    s.area += face_area;
+    const FaceArea face = face_area(mesh, f);
+    s.area += face.area;
     if (slot < 0) continue;
-    area[slot] += face_area;
-    const Eigen::Vector3d centre = (pa + pb + pc) / 3;
-    for (int k = 0; k < 3; ++k) moment[slot][k] += face_area * centre[k];
+    area[slot] += face.area;
+    for (int k = 0; k < 3; ++k) moment[slot][k] += face.area * face.centre[k];
   }
   const SurfaceSample drawn = sample_surface(mesh, dense, seed);
   if (drawn.points.rows() != s.points.size(0) ||

@@ -77,13 +77,22 @@ DataOptions options_for(const fs::path& root) {
 
 const PresenceGroups kGroups{{{0, 2}, {3, 5}}};  // the top, the sleeves (default classes)
 
-TEST(Parts, EveryCachedPointKnowsItsPanel) {
+// The tee sewn front to back, written as a dataset and read with its points' slots.
+class Parts : public ::testing::Test {
+ protected:
   const Garment g = tee(true);
   const test::ScratchDir root;
-  write_dataset(g, root.path());
   const DataOptions o = options_for(root.path());
-  const std::vector<TrainingSample> samples = load_samples(o, {"tee_1/tee_00000"});
-  ASSERT_EQ(samples.size(), 1u);
+  std::vector<TrainingSample> samples;
+
+  void SetUp() override {
+    write_dataset(g, root.path());
+    samples = load_samples(o, {"tee_1/tee_00000"});
+    ASSERT_EQ(samples.size(), 1u);
+  }
+};
+
+TEST_F(Parts, EveryCachedPointKnowsItsPanel) {
   const TrainingSample& s = samples[0];
   ASSERT_EQ(s.point_slots.size(0), 512);
   const PanelClasses& classes = o.classes;
@@ -107,13 +116,7 @@ TEST(Parts, EveryCachedPointKnowsItsPanel) {
   EXPECT_NEAR(s.slot_moment[sleeve][2].item<double>(), 600 * 2, 1e-2);
 }
 
-TEST(Parts, TakeAwayAComponentWhoseRestIsOnePiece) {
-  const Garment g = tee(true);
-  const test::ScratchDir root;
-  write_dataset(g, root.path());
-  const DataOptions o = options_for(root.path());
-  const std::vector<TrainingSample> samples = load_samples(o, {"tee_1/tee_00000"});
-  ASSERT_EQ(samples.size(), 1u);
+TEST_F(Parts, TakeAwayAComponentWhoseRestIsOnePiece) {
   const TrainingSample& s = samples[0];
   const std::vector<TrainingSample> parts = part_samples(samples, 5, kGroups, o, 3);
   // Only the sleeves may go: the two sleeves alone are neither one piece nor
