@@ -104,8 +104,10 @@ TEST(Command, TheLauncherNamesTheProgramItCannotStart) {
 }
 
 // Two example scans written as one OBJ, a tee over trousers: the outfit
-// model (configs/neuraltailor_outfits.yaml) reads both garments, the default
-// model drops the tee's sleeves (models/neuraltailor_outfits/CARD.md).
+// models (configs/neuraltailor_outfits.yaml, and
+// configs/neuraltailor_parts_outfits.yaml, which learned from outfits too)
+// read both garments, the default model drops the tee's sleeves
+// (models/neuraltailor_outfits/CARD.md).
 TEST(Command, TheOutfitModelReadsATeeOverTrousers) {
   const fs::path root = fs::path(NT_TEST_DATA_DIR) / ".." / "..";
   if (nt_command("stages").output.find("nn.encode") == std::string::npos)
@@ -140,6 +142,7 @@ TEST(Command, TheOutfitModelReadsATeeOverTrousers) {
   both.insert(sleeves.begin(), sleeves.end());
   both.insert(trousers.begin(), trousers.end());
   EXPECT_EQ(classes("neuraltailor_outfits"), both);
+  EXPECT_EQ(classes("neuraltailor_parts_outfits"), both);
   const std::set<std::string> by_default = classes("neuraltailor");
   for (const auto& c : trousers) EXPECT_TRUE(by_default.count(c)) << c;
   for (const auto& c : sleeves) EXPECT_FALSE(by_default.count(c)) << c;
