@@ -11,6 +11,7 @@ add_library(neuraltailor_stages SHARED
   pcl/align.cpp
   pcl/filter.cpp
   pcl/resample.cpp
+  post/fallback.cpp
   post/symmetry.cpp)
 add_library(neuraltailor::stages ALIAS neuraltailor_stages)
 target_include_directories(neuraltailor_stages PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>)

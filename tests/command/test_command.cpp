@@ -246,6 +246,30 @@ TEST(Command, TheFitCheckIsOnTheConsoleLineAndInTheSummaries) {
   EXPECT_EQ(summary["metrics"]["refit.sewn"].get<double>(), 1.0);
 }
 
+// The second opinion of configs/neuraltailor_sewn.yaml: an eight-panel skirt
+// of a seed training never used, whose default-model pattern is too wide at
+// the waist and falls off the body, is written as the parts-and-outfits
+// model predicts it, which sews.
+TEST(Command, APatternThatCannotBeSewnIsPredictedAgainByTheNextModel) {
+  const auto out = nt::test::temp_dir("fallback") / "out";
+  const fs::path root = fs::path(NT_TEST_DATA_DIR) / ".." / "..";
+  const Result r = nt_command("run " + (root / "configs/neuraltailor_sewn.yaml").string() + " --input " +
+                              (data / "fallback").string() + " --output " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("[1/1] ok skirt_8_panels_sim.obj"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("fallback: the first pattern could not be sewn; neuraltailor_parts_outfits.yaml's sews; "
+                          "refit: sewn, "),
+            std::string::npos)
+      << r.output;
+  const auto summary = nlohmann::json::parse(read(out / "skirt_8_panels_sim" / "summary.json"));
+  EXPECT_EQ(fs::path(summary["metadata"]["fallback"].get<std::string>()).filename(), "neuraltailor_parts_outfits.yaml");
+  EXPECT_EQ(summary["metrics"]["refit.sewn"].get<double>(), 1.0);
+  EXPECT_LT(summary["metrics"]["refit.chamfer_cm"].get<double>(), 4.0);
+  EXPECT_FALSE(summary.contains("warnings")) << summary.dump();  // the unsewn pattern's warning went with it
+  const auto spec = nlohmann::json::parse(read(out / "skirt_8_panels_sim" / "specification.json"));
+  EXPECT_EQ(spec["pattern"]["panels"].size(), 8u);
+}
+
 TEST(Command, RunsTheFolderAndResumes) {
   const auto out = nt::test::temp_dir("cmd") / "out";
   const std::string args = "run " + (data / "configs/points.yaml").string() + " --input " + (data / "scans").string() +

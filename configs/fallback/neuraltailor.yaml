@@ -1,0 +1,14 @@
+# A fallback pipeline for post.fallback (configs/neuraltailor_sewn.yaml): the
+# prediction of models/neuraltailor (the default model) from the aligned, resampled
+# cloud, made symmetric and fit-checked. Not a pipeline to run by itself.
+pipeline:
+  - stage: nn.encode
+    with: {model: ../../models/neuraltailor}
+  - stage: nn.decode_panels
+    with: {model: ../../models/neuraltailor}
+  - stage: nn.classify_stitches
+    with: {model: ../../models/neuraltailor}
+  - stage: post.symmetry
+    with: {pairs: true, self: true, stitch_lengths: true}
+  - stage: post.refit
+    with: {edge_cm: 1.75, cache: ../../cache/body}

@@ -1,0 +1,169 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// post.fallback: a second opinion where the fit check failed. After post.refit,
+// a pattern that could not be sewn is predicted again by other pipelines (each
+// a config file whose stages start from the aligned, resampled cloud: the nn
+// stages of another model, post.symmetry, post.refit), one after the other; the
+// first whose pattern sews replaces it. A pattern that sews is kept as it is,
+// so the cost is paid only where the first prediction failed. When no
+// alternative sews either, the first prediction stays, with its warning.
+// With `choose: closest` every alternative runs, and of the patterns that sew
+// the one whose drape lies closest to the input is kept.
+//
+//   - stage: post.refit
+//   - stage: post.fallback
+//     with: {pipelines: [fallback/neuraltailor_parts_outfits.yaml]}
+#include "pipeline/config.hpp"
+#include "pipeline/pipeline.hpp"
+#include "pipeline/registry.hpp"
+
+#include <cstdio>
+#include <iterator>
+#include <limits>
+#include <optional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace nt {
+namespace {
+
+// What the stages of a prediction said about it (post.refit's and
+// nn.decode_panels' warnings): they go with the pattern they describe.
+bool about_the_prediction(const std::string& warning) {
+  return warning.rfind("refit:", 0) == 0 || warning.rfind("panel ", 0) == 0;
+}
+
+bool sewn(const Packet& packet) {
+  const auto m = packet.metrics.find("refit.sewn");
+  return m != packet.metrics.end() && m->second == 1;
+}
+
+// How far the sewn pattern's drape lies from the input (post.refit's Chamfer distance).
+double chamfer_cm(const Packet& packet) {
+  const auto m = packet.metrics.find("refit.chamfer_cm");
+  return m == packet.metrics.end() ? std::numeric_limits<double>::infinity() : m->second;
+}
+
+// The fit check's results of the pattern being replaced.
+template <class Map>
+void erase_refit(Map& map) {
+  for (auto it = map.begin(); it != map.end();)
+    it = it->first.rfind("refit.", 0) == 0 || it->first == "note.refit" ? map.erase(it) : std::next(it);
+}
+
+}  // namespace
+
+class Fallback : public Stage {
+  std::vector<std::filesystem::path> files_;
+  std::string choose_;
+  std::vector<Pipeline> pipelines_;
+
+  void declare(Params& p) override {
+    p.add("pipelines", &files_, {},
+          "Config files (relative to this file) of the alternatives, in order; each runs from the aligned cloud "
+          "and must end with post.refit")
+        .must_exist();
+    p.add_choice("choose", &choose_, "first_sewn", {"first_sewn", "closest"},
+                 "first_sewn: only where the pattern cannot be sewn, the first alternative whose pattern sews; "
+                 "closest: every alternative runs, and of the patterns that sew (the first one included) the one "
+                 "whose drape lies closest to the input (Chamfer) is kept");
+  }
+
+  void prepare() override {
+    if (files_.empty()) throw StageError("'pipelines' lists no config file to fall back on");
+    pipelines_.clear();
+    for (const auto& file : files_) {
+      Pipeline p = Pipeline::from_config(read_yaml(file), {}, Data::Geometry | Data::Cloud | Data::Alignment);
+      const auto& stages = p.stages();
+      if (stages.empty() || stages.back().stage->name() != "post.refit")
+        throw StageError(file.string() + ": a fallback pipeline must end with post.refit (its fit check decides)");
+      pipelines_.push_back(std::move(p));
+    }
+  }
+
+  Needs needs() const override { return Data::Stitches; }
+
+  // The packet as it was before the prediction, predicted again by pipeline i.
+  Packet predict_again(const Packet& packet, size_t i) const {
+    Packet again = packet;
+    again.codes.resize(0, 0);
+    again.attention.resize(0, 0);
+    again.pattern.reset();
+    again.open_loops.clear();
+    again.warnings.clear();
+    erase_refit(again.metrics);
+    erase_refit(again.metadata);
+    pipelines_[i].run(again);
+    return again;
+  }
+
+  // `chosen` replaces `packet`, keeping the warnings that were not about the prediction.
+  void adopt(Packet& packet, Packet chosen, size_t i, const std::string& note) const {
+    std::vector<std::string> warnings;
+    for (const auto& w : packet.warnings)
+      if (!about_the_prediction(w)) warnings.push_back(w);
+    warnings.insert(warnings.end(), chosen.warnings.begin(), chosen.warnings.end());
+    chosen.warnings = std::move(warnings);
+    chosen.metadata["fallback"] = files_[i].string();
+    chosen.metadata["note.fallback"] = "fallback: " + note;
+    packet = std::move(chosen);
+  }
+
+  void run(Packet& packet) const override {
+    if (!packet.metrics.count("refit.sewn"))
+      throw StageError("no fit check to act on: put post.refit before post.fallback");
+    const bool closest = choose_ == "closest";
+    if (!closest && sewn(packet)) {
+      packet.metadata["fallback"] = "not needed";
+      return;
+    }
+    std::vector<std::string> tried;
+    std::optional<Packet> best;
+    size_t best_index = 0;
+    double best_cm = sewn(packet) ? chamfer_cm(packet) : std::numeric_limits<double>::infinity();
+    for (size_t i = 0; i < pipelines_.size(); ++i) {
+      const std::string name = files_[i].filename().string();
+      std::optional<Packet> again;
+      try {
+        again.emplace(predict_again(packet, i));
+      } catch (const std::exception& e) {
+        tried.push_back(name + " failed: " + error_text(e));
+        continue;
+      }
+      if (!sewn(*again)) {
+        tried.push_back(name + " cannot be sewn either");
+        continue;
+      }
+      if (!closest) {
+        adopt(packet, std::move(*again), i, "the first pattern could not be sewn; " + name + "'s sews");
+        return;
+      }
+      if (chamfer_cm(*again) < best_cm) {
+        best_cm = chamfer_cm(*again);
+        best = std::move(again);
+        best_index = i;
+      }
+    }
+    if (best) {
+      char note[160];
+      std::snprintf(note, sizeof note, "%s's pattern drapes closest to the input (%.1f cm)",
+                    files_[best_index].filename().c_str(), best_cm);
+      adopt(packet, std::move(*best), best_index, note);
+      return;
+    }
+    if (sewn(packet)) {
+      packet.metadata["fallback"] = "kept: the first pattern drapes closest to the input";
+      return;
+    }
+    std::string why;
+    for (const auto& t : tried) why += (why.empty() ? "" : "; ") + t;
+    packet.metadata["fallback"] = "none sews: " + why;
+    packet.warnings.push_back("fallback: no alternative pattern sews (" + why + "); the first prediction is kept");
+  }
+};
+
+NT_REGISTER_STAGE(Fallback, "post.fallback",
+                  "Where post.refit found the pattern cannot be sewn, predict again with other pipelines and keep "
+                  "the first that sews");
+
+}  // namespace nt

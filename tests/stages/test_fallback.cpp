@@ -1,0 +1,157 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// post.fallback: where post.refit found that a pattern cannot be sewn, the
+// first alternative whose pattern sews replaces it; a pattern that sews, or
+// one no alternative betters, stays.
+#include "../pipeline/fake_stages.hpp"
+#include "garment/specification.hpp"
+#include "pipeline/registry.hpp"
+#include "scan/scan_io.hpp"
+
+#include <gtest/gtest.h>
+
+namespace fs = std::filesystem;
+
+namespace nt {
+namespace {
+
+const fs::path data = NT_TEST_DATA_DIR;
+const fs::path sample = data.parent_path().parent_path() / "examples/skirt_4_panels";  // a generated garment
+
+// The skirt's own pattern as the prediction, with the front's hem (edge 0)
+// sewn to the back's waist (edge 3) where `broken`: a stitch that cannot close.
+// Or the tee example's pattern, which sews but drapes far from the skirt.
+void predict_skirt(Packet& p, bool broken, bool tee) {
+  p.pattern = read_specification(tee ? sample.parent_path() / "tee/specification.json" : sample / "specification.json");
+  if (broken) p.pattern->stitches.push_back({{"skirt_front", 0}, {"skirt_back", 3}});
+}
+
+// test.predict_skirt: a stand-in for a model's stages.
+class PredictSkirt : public Stage {
+  bool broken_ = false;
+  bool tee_ = false;
+  void declare(Params& p) override {
+    p.add("broken", &broken_, false, "Add a stitch that cannot close");
+    p.add("tee", &tee_, false, "Predict the tee example's pattern instead");
+  }
+  Data provides() const override { return Data::Panels | Data::Stitches; }
+  void run(Packet& packet) const override {
+    predict_skirt(packet, broken_, tee_);
+    packet.warnings.push_back("panel skirt_front did not close; an edge was added");  // as nn.decode_panels says
+  }
+};
+NT_REGISTER_STAGE(PredictSkirt, "test.predict_skirt", "The skirt example's pattern as a prediction");
+
+// The skirt's scan imitation as the input, and its pattern with the bad stitch.
+Packet skirt_packet() {
+  Packet p;
+  p.id = "skirt";
+  p.source = sample / "skirt_4_panels_scan.obj";
+  p.output_dir = test::temp_dir("fallback");
+  p.mesh = Mesh{};
+  static_cast<TriangleMesh&>(*p.mesh) = *read_scan(p.source).mesh;
+  return p;
+}
+
+std::string cache() { return (fs::temp_directory_path() / "nt_test_body_cache").string(); }
+
+// A folder with two fallback configs: one that cannot be sewn, one that can.
+fs::path fallback_configs() {
+  const fs::path dir = test::temp_dir("fallback_configs");
+  const std::string refit = "  - stage: post.refit\n    with: {cache: " + cache() + "}\n";
+  test::write_text(dir / "broken.yaml", "pipeline:\n  - stage: test.predict_skirt\n    with: {broken: true}\n" + refit);
+  test::write_text(dir / "good.yaml", "pipeline:\n  - stage: test.predict_skirt\n" + refit);
+  test::write_text(dir / "no_check.yaml", "pipeline:\n  - stage: test.predict_skirt\n");
+  test::write_text(dir / "tee.yaml", "pipeline:\n  - stage: test.predict_skirt\n    with: {tee: true}\n" + refit);
+  return dir;
+}
+
+Pipeline checked(const std::string& first, const std::string& fallbacks, const fs::path& dir,
+                 const std::string& choose = "first_sewn") {
+  return test::pipeline_of("pipeline:\n  - stage: test.predict_skirt\n    with: {" + first +
+                               "}\n  - stage: post.refit\n    with: {cache: " + cache() +
+                               "}\n  - stage: post.fallback\n    with: {choose: " + choose + ", pipelines: [" +
+                               fallbacks + "]}\n",
+                           dir.string(), Data::Mesh);
+}
+Pipeline checked_skirt(bool broken, const std::string& fallbacks, const fs::path& dir) {
+  return checked(broken ? "broken: true" : "broken: false", fallbacks, dir);
+}
+
+TEST(Fallback, APatternThatCannotBeSewnIsReplacedByTheFirstAlternativeThatSews) {
+  const fs::path dir = fallback_configs();
+  Packet p = skirt_packet();
+  checked_skirt(true, "broken.yaml, good.yaml", dir).run(p);
+  EXPECT_EQ(p.metrics.at("refit.sewn"), 1);
+  EXPECT_EQ(p.metadata.at("refit.sewn"), "yes");
+  EXPECT_EQ(p.pattern->stitches.size(), 8u);  // the good pattern, not the broken one's 9
+  EXPECT_EQ(fs::path(p.metadata.at("fallback")).filename(), "good.yaml");
+  EXPECT_LT(p.metrics.at("refit.chamfer_cm"), 1.5);
+  // The first prediction's warnings went with it; the kept one's came along.
+  ASSERT_EQ(p.warnings.size(), 1u) << p.warnings[0];
+  EXPECT_EQ(p.warnings[0], "panel skirt_front did not close; an edge was added");
+}
+
+TEST(Fallback, APatternThatSewsIsKeptAndAnUnsewableOneWithoutBetterStays) {
+  const fs::path dir = fallback_configs();
+  Packet fine = skirt_packet();
+  checked_skirt(false, "broken.yaml", dir).run(fine);
+  EXPECT_EQ(fine.metadata.at("fallback"), "not needed");
+  EXPECT_EQ(fine.pattern->stitches.size(), 8u);
+  EXPECT_EQ(fine.metrics.at("refit.sewn"), 1);
+
+  Packet bad = skirt_packet();
+  checked_skirt(true, "broken.yaml", dir).run(bad);
+  EXPECT_EQ(bad.metrics.at("refit.sewn"), 0);
+  EXPECT_EQ(bad.pattern->stitches.size(), 9u);
+  EXPECT_EQ(bad.metadata.at("fallback"), "none sews: broken.yaml cannot be sewn either");
+  ASSERT_EQ(bad.warnings.size(), 3u);
+  EXPECT_EQ(bad.warnings[1].rfind("refit: the pattern cannot be sewn: ", 0), 0u) << bad.warnings[1];
+  EXPECT_EQ(bad.warnings[2].rfind("fallback: no alternative pattern sews (broken.yaml cannot be sewn either)", 0), 0u)
+      << bad.warnings[2];
+}
+
+TEST(Fallback, ClosestKeepsTheSewnPatternThatDrapesNearestToTheInput) {
+  const fs::path dir = fallback_configs();
+  // The first pattern, a tee's, sews (first_sewn keeps it) but drapes far
+  // from the skirt: the alternative's skirt is kept.
+  Packet first = skirt_packet();
+  checked("tee: true", "good.yaml", dir).run(first);
+  EXPECT_EQ(first.metadata.at("fallback"), "not needed");
+  const double tee_cm = first.metrics.at("refit.chamfer_cm");
+  EXPECT_GT(tee_cm, 5.0);
+  Packet p = skirt_packet();
+  checked("tee: true", "broken.yaml, good.yaml", dir, "closest").run(p);
+  EXPECT_EQ(fs::path(p.metadata.at("fallback")).filename(), "good.yaml");
+  EXPECT_EQ(p.metadata.at("note.fallback").rfind("fallback: good.yaml's pattern drapes closest to the input (", 0), 0u)
+      << p.metadata.at("note.fallback");
+  EXPECT_EQ(p.pattern->panels.size(), 4u);
+  EXPECT_EQ(p.pattern->stitches.size(), 8u);
+  EXPECT_LT(p.metrics.at("refit.chamfer_cm"), 1.5);
+  // The other way round the first one stays.
+  Packet kept = skirt_packet();
+  checked("broken: false", "tee.yaml", dir, "closest").run(kept);
+  EXPECT_EQ(kept.metadata.at("fallback"), "kept: the first pattern drapes closest to the input");
+  EXPECT_LT(kept.metrics.at("refit.chamfer_cm"), 1.5);
+}
+
+TEST(Fallback, SaysWhatIsMissing) {
+  const fs::path dir = fallback_configs();
+  // A fallback pipeline must end with the fit check that decides.
+  try {
+    checked_skirt(true, "no_check.yaml", dir);
+    ADD_FAILURE() << "a fallback pipeline without post.refit was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("no_check.yaml: a fallback pipeline must end with post.refit"),
+              std::string::npos)
+        << e.what();
+  }
+  // And post.fallback needs post.refit before it.
+  const Pipeline unchecked = test::pipeline_of(
+      "pipeline:\n  - stage: test.predict_skirt\n  - stage: post.fallback\n    with: {pipelines: [good.yaml]}\n",
+      dir.string(), Data::Mesh);
+  Packet p = skirt_packet();
+  EXPECT_NE(test::run_error(unchecked, p).find("put post.refit before post.fallback"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace nt
