@@ -1,9 +1,9 @@
 # The default NeuralTailor pipeline with the fit check: every predicted
 # pattern is sewn and draped on the body by the project's simulator, and the
 # draped garment is compared with the input (post.refit); a pattern that
-# cannot be sewn gets a warning saying which gate failed and where. About 5 s
-# more per input. For garments in the body's frame (the synthetic ones, or
-# scans placed on the same body).
+# cannot be sewn gets a warning saying which gate failed and where. 0.2 to
+# 4 s more per input (median 0.7 s on data/fresh_test). For garments in the
+# body's frame (the synthetic ones, or scans placed on the same body).
 #   neuraltailor run configs/neuraltailor_refit.yaml --input SCANS/ --output PATTERNS/
 # Per input, besides configs/neuraltailor.yaml's files: summary.json's
 # metadata "refit.sewn", and run_report.json's metrics refit.chamfer_cm
