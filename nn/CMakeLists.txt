@@ -28,13 +28,16 @@ target_link_libraries(neuraltailor_nn
 # at::parallel_for is a header template: compiled without OpenMP it runs its
 # whole range on the calling thread, whatever at::set_num_threads says, so the
 # concurrent blocks of nn/threads.hpp and the neighbour search would use one
-# core. LibTorch's own kernels run on GNU libgomp, so the same runtime here
-# (a compiler without it, such as clang without libomp, builds the serial path).
-find_package(OpenMP COMPONENTS CXX)
+# core. LibTorch's own kernels run on GNU libgomp, so only GCC's OpenMP (the
+# same runtime) is used; another compiler (clang, in the sanitized build,
+# would bring LLVM's libomp beside it) builds the serial path.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  find_package(OpenMP COMPONENTS CXX)
+endif()
 if(OpenMP_CXX_FOUND)
   target_link_libraries(neuraltailor_nn PRIVATE OpenMP::OpenMP_CXX)
 else()
-  message(WARNING "neuraltailor: no OpenMP for ${CMAKE_CXX_COMPILER_ID}: nn/ runs batch-1 inference on one core")
+  message(STATUS "neuraltailor: nn/ without OpenMP (${CMAKE_CXX_COMPILER_ID}): batch-1 inference on one core")
 endif()
 set_target_properties(neuraltailor_nn PROPERTIES
   OUTPUT_NAME neuraltailor_nn
