@@ -16,7 +16,9 @@
 #include "pipeline/pipeline.hpp"
 #include "pipeline/registry.hpp"
 
+#include <algorithm>
 #include <cstdio>
+#include <filesystem>
 #include <iterator>
 #include <limits>
 #include <optional>
@@ -72,7 +74,18 @@ class Fallback : public Stage {
   void prepare() override {
     if (files_.empty()) throw StageError("'pipelines' lists no config file to fall back on");
     pipelines_.clear();
+    // The fallback files being loaded on this thread, outermost first: one that
+    // leads back to itself through post.fallback would load forever.
+    thread_local std::vector<std::filesystem::path> loading;
     for (const auto& file : files_) {
+      const std::filesystem::path canonical = std::filesystem::weakly_canonical(file);
+      if (std::find(loading.begin(), loading.end(), canonical) != loading.end())
+        throw StageError(file.string() + ": a fallback pipeline leads back to itself (through post.fallback)");
+      loading.push_back(canonical);
+      struct Pop {
+        std::vector<std::filesystem::path>& v;
+        ~Pop() { v.pop_back(); }
+      } pop{loading};
       Pipeline p = Pipeline::from_config(read_yaml(file), {}, Data::Geometry | Data::Cloud | Data::Alignment);
       const auto& stages = p.stages();
       if (stages.empty() || stages.back().stage->name() != "post.refit")

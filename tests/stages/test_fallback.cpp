@@ -145,6 +145,17 @@ TEST(Fallback, SaysWhatIsMissing) {
               std::string::npos)
         << e.what();
   }
+  // A fallback pipeline that falls back on itself would load forever.
+  test::write_text(dir / "loop.yaml",
+                   "pipeline:\n  - stage: test.predict_skirt\n  - stage: post.refit\n    with: {cache: " + cache() +
+                       "}\n  - stage: post.fallback\n    with: {pipelines: [loop.yaml]}\n  - stage: post.refit\n");
+  try {
+    checked_skirt(true, "good.yaml, loop.yaml", dir);
+    ADD_FAILURE() << "a fallback pipeline that leads back to itself was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("loop.yaml: a fallback pipeline leads back to itself"), std::string::npos)
+        << e.what();
+  }
   // And post.fallback needs post.refit before it.
   const Pipeline unchecked = test::pipeline_of(
       "pipeline:\n  - stage: test.predict_skirt\n  - stage: post.fallback\n    with: {pipelines: [good.yaml]}\n",
