@@ -22,7 +22,6 @@
 #include <iterator>
 #include <limits>
 #include <optional>
-#include <memory>
 #include <string>
 #include <vector>
 

@@ -2,10 +2,8 @@
 // post.fallback: where post.refit found that a pattern cannot be sewn, the
 // first alternative whose pattern sews replaces it; a pattern that sews, or
 // one no alternative betters, stays.
-#include "../pipeline/fake_stages.hpp"
-#include "garment/specification.hpp"
+#include "skirt_example.hpp"
 #include "pipeline/registry.hpp"
-#include "scan/scan_io.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,8 +12,7 @@ namespace fs = std::filesystem;
 namespace nt {
 namespace {
 
-const fs::path data = NT_TEST_DATA_DIR;
-const fs::path sample = data.parent_path().parent_path() / "examples/skirt_4_panels";  // a generated garment
+const fs::path sample = test::skirt_example;  // a generated garment
 
 // The skirt's own pattern as the prediction, with the front's hem (edge 0)
 // sewn to the back's waist (edge 3) where `broken`: a stitch that cannot close.
@@ -41,18 +38,8 @@ class PredictSkirt : public Stage {
 };
 NT_REGISTER_STAGE(PredictSkirt, "test.predict_skirt", "The skirt example's pattern as a prediction");
 
-// The skirt's scan imitation as the input, and its pattern with the bad stitch.
-Packet skirt_packet() {
-  Packet p;
-  p.id = "skirt";
-  p.source = sample / "skirt_4_panels_scan.obj";
-  p.output_dir = test::temp_dir("fallback");
-  p.mesh = Mesh{};
-  static_cast<TriangleMesh&>(*p.mesh) = *read_scan(p.source).mesh;
-  return p;
-}
-
-std::string cache() { return (fs::temp_directory_path() / "nt_test_body_cache").string(); }
+Packet skirt_packet() { return test::skirt_input("fallback"); }
+std::string cache() { return test::body_cache(); }
 
 // A folder with two fallback configs: one that cannot be sewn, one that can.
 fs::path fallback_configs() {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // post.refit, the fit check: a pattern that sews drapes close to the garment
 // it was made from; one that does not says why.
-#include "../pipeline/fake_stages.hpp"
+#include "skirt_example.hpp"
 #include "garment/specification.hpp"
 #include "pipeline/config.hpp"
 #include "pipeline/pipeline.hpp"
@@ -16,12 +16,11 @@ namespace nt {
 namespace {
 
 const fs::path data = NT_TEST_DATA_DIR;
-const fs::path sample = data.parent_path().parent_path() / "examples/skirt_4_panels";  // a generated garment
+const fs::path sample = test::skirt_example;  // a generated garment
 
 Pipeline refit(const std::string& with) {
   link_builtin_stages();
-  const std::string cache = (fs::temp_directory_path() / "nt_test_body_cache").string();
-  return Pipeline::from_config(parse_yaml("pipeline:\n  - stage: post.refit\n    with: {cache: " + cache +
+  return Pipeline::from_config(parse_yaml("pipeline:\n  - stage: post.refit\n    with: {cache: " + test::body_cache() +
                                               (with.empty() ? "" : ", " + with) + "}\n",
                                           "test.yaml", data.string()),
                                {}, Data::Mesh | Data::Panels | Data::Stitches);
@@ -29,14 +28,8 @@ Pipeline refit(const std::string& with) {
 
 // The skirt as a prediction of itself, with its scan imitation as the input.
 Packet skirt_packet() {
-  Packet p;
-  p.id = "skirt";
-  p.source = sample / "skirt_4_panels_scan.obj";
-  p.output_dir = test::temp_dir("refit");
+  Packet p = test::skirt_input("refit");
   p.pattern = read_specification(sample / "specification.json");
-  p.mesh = Mesh{};
-  const Scan scan = read_scan(p.source);
-  static_cast<TriangleMesh&>(*p.mesh) = *scan.mesh;
   return p;
 }
 
