@@ -59,7 +59,8 @@ add_dependencies(test_stages neuraltailor_stage_crop_box)
 
 if(TARGET neuraltailor_synth)
   # The stages over the generator and the cloth simulator.
-  nt_add_test(test_synth_stages PCL SOURCES stages/test_fallback.cpp stages/test_refit.cpp stages/test_synth_stages.cpp)
+  nt_add_test(test_synth_stages PCL SOURCES stages/test_fallback.cpp stages/test_refit.cpp stages/test_synth_stages.cpp
+              LIBS neuraltailor_synth)
 endif()
 
 nt_add_test(test_command SOURCES command/test_command.cpp)

@@ -3,6 +3,9 @@
 // body by the project's simulator (synth/pattern_drape.hpp), as
 // configs/drape_patterns.yaml would, and the draped garment is compared with
 // the input (symmetric Chamfer distance, cm). The pattern is not changed.
+// Where the input is not in the body's frame (a scanner's origin, another
+// person), the garment is first placed on the body where its surface fits
+// best (synth/body_fit.hpp), and checked there.
 #include "garment/errors.hpp"
 #include "garment/mesh_sampling.hpp"
 #include "garment/placement.hpp"
@@ -12,8 +15,8 @@
 #include "scan/scan_io.hpp"
 #include "stages/synth/body_option.hpp"
 #include "stages/synth/draped_mesh.hpp"
+#include "synth/body_fit.hpp"
 
-#include <chrono>
 #include <cstdio>
 #include <optional>
 #include <sstream>
@@ -24,6 +27,7 @@ class Refit : public Stage {
   double edge_cm_ = 1.75;
   int samples_ = 5000;
   bool must_sew_ = false;
+  std::string place_ = "auto";
   synth::DrapeSettings settings_;
   BodyOption body_;
 
@@ -35,18 +39,19 @@ class Refit : public Stage {
     p.add("substeps", &settings_.substeps, synth::kSewingCheckSubsteps,
           "Solver substeps per frame (predicted seams of unequal edges close better in smaller steps)")
         .min(1);
+    p.add_choice("place", &place_, "auto", {"auto", "as_given", "on_body"},
+                 "Where the garment is draped: as_given (the input's frame is the body's), on_body (where its surface "
+                 "fits the body best), auto (as given where the input already lies on the body, else on_body)");
     body_.declare(p);
   }
   void prepare() override { body_.model(); }
   Needs needs() const override { return Data::Stitches; }
 
   void run(Packet& packet) const override {
-    const auto start = std::chrono::steady_clock::now();
-    // In the input's frame, in cm, as io.write_pattern writes it: a garment in
-    // the body's frame lands on the body again.
+    // In the input's frame, in cm, as io.write_pattern writes it, where that is
+    // the body's; else shifted from the networks' frame to where it fits the body.
+    const Eigen::Isometry3d to_input = placement(packet);
     Pattern placed = *packet.pattern;
-    Eigen::Isometry3d to_input = Eigen::Isometry3d::Identity();
-    if (packet.to_training) to_input = input_motion_cm(Eigen::Affine3d(*packet.to_training));
     move_pattern(placed, to_input.linear(), to_input.translation());
 
     synth::PanelMeshOptions mesh_options;
@@ -79,8 +84,48 @@ class Refit : public Stage {
                     failure.empty() ? "sewn" : "not sewn", c.symmetric());
       packet.metadata["note.refit"] = note;
     }
-    packet.metrics["refit.seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
+
+  // The motion from the networks' frame to the frame the garment is draped in.
+  Eigen::Isometry3d placement(Packet& packet) const {
+    Eigen::Isometry3d given = Eigen::Isometry3d::Identity();
+    if (packet.to_training) given = input_motion_cm(Eigen::Affine3d(*packet.to_training));
+    if (place_ == "as_given") return given;
+    const synth::DistanceField& field = body_.model().field;
+    const Eigen::MatrixX3f points = input_points(packet, kFitPoints);
+    const synth::BodyFit fit = synth::fit_on_body(points, field);
+    // As given, the points must be turned as the body is (Y up, facing +Z) and
+    // cost little more than where they fit best.
+    const synth::BodyFit as_given = synth::body_fit_at(
+        ((points * given.linear().cast<float>().transpose()).rowwise() +
+         given.translation().cast<float>().transpose()).eval(),
+        field, Eigen::Vector3d::Zero());
+    const bool upright = (given.linear() - Eigen::Matrix3d::Identity()).norm() < 1e-6;
+    const bool on_body = upright && as_given.cost <= fit.cost + kAsGivenSlackCm && as_given.inside_share < 0.05;
+    packet.metrics["refit.fit_cost_cm"] = fit.cost;
+    packet.metrics["refit.fit_off_given_cm"] = (fit.shift - given.translation()).norm();
+    char note[160];
+    if (place_ == "auto" && on_body) {
+      packet.metadata["refit.placed"] = "as given (the input lies on the body)";
+      return given;
+    }
+    std::snprintf(note, sizeof note, "on the body: the networks' frame shifted by (%.1f, %.1f, %.1f) cm",
+                  fit.shift.x(), fit.shift.y(), fit.shift.z());
+    packet.metadata["refit.placed"] = note;
+    return Eigen::Isometry3d(Eigen::Translation3d(fit.shift));
+  }
+  // The input's surface in the networks' frame: area-sampled where it is a
+  // mesh, its points where it is a cloud.
+  static Eigen::MatrixX3f input_points(const Packet& packet, int samples) {
+    const std::uint64_t seed = std::hash<std::string>{}(packet.id) + 1;
+    if (packet.mesh && packet.mesh->faces.rows() > 0) return sample_surface(*packet.mesh, samples, seed).points;
+    if (packet.cloud) return cloud_points(*packet.cloud);
+    throw StageError("no input mesh or cloud to compare the draped pattern with");
+  }
+  static constexpr int kFitPoints = 2000;
+  // How much more than the best fit a garment may cost as given and still be
+  // taken to be on the body, cm per point.
+  static constexpr double kAsGivenSlackCm = 1.0;
 
   // Area-sampled both ways where the input is a mesh; its points where it is a cloud.
   Chamfer chamfer_to_input(const Packet& packet, const synth::PatternDrape& d,
@@ -88,13 +133,7 @@ class Refit : public Stage {
     const Mesh draped = draped_mesh(d);
     const std::uint64_t seed = std::hash<std::string>{}(packet.id);
     const Eigen::MatrixX3f on_draped = sample_surface(draped, samples_, seed).points;
-    Eigen::MatrixX3f on_input;
-    if (packet.mesh && packet.mesh->faces.rows() > 0)
-      on_input = sample_surface(*packet.mesh, samples_, seed + 1).points;
-    else if (packet.cloud)
-      on_input = cloud_points(*packet.cloud);
-    else
-      throw StageError("no input mesh or cloud to compare the draped pattern with");
+    Eigen::MatrixX3f on_input = input_points(packet, samples_);
     const Eigen::Matrix3f linear = to_input.linear().cast<float>();
     const Eigen::RowVector3f shift = to_input.translation().cast<float>().transpose();
     on_input = ((on_input * linear.transpose()).rowwise() + shift).eval();

@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "synth/body_fit.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <vector>
+
+namespace nt::synth {
+namespace {
+
+double point_cost(double d, const BodyFitSettings& s) {
+  return d >= 0 ? std::min(d, s.gap_cap_cm) : -d * s.inside_weight;
+}
+
+double mean_cost(const Eigen::MatrixX3d& points, const DistanceField& field, const Eigen::Vector3d& shift,
+                 const BodyFitSettings& s) {
+  double sum = 0;
+  for (Eigen::Index i = 0; i < points.rows(); ++i)
+    sum += point_cost(field.distance(points.row(i).transpose() + shift), s);
+  return sum / static_cast<double>(points.rows());
+}
+
+struct Cell {
+  Eigen::Vector3d shift;
+  double cost;
+};
+
+}  // namespace
+
+BodyFit body_fit_at(const Eigen::MatrixX3f& points, const DistanceField& field, const Eigen::Vector3d& shift,
+                    const BodyFitSettings& settings) {
+  if (points.rows() == 0) throw std::invalid_argument("fit on the body: no points");
+  BodyFit fit;
+  fit.shift = shift;
+  Eigen::Index inside = 0;
+  double sum = 0;
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    const double d = field.distance(points.row(i).transpose().cast<double>() + shift);
+    sum += point_cost(d, settings);
+    inside += d < -1;
+  }
+  fit.cost = sum / static_cast<double>(points.rows());
+  fit.inside_share = static_cast<double>(inside) / static_cast<double>(points.rows());
+  return fit;
+}
+
+BodyFit fit_on_body(const Eigen::MatrixX3f& points, const DistanceField& field, const BodyFitSettings& settings) {
+  if (points.rows() == 0) throw std::invalid_argument("fit on the body: no points");
+  const Eigen::MatrixX3d all = points.cast<double>();
+  const Eigen::RowVector3d centroid = all.colwise().mean();
+  // An even subsample for the grid: every k-th point.
+  const Eigen::Index step = std::max<Eigen::Index>(1, all.rows() / std::max(1, settings.coarse_points));
+  Eigen::MatrixX3d coarse((all.rows() + step - 1) / step, 3);
+  for (Eigen::Index i = 0, r = 0; i < all.rows(); i += step, ++r) coarse.row(r) = all.row(i);
+
+  // Shifts that put the centroid anywhere within the body's height, and near
+  // its middle across and front to back.
+  const Eigen::Matrix<double, 2, 3>& bounds = field.mesh_bounds();
+  const Eigen::RowVector3d middle = 0.5 * (bounds.row(0) + bounds.row(1));
+  const double g = settings.grid_cm;
+  std::vector<Cell> cells;
+  for (double y = bounds(0, 1); y <= bounds(1, 1); y += g)
+    for (double x = middle.x() - settings.side_range_cm; x <= middle.x() + settings.side_range_cm + 1e-9; x += g)
+      for (double z = middle.z() - settings.side_range_cm; z <= middle.z() + settings.side_range_cm + 1e-9; z += g) {
+        const Eigen::Vector3d shift = Eigen::Vector3d(x, y, z) - centroid.transpose();
+        cells.push_back({shift, mean_cost(coarse, field, shift, settings)});
+      }
+  std::sort(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) { return a.cost < b.cost; });
+
+  // The best cells at least two steps apart, each refined on all points.
+  std::vector<Cell> starts;
+  for (const Cell& c : cells) {
+    if (static_cast<int>(starts.size()) >= settings.starts) break;
+    const bool near = std::any_of(starts.begin(), starts.end(), [&](const Cell& s) {
+      return (s.shift - c.shift).cwiseAbs().maxCoeff() < 2 * g - 1e-9;
+    });
+    if (!near) starts.push_back(c);
+  }
+  Cell best{Eigen::Vector3d::Zero(), std::numeric_limits<double>::infinity()};
+  for (Cell c : starts) {
+    c.cost = mean_cost(all, field, c.shift, settings);
+    for (double s = g / 2; s >= settings.tolerance_cm; s /= 2) {
+      bool moved = true;
+      while (moved) {
+        moved = false;
+        for (int axis = 0; axis < 3; ++axis)
+          for (double sign : {-1.0, 1.0}) {
+            Eigen::Vector3d trial = c.shift;
+            trial[axis] += sign * s;
+            const double cost = mean_cost(all, field, trial, settings);
+            if (cost < c.cost - 1e-12) {
+              c = {trial, cost};
+              moved = true;
+            }
+          }
+      }
+    }
+    if (c.cost < best.cost) best = c;
+  }
+  return body_fit_at(points, field, best.shift, settings);
+}
+
+}  // namespace nt::synth
