@@ -1,9 +1,24 @@
-# The default NeuralTailor pipeline: a garment scan in, its sewing pattern out.
+# The default NeuralTailor pipeline: a garment scan in, a sewing pattern out
+# that sews. Every predicted pattern is sewn and draped on the body
+# (post.refit, the fit check); where it cannot be sewn, the two other shipped
+# models predict it again in turn (post.fallback), and the first of their
+# patterns that sews is written instead. A scan in a frame of its own (a
+# scanner's origin) is draped where its surface fits the body best. A pattern
+# that sews costs the fit check only (0.2 to 4 s per input on
+# data/fresh_test); one that does not, up to two more predictions and fit
+# checks (over the examples, 1.2 scans/s on two threads).
+# configs/neuraltailor_fast.yaml is the networks alone (about 50 scans/s;
+# 8 % of its patterns cannot be sewn). models/neuraltailor/CARD.md gives the
+# tables of both.
 #   neuraltailor run configs/neuraltailor.yaml --input SCANS/ --output PATTERNS/
 # For each input: specification.json, pattern.svg (with seam allowance, notches,
 # grain lines) and pattern.dxf (DXF-AAMA) for the pattern, panels.obj (the panels
 # placed in 3D, in the input's frame), attention.ply (the points coloured by the
-# panel each was pooled into) and summary.json.
+# panel each was pooled into) and summary.json, whose metadata says whether the
+# pattern was sewn ("refit.sewn"), where it was draped ("refit.placed"), and
+# which model's pattern was kept ("fallback"); run_report.json has the metrics
+# refit.sewn (1 or 0) and refit.chamfer_cm (the draped pattern's symmetric
+# Chamfer distance to the input, cm).
 pipeline:
   - stage: io.load_scan
     with: {units: cm}
@@ -29,5 +44,12 @@ pipeline:
   # gives the tables with and without it).
   - stage: post.symmetry
     with: {pairs: true, self: true, stitch_lengths: true}
+  # The fit check, on the pattern as it will be written.
+  - stage: post.refit
+    with: {edge_cm: 1.75, cache: ../cache/body}
+  # Where the fit check failed: the parts-and-outfits model, then the outfit model.
+  - stage: post.fallback
+    with:
+      pipelines: [fallback/neuraltailor_parts_outfits.yaml, fallback/neuraltailor_outfits.yaml]
   - stage: io.write_pattern
     with: {formats: [json, svg, dxf, obj, attention, summary], source: prediction}

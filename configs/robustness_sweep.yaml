@@ -5,7 +5,10 @@
 # writes sweep.csv, sweep.md and sweep.svg (Panel L2 and #Panels against sigma).
 sweep:
   model: ../models/neuraltailor
-  pipeline: neuraltailor.yaml  # what `run` runs; noise.gaussian goes in after pcl.resample
+  # The networks alone (configs/neuraltailor_fast.yaml): the default pipeline
+  # adds a fit check of about 1 s per garment and level. noise.gaussian goes in
+  # after pcl.resample.
+  pipeline: neuraltailor_fast.yaml
   mesh: sim
   noise_sigma_cm: [0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]
   seed: 0

@@ -164,8 +164,8 @@ for f in sorted(glob.glob(os.path.join(single, "*", "dataset_properties.json")))
 PY
 }
 
-array run CONFIG=configs/neuraltailor.yaml,INPUT=examples && merge run || status=1
-"$nt" run configs/neuraltailor.yaml --input examples --output "$work/run-single" --quiet
+array run CONFIG=configs/neuraltailor_fast.yaml,INPUT=examples && merge run || status=1
+"$nt" run configs/neuraltailor_fast.yaml --input examples --output "$work/run-single" --quiet
 same run || status=1
 
 array synth COMMAND=synth,CONFIG=configs/synth/fresh_test.yaml,SYNTH_ARGS=--per-type=1 || status=1

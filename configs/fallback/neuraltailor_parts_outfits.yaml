@@ -1,4 +1,4 @@
-# A fallback pipeline for post.fallback (configs/neuraltailor_sewn.yaml): the
+# A fallback pipeline for post.fallback (configs/neuraltailor.yaml): the
 # prediction of models/neuraltailor_parts_outfits from the aligned, resampled
 # cloud, made symmetric and fit-checked. Not a pipeline to run by itself.
 pipeline:

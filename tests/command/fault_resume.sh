@@ -8,7 +8,7 @@ set -euo pipefail
 nt=$1 work=$2 src=$3
 rm -rf "$work" && mkdir -p "$work/in"
 for i in 1 2 3 4 5 6; do cp -r "$src/examples" "$work/in/copy$i"; done
-config="$src/configs/neuraltailor.yaml"
+config="$src/configs/neuraltailor_fast.yaml"
 "$nt" run "$config" --input "$work/in" --output "$work/reference" --quiet
 same_as_reference() {  # OUT WHAT: every file of the reference, byte for byte, and nothing else
   diff -r -x run_report.json "$work/reference" "$1" > "$work/diff.txt" || { echo "$2"; head -20 "$work/diff.txt"; exit 1; }

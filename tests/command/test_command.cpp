@@ -198,9 +198,21 @@ TEST(Command, ValidateRefusesNnStagesOfTwoModels) {
                           "\" differs from \""),
             std::string::npos)
       << r.output;
-  EXPECT_NE(
-      r.output.find("given to pipeline[4] nn.encode (line 19): the stages of one pipeline must share one 'model'"),
-      std::string::npos)
+  // The line of the stage that gave the first model, wherever the config's comments put it.
+  int encode_line = 0;
+  {
+    std::ifstream in(config);
+    std::string text;
+    for (int n = 1; std::getline(in, text); ++n)
+      if (text.find("- stage: nn.encode") != std::string::npos) {
+        encode_line = n;
+        break;
+      }
+  }
+  ASSERT_GT(encode_line, 0);
+  EXPECT_NE(r.output.find("given to pipeline[4] nn.encode (line " + std::to_string(encode_line) +
+                          "): the stages of one pipeline must share one 'model'"),
+            std::string::npos)
       << r.output;
 }
 
@@ -246,14 +258,14 @@ TEST(Command, TheFitCheckIsOnTheConsoleLineAndInTheSummaries) {
   EXPECT_EQ(summary["metrics"]["refit.sewn"].get<double>(), 1.0);
 }
 
-// The second opinion of configs/neuraltailor_sewn.yaml: an eight-panel skirt
+// The second opinion of configs/neuraltailor.yaml: an eight-panel skirt
 // of a seed training never used, whose default-model pattern is too wide at
 // the waist and falls off the body, is written as the parts-and-outfits
 // model predicts it, which sews.
 TEST(Command, APatternThatCannotBeSewnIsPredictedAgainByTheNextModel) {
   const auto out = nt::test::temp_dir("fallback") / "out";
   const fs::path root = fs::path(NT_TEST_DATA_DIR) / ".." / "..";
-  const Result r = nt_command("run " + (root / "configs/neuraltailor_sewn.yaml").string() + " --input " +
+  const Result r = nt_command("run " + (root / "configs/neuraltailor.yaml").string() + " --input " +
                               (data / "fallback").string() + " --output " + out.string());
   ASSERT_EQ(r.code, 0) << r.output;
   EXPECT_NE(r.output.find("[1/1] ok skirt_8_panels_sim.obj"), std::string::npos) << r.output;

@@ -14,9 +14,9 @@ for f in shape/model.json shape/weights.pt stitch/model.json training/shape/log.
   [ -s "$work/model/$f" ] || { echo "missing $f"; exit 1; }
 done
 [ "$(wc -l < "$work/model/training/shape/log.csv")" -eq 4 ] || { echo "log.csv should hold 3 epochs"; exit 1; }
-# The default pipeline, read with a low presence threshold: the tiny model is
+# The networks-only pipeline, read with a low presence threshold: the tiny model is
 # too short-trained to be sure of any panel, and the checks below need panels.
-python3 - "$src/configs/neuraltailor.yaml" "$work/pipeline.yaml" "$work/model" <<'PY'
+python3 - "$src/configs/neuraltailor_fast.yaml" "$work/pipeline.yaml" "$work/model" <<'PY'
 import sys
 t = open(sys.argv[1]).read().replace("points: 500", "points: 256").replace("model: ../models/neuraltailor", "model: " + sys.argv[3])
 t = t.replace("stage: nn.decode_panels\n    with: {", "stage: nn.decode_panels\n    with: {presence_threshold: 0.02, ")

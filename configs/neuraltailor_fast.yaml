@@ -1,16 +1,12 @@
-# The default NeuralTailor pipeline, fit-checked, with a second opinion: every
-# predicted pattern is sewn and draped on the body (post.refit, as
-# configs/neuraltailor_refit.yaml does), and where it cannot be sewn the other
-# shipped models predict it again, in turn (post.fallback); the first of their
-# patterns that sews is written instead. A pattern that sews costs the fit
-# check only (0.2 to 4 s per input on data/fresh_test); one that does not, up to two more
-# predictions and fit checks. For garments in the body's frame (the synthetic
-# ones, or scans placed on the same body). models/neuraltailor/CARD.md gives
-# its tables.
-#   neuraltailor run configs/neuraltailor_sewn.yaml --input SCANS/ --output PATTERNS/
-# Per input, besides configs/neuraltailor_refit.yaml's files and figures:
-# summary.json's metadata "fallback" (the fallback pipeline whose pattern was
-# kept, "not needed", or why none sews).
+# The networks alone: a garment scan in, its sewing pattern out, with no fit
+# check. About 50 scans/s on two threads over the examples, against 1.2 for
+# the default (configs/neuraltailor.yaml), but 8 % of its patterns cannot be sewn
+# (models/neuraltailor/CARD.md). For sweeps over noise and for throughput.
+#   neuraltailor run configs/neuraltailor_fast.yaml --input SCANS/ --output PATTERNS/
+# For each input: specification.json, pattern.svg (with seam allowance, notches,
+# grain lines) and pattern.dxf (DXF-AAMA) for the pattern, panels.obj (the panels
+# placed in 3D, in the input's frame), attention.ply (the points coloured by the
+# panel each was pooled into) and summary.json.
 pipeline:
   - stage: io.load_scan
     with: {units: cm}
@@ -36,12 +32,5 @@ pipeline:
   # gives the tables with and without it).
   - stage: post.symmetry
     with: {pairs: true, self: true, stitch_lengths: true}
-  # The fit check, on the pattern as it will be written.
-  - stage: post.refit
-    with: {edge_cm: 1.75, cache: ../cache/body}
-  # Where the fit check failed: the parts-and-outfits model, then the outfit model.
-  - stage: post.fallback
-    with:
-      pipelines: [fallback/neuraltailor_parts_outfits.yaml, fallback/neuraltailor_outfits.yaml]
   - stage: io.write_pattern
     with: {formats: [json, svg, dxf, obj, attention, summary], source: prediction}
