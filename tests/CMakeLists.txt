@@ -84,10 +84,15 @@ if(TARGET neuraltailor_synth)
   endif()
 endif()
 if(TARGET neuraltailor_nn)
-  # The shipped model on the shipped examples through configs/neuraltailor.yaml.
+  # The shipped models on the shipped examples through configs/neuraltailor.yaml
+  # (with the fit check), and through the networks alone.
   add_test(NAME examples_e2e COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/command/examples_e2e.sh
     $<TARGET_FILE:neuraltailor> ${CMAKE_CURRENT_BINARY_DIR}/examples_e2e ${PROJECT_SOURCE_DIR})
   set_tests_properties(examples_e2e PROPERTIES TIMEOUT 600)
+  add_test(NAME examples_e2e_fast COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/command/examples_e2e.sh
+    $<TARGET_FILE:neuraltailor> ${CMAKE_CURRENT_BINARY_DIR}/examples_e2e_fast ${PROJECT_SOURCE_DIR}
+    ${PROJECT_SOURCE_DIR}/configs/neuraltailor_fast.yaml)
+  set_tests_properties(examples_e2e_fast PROPERTIES TIMEOUT 600)
   add_test(NAME fault_resume COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/command/fault_resume.sh
     $<TARGET_FILE:neuraltailor> ${CMAKE_CURRENT_BINARY_DIR}/fault_resume ${PROJECT_SOURCE_DIR})
   set_tests_properties(fault_resume PROPERTIES TIMEOUT 600)

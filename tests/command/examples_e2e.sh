@@ -1,14 +1,19 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
-# The shipped models on the shipped examples, through the default pipeline:
-# 7 of 8 patterns sew (the fit check), the panel count is right on at least 6 of the 8 (the model card: 98 % on
-# seen types, 46 % on unseen ones; two of the examples are unseen types); a scan turned to Z-up, in
+# The shipped models on the shipped examples, through CONFIG (default: the
+# default pipeline): the panel count is right on at least 6 of the 8 (the
+# model card: 98 % on seen types, 46 % on unseen ones; two of the examples are
+# unseen types); batched, the patterns are the same; a scan turned to Z-up, in
 # metres and moved on every axis gives the same pattern, placed as the scan
-# was, once pcl.align is told its axes.
+# was, once pcl.align is told its axes. Where CONFIG has the fit check
+# (post.refit), also: 7 of 8 patterns sew, and the turned scan's drapes as
+# close as the plain one's.
+#
+#   bash tests/command/examples_e2e.sh NEURALTAILOR WORK_DIR SOURCE_DIR [CONFIG]
 set -euo pipefail
-nt=$1 work=$2 src=$3
+nt=$1 work=$2 src=$3 config=${4:-$3/configs/neuraltailor.yaml}
 rm -rf "$work" && mkdir -p "$work"
-"$nt" run "$src/configs/neuraltailor.yaml" --input "$src/examples" --output "$work/out" --quiet
+"$nt" run "$config" --input "$src/examples" --output "$work/out" --quiet
 python3 - "$src/examples" "$work/out" <<'PY'
 import json, os, sys
 examples, out = sys.argv[1:]
@@ -26,21 +31,23 @@ print("\n".join(rows))
 share = right / len(rows)
 print(f"panel count right on {right} of {len(rows)} examples ({100 * share:.0f} %)")
 assert right >= 6, "fewer than 6 of the 8 examples have the right panel count"
-# The fit check sewed and draped every written pattern: 7 of 8 sew (through
+# Where the fit check ran, it sewed and draped every written pattern: 7 of 8 sew (through
 # the fallback models where the first could not), within 3 cm of the scan;
 # the hooded tee (a type training never saw) keeps a seam 0.9 cm open, as 3
 # of the 10 in the model card's test set do.
 sewn = []
-for t in sorted(os.listdir(examples)):
+checked = "refit.sewn" in json.load(open(os.path.join(out, "tee", "tee_scan", "summary.json"))).get("metrics", {})
+for t in sorted(os.listdir(examples)) if checked else []:
     s = json.load(open(os.path.join(out, t, t + "_scan", "summary.json")))
     assert s["metadata"]["refit.placed"] == "as given (the input lies on the body)", (t, s["metadata"])
     if s["metrics"]["refit.sewn"] == 1 and s["metrics"]["refit.chamfer_cm"] < 3:
         sewn.append(t)
-print(f"{len(sewn)} of {len(rows)} patterns sew and drape within 3 cm of the scan")
-assert len(sewn) >= len(rows) - 1, sorted(set(os.listdir(examples)) - set(sewn))
+if checked:
+    print(f"{len(sewn)} of {len(rows)} patterns sew and drape within 3 cm of the scan")
+assert not checked or len(sewn) >= len(rows) - 1, sorted(set(os.listdir(examples)) - set(sewn))
 PY
 # Batched through the stages (--batch 4), the patterns are the same.
-"$nt" run "$src/configs/neuraltailor.yaml" --input "$src/examples" --output "$work/batched" --batch 4 --quiet
+"$nt" run "$config" --input "$src/examples" --output "$work/batched" --batch 4 --quiet
 python3 - "$src/examples" "$work/out" "$work/batched" <<'PY'
 import json, os, sys
 examples, one, batched = sys.argv[1:]
@@ -71,7 +78,7 @@ with open(src) as f, open(dst, "w") as g:
 PY
 mkdir -p "$work/plain/tee" && cp "$src/examples/tee/tee_scan.obj" "$work/plain/tee/"
 for v in plain turned; do
-  "$nt" run "$src/configs/neuraltailor.yaml" --input "$work/$v" --output "$work/$v.out" --quiet \
+  "$nt" run "$config" --input "$work/$v" --output "$work/$v.out" --quiet \
     $([ $v = turned ] && echo "--set pcl.align.up=+z --set pcl.align.front=-y")
 done
 grep -q "metres" "$work/turned.out/tee/tee_scan/summary.json" || { echo "the unit guess was not reported"; exit 1; }
@@ -111,6 +118,8 @@ pa, pb = first_vertex(sys.argv[1]), first_vertex(sys.argv[2])
 expected = [pa[0] / 100 + 2, -pa[2] / 100 + 3, pa[1] / 100 + 0.5]
 assert max(abs(p - q) for p, q in zip(pb, expected)) < 0.01, (pb, expected)
 sa, sb = (json.load(open(d + "/summary.json")) for d in sys.argv[1:])
+if "refit.sewn" not in sa.get("metrics", {}):
+    sys.exit(0)
 assert sb["metadata"]["refit.placed"].startswith("on the body: "), sb["metadata"]
 assert sa["metrics"]["refit.sewn"] == sb["metrics"]["refit.sewn"] == 1, (sa["metadata"], sb["metadata"])
 ca, cb = sa["metrics"]["refit.chamfer_cm"], sb["metrics"]["refit.chamfer_cm"]
