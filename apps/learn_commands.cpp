@@ -352,14 +352,27 @@ Pipeline eval_pipeline(const EvalPlan& plan) {
     const ConfigValue* name = entry.get("stage");
     return name ? name->scalar : std::string();
   };
+  bool own_model = true, has_fallback = false;
   for (const ConfigValue& entry : list->items) {
     const std::string name = stage_of(entry);
+    has_fallback = has_fallback || name == "post.fallback";
     if (name.rfind("nn.", 0) != 0) continue;
     const ConfigValue* id = entry.get("id");
     overrides.push_back((id ? id->scalar : name) + ".model=" + fs::absolute(plan.model).string());
     has_nn = true;
+    const ConfigValue* with = entry.get("with");
+    const ConfigValue* model = with ? with->get("model") : nullptr;
+    if (model && fs::weakly_canonical(plan.config.parent_path() / model->scalar) != fs::weakly_canonical(plan.model))
+      own_model = false;
   }
   if (!has_nn) throw ConfigError(list->where, "", "", "the pipeline has no nn stage to evaluate the model with");
+  // The fallback pipelines keep their own models: the tables would mix theirs in.
+  if (has_fallback && !own_model)
+    std::fprintf(stderr,
+                 "eval: %s has post.fallback, whose pipelines predict again with their own models where the fit "
+                 "check fails: the tables mix their patterns with %s's (--config configs/neuraltailor_fast.yaml "
+                 "measures %s alone)\n",
+                 plan.config.string().c_str(), plan.model.string().c_str(), plan.model.string().c_str());
   if (plan.noise_sigma_cm > 0) {
     auto at = std::find_if(list->items.begin(), list->items.end(),
                            [&](const ConfigValue& e) { return stage_of(e) == "pcl.resample"; });
@@ -542,8 +555,10 @@ struct SweepConfig {
   void declare(Params& p) {
     p.add("model", &model, fs::path(), "Model folder (relative to this file)");
     p.add(
-        "pipeline", &pipeline, fs::path("neuraltailor.yaml"),
-        "The pipeline to measure, as `run` runs it (relative to this file); noise.gaussian goes in after pcl.resample");
+        "pipeline", &pipeline, fs::path("neuraltailor_fast.yaml"),
+        "The pipeline to measure, as `run` runs it (relative to this file; default the networks alone, without "
+        "the default pipeline's fit check of about 1 s per garment and level); noise.gaussian goes in after "
+        "pcl.resample");
     p.add_choice("mesh", &mesh, "sim", {"sim", "scan_imitation"}, "Which mesh of each sample the clouds come from");
     p.add("noise_sigma_cm", &sigmas, {0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0},
           "Gaussian noise levels (sigma, cm) to evaluate at");

@@ -7,6 +7,9 @@
 #   bash bench/bench_run_threads.sh build/apps/neuraltailor [CONFIG [COPIES]]
 #
 # The inputs are COPIES (default 15) copies of the 8 example scans (120 scans).
+# The default pipeline fit-checks every scan (about 1.6 s each on one core):
+# 3 copies make its table in about 2 minutes; the networks alone
+# (configs/neuraltailor_fast.yaml) take the 15 in under one.
 set -euo pipefail
 nt=$1 config=${2:-configs/neuraltailor.yaml} copies=${3:-15}
 work=$(mktemp -d)

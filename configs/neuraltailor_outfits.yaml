@@ -1,10 +1,11 @@
-# configs/neuraltailor.yaml with models/neuraltailor_outfits: for scans of
+# configs/neuraltailor_fast.yaml (the networks alone) with models/neuraltailor_outfits: for scans of
 # people in two garments (a top over trousers or a skirt) as well as single
 # garments. It gets the class set of 16 of 20 two-garment scans right, where
 # models/neuraltailor gets 2, and is a little less accurate on single garments
 # (models/neuraltailor_outfits/CARD.md).
 #   neuraltailor run configs/neuraltailor_outfits.yaml --input SCANS/ --output PATTERNS/
-# For each input the same files as configs/neuraltailor.yaml writes.
+# For each input the same files as configs/neuraltailor_fast.yaml writes. The
+# default pipeline asks this model second where its patterns cannot be sewn.
 pipeline:
   - stage: io.load_scan
     with: {units: cm}

@@ -1,4 +1,4 @@
-# configs/neuraltailor.yaml with models/neuraltailor_parts_outfits, the default
+# configs/neuraltailor_fast.yaml (the networks alone) with models/neuraltailor_parts_outfits, the default
 # model trained one step further with parts and outfits together: the panel
 # set of unseen garment types is right more often (73 % of data/fresh_test's
 # unseen-type garments, the default model: 46 %) and all but one of its
@@ -6,7 +6,8 @@
 # (jumpsuits), and fewer of all (87 % against 92 %); for two-garment scans,
 # configs/neuraltailor_outfits.yaml (models/neuraltailor_parts_outfits/CARD.md).
 #   neuraltailor run configs/neuraltailor_parts_outfits.yaml --input SCANS/ --output PATTERNS/
-# For each input the same files as configs/neuraltailor.yaml writes.
+# For each input the same files as configs/neuraltailor_fast.yaml writes. The
+# default pipeline asks this model first where its patterns cannot be sewn.
 pipeline:
   - stage: io.load_scan
     with: {units: cm}

@@ -1,13 +1,14 @@
-# The default NeuralTailor pipeline with the fit check: every predicted
-# pattern is sewn and draped on the body by the project's simulator, and the
-# draped garment is compared with the input (post.refit); a pattern that
-# cannot be sewn gets a warning saying which gate failed and where. 0.2 to
-# 4 s more per input (median 0.7 s on data/fresh_test). For garments in the
-# body's frame (the synthetic ones, or scans placed on the same body).
+# The networks alone (configs/neuraltailor_fast.yaml) with the fit check,
+# without the default pipeline's second opinion: every predicted pattern is
+# sewn and draped on the body by the project's simulator, and the draped
+# garment is compared with the input (post.refit); a pattern that cannot be
+# sewn gets a warning saying which gate failed and where. 0.2 to 4 s more per
+# input (median 0.7 s on data/fresh_test). A scan in a frame of its own is
+# draped where its surface fits the body best.
 #   neuraltailor run configs/neuraltailor_refit.yaml --input SCANS/ --output PATTERNS/
-# Per input, besides configs/neuraltailor.yaml's files: summary.json's
-# metadata "refit.sewn", and run_report.json's metrics refit.chamfer_cm
-# (symmetric Chamfer distance, cm) and refit.sewn (1 or 0).
+# Per input, besides configs/neuraltailor_fast.yaml's files: summary.json's
+# metadata "refit.sewn" and "refit.placed", and run_report.json's metrics
+# refit.chamfer_cm (symmetric Chamfer distance, cm) and refit.sewn (1 or 0).
 pipeline:
   - stage: io.load_scan
     with: {units: cm}

@@ -2,22 +2,31 @@
 #include "synth/body_fit.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
 namespace nt::synth {
 namespace {
 
-double point_cost(double d, const BodyFitSettings& s) {
-  return d >= 0 ? std::min(d, s.gap_cap_cm) : -d * s.inside_weight;
-}
-
-double mean_cost(const Eigen::MatrixX3d& points, const DistanceField& field, const Eigen::Vector3d& shift,
+// Mean cost and inside share of `points` shifted by `shift`.
+BodyFit evaluate(const Eigen::MatrixX3d& points, const DistanceField& field, const Eigen::Vector3d& shift,
                  const BodyFitSettings& s) {
   double sum = 0;
-  for (Eigen::Index i = 0; i < points.rows(); ++i)
-    sum += point_cost(field.distance(points.row(i).transpose() + shift), s);
-  return sum / static_cast<double>(points.rows());
+  Eigen::Index inside = 0;
+  for (Eigen::Index i = 0; i < points.rows(); ++i) {
+    const double d = field.distance(points.row(i).transpose() + shift);
+    sum += d >= 0 ? std::min(d, s.gap_cap_cm) : -d * s.inside_weight;
+    inside += d < -1;
+  }
+  const double n = static_cast<double>(points.rows());
+  return {shift, sum / n, static_cast<double>(inside) / n};
+}
+
+Eigen::MatrixX3d checked(const Eigen::MatrixX3f& points) {
+  if (points.rows() == 0) throw std::invalid_argument("fit on the body: no points");
+  if (!points.allFinite()) throw std::invalid_argument("fit on the body: a point is not finite");
+  return points.cast<double>();
 }
 
 struct Cell {
@@ -29,24 +38,11 @@ struct Cell {
 
 BodyFit body_fit_at(const Eigen::MatrixX3f& points, const DistanceField& field, const Eigen::Vector3d& shift,
                     const BodyFitSettings& settings) {
-  if (points.rows() == 0) throw std::invalid_argument("fit on the body: no points");
-  BodyFit fit;
-  fit.shift = shift;
-  Eigen::Index inside = 0;
-  double sum = 0;
-  for (Eigen::Index i = 0; i < points.rows(); ++i) {
-    const double d = field.distance(points.row(i).transpose().cast<double>() + shift);
-    sum += point_cost(d, settings);
-    inside += d < -1;
-  }
-  fit.cost = sum / static_cast<double>(points.rows());
-  fit.inside_share = static_cast<double>(inside) / static_cast<double>(points.rows());
-  return fit;
+  return evaluate(checked(points), field, shift, settings);
 }
 
 BodyFit fit_on_body(const Eigen::MatrixX3f& points, const DistanceField& field, const BodyFitSettings& settings) {
-  if (points.rows() == 0) throw std::invalid_argument("fit on the body: no points");
-  const Eigen::MatrixX3d all = points.cast<double>();
+  const Eigen::MatrixX3d all = checked(points);
   const Eigen::RowVector3d centroid = all.colwise().mean();
   // An even subsample for the grid: every k-th point.
   const Eigen::Index step = std::max<Eigen::Index>(1, all.rows() / std::max(1, settings.coarse_points));
@@ -63,7 +59,7 @@ BodyFit fit_on_body(const Eigen::MatrixX3f& points, const DistanceField& field, 
     for (double x = middle.x() - settings.side_range_cm; x <= middle.x() + settings.side_range_cm + 1e-9; x += g)
       for (double z = middle.z() - settings.side_range_cm; z <= middle.z() + settings.side_range_cm + 1e-9; z += g) {
         const Eigen::Vector3d shift = Eigen::Vector3d(x, y, z) - centroid.transpose();
-        cells.push_back({shift, mean_cost(coarse, field, shift, settings)});
+        cells.push_back({shift, evaluate(coarse, field, shift, settings).cost});
       }
   std::sort(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) { return a.cost < b.cost; });
 
@@ -78,7 +74,7 @@ BodyFit fit_on_body(const Eigen::MatrixX3f& points, const DistanceField& field, 
   }
   Cell best{Eigen::Vector3d::Zero(), std::numeric_limits<double>::infinity()};
   for (Cell c : starts) {
-    c.cost = mean_cost(all, field, c.shift, settings);
+    c.cost = evaluate(all, field, c.shift, settings).cost;
     for (double s = g / 2; s >= settings.tolerance_cm; s /= 2) {
       bool moved = true;
       while (moved) {
@@ -87,7 +83,7 @@ BodyFit fit_on_body(const Eigen::MatrixX3f& points, const DistanceField& field, 
           for (double sign : {-1.0, 1.0}) {
             Eigen::Vector3d trial = c.shift;
             trial[axis] += sign * s;
-            const double cost = mean_cost(all, field, trial, settings);
+            const double cost = evaluate(all, field, trial, settings).cost;
             if (cost < c.cost - 1e-12) {
               c = {trial, cost};
               moved = true;
@@ -97,7 +93,7 @@ BodyFit fit_on_body(const Eigen::MatrixX3f& points, const DistanceField& field, 
     }
     if (c.cost < best.cost) best = c;
   }
-  return body_fit_at(points, field, best.shift, settings);
+  return evaluate(all, field, best.shift, settings);
 }
 
 }  // namespace nt::synth

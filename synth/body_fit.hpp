@@ -2,9 +2,10 @@
 #pragma once
 // Where on the body a garment hangs, from its surface alone: the shift that
 // brings its points as close to the body as they can come without entering
-// it. For a scan in a frame of its own (a scanner's origin, a person of
-// another height), so that a predicted pattern can still be sewn and draped
-// on the project's body where the garment was worn.
+// it. For a scan in a frame of its own (a scanner's origin), so that a
+// predicted pattern can still be sewn and draped on the project's body where
+// the garment was worn. A translation only: the scan must be turned Y up,
+// facing +Z, and in cm (pcl.align), and made for a body of this size.
 //
 //   nt::synth::BodyFit fit = nt::synth::fit_on_body(points_cm, body_model().field);
 //   // points_cm + fit.shift lies on the body; fit.cost is its mean cost per point
@@ -39,7 +40,7 @@ struct BodyFit {
   double inside_share = 0;                          // share of points more than 1 cm inside the body
 };
 
-// Throws std::invalid_argument for no points.
+// Throws std::invalid_argument for no points, or a point that is not finite.
 BodyFit fit_on_body(const Eigen::MatrixX3f& points, const DistanceField& field, const BodyFitSettings& settings = {});
 
 // The fit's cost and inside share of `points` shifted by `shift`, as fit_on_body measures them.

@@ -3,9 +3,9 @@
 // body by the project's simulator (synth/pattern_drape.hpp), as
 // configs/drape_patterns.yaml would, and the draped garment is compared with
 // the input (symmetric Chamfer distance, cm). The pattern is not changed.
-// Where the input is not in the body's frame (a scanner's origin, another
-// person), the garment is first placed on the body where its surface fits
-// best (synth/body_fit.hpp), and checked there.
+// Where the input is not in the body's frame (a scanner's origin), the
+// garment is first placed on the body where its surface fits best
+// (synth/body_fit.hpp), and checked there.
 #include "garment/errors.hpp"
 #include "garment/mesh_sampling.hpp"
 #include "garment/placement.hpp"
@@ -17,6 +17,7 @@
 #include "stages/synth/draped_mesh.hpp"
 #include "synth/body_fit.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <optional>
 #include <sstream>
@@ -86,31 +87,42 @@ class Refit : public Stage {
     }
   }
 
-  // The motion from the networks' frame to the frame the garment is draped in.
+  // The motion from the networks' frame to the frame the garment is draped
+  // in; says which in the packet's metadata "refit.placed" (and, where the fit
+  // ran, its metrics refit.fit_cost_cm and refit.fit_off_given_cm).
   Eigen::Isometry3d placement(Packet& packet) const {
     Eigen::Isometry3d given = Eigen::Isometry3d::Identity();
     if (packet.to_training) given = input_motion_cm(Eigen::Affine3d(*packet.to_training));
-    if (place_ == "as_given") return given;
-    const synth::DistanceField& field = body_.model().field;
-    const Eigen::MatrixX3f points = input_points(packet, kFitPoints);
-    const synth::BodyFit fit = synth::fit_on_body(points, field);
-    // As given, the points must be turned as the body is (Y up, facing +Z) and
-    // cost little more than where they fit best.
-    const synth::BodyFit as_given = synth::body_fit_at(
-        ((points * given.linear().cast<float>().transpose()).rowwise() +
-         given.translation().cast<float>().transpose()).eval(),
-        field, Eigen::Vector3d::Zero());
-    const bool upright = (given.linear() - Eigen::Matrix3d::Identity()).norm() < 1e-6;
-    const bool on_body = upright && as_given.cost <= fit.cost + kAsGivenSlackCm && as_given.inside_share < 0.05;
-    packet.metrics["refit.fit_cost_cm"] = fit.cost;
-    packet.metrics["refit.fit_off_given_cm"] = (fit.shift - given.translation()).norm();
-    char note[160];
-    if (place_ == "auto" && on_body) {
-      packet.metadata["refit.placed"] = "as given (the input lies on the body)";
+    if (place_ == "as_given") {
+      packet.metadata["refit.placed"] = "as given (place: as_given)";
       return given;
     }
+    Eigen::MatrixX3f points = input_points(packet, kFitPoints);
+    if (points.rows() > kFitPoints) {  // a cloud: every k-th point
+      const Eigen::Index k = (points.rows() + kFitPoints - 1) / kFitPoints;
+      Eigen::MatrixX3f every((points.rows() + k - 1) / k, 3);
+      for (Eigen::Index i = 0; i < every.rows(); ++i) every.row(i) = points.row(i * k);
+      points = std::move(every);
+    }
+    const synth::BodyFit fit = synth::fit_on_body(points, body_.model().field);
+    packet.metrics["refit.fit_cost_cm"] = fit.cost;
+    // As given, the input must be turned as the body is (Y up, facing +Z, to
+    // within a degree) and lie where its surface fits the body best, give or
+    // take what a loose garment leaves open (the test set's worst: 4.8 cm).
+    const double turned_deg = Eigen::AngleAxisd(given.linear()).angle() * 180 / M_PI;
+    if (turned_deg < 1) {
+      const double off = (fit.shift - given.translation()).norm();
+      packet.metrics["refit.fit_off_given_cm"] = off;
+      if (place_ == "auto" && off < kNearFitCm) {
+        packet.metadata["refit.placed"] = "as given (the input lies on the body)";
+        return given;
+      }
+    }
+    // One decimal, and no "-0.0".
+    auto cm = [](double v) { return std::round(v * 10) / 10 + 0.0; };
+    char note[160];
     std::snprintf(note, sizeof note, "on the body: the networks' frame shifted by (%.1f, %.1f, %.1f) cm",
-                  fit.shift.x(), fit.shift.y(), fit.shift.z());
+                  cm(fit.shift.x()), cm(fit.shift.y()), cm(fit.shift.z()));
     packet.metadata["refit.placed"] = note;
     return Eigen::Isometry3d(Eigen::Translation3d(fit.shift));
   }
@@ -120,12 +132,12 @@ class Refit : public Stage {
     const std::uint64_t seed = std::hash<std::string>{}(packet.id) + 1;
     if (packet.mesh && packet.mesh->faces.rows() > 0) return sample_surface(*packet.mesh, samples, seed).points;
     if (packet.cloud) return cloud_points(*packet.cloud);
-    throw StageError("no input mesh or cloud to compare the draped pattern with");
+    throw StageError("no input mesh or cloud to place and compare the draped pattern with");
   }
   static constexpr int kFitPoints = 2000;
-  // How much more than the best fit a garment may cost as given and still be
-  // taken to be on the body, cm per point.
-  static constexpr double kAsGivenSlackCm = 1.0;
+  // How far from where its surface fits the body best an upright input may
+  // lie and still be taken to be on the body already, cm.
+  static constexpr double kNearFitCm = 6.0;
 
   // Area-sampled both ways where the input is a mesh; its points where it is a cloud.
   Chamfer chamfer_to_input(const Packet& packet, const synth::PatternDrape& d,

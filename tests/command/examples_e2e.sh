@@ -12,11 +12,12 @@
 #   bash tests/command/examples_e2e.sh NEURALTAILOR WORK_DIR SOURCE_DIR [CONFIG]
 set -euo pipefail
 nt=$1 work=$2 src=$3 config=${4:-$3/configs/neuraltailor.yaml}
+checked=$(grep -q -- '- stage: post.refit' "$config" && echo 1 || echo 0)
 rm -rf "$work" && mkdir -p "$work"
 "$nt" run "$config" --input "$src/examples" --output "$work/out" --quiet
-python3 - "$src/examples" "$work/out" <<'PY'
+python3 - "$src/examples" "$work/out" "$checked" <<'PY'
 import json, os, sys
-examples, out = sys.argv[1:]
+examples, out, checked = sys.argv[1], sys.argv[2], sys.argv[3] == "1"
 right, rows = 0, []
 for t in sorted(os.listdir(examples)):
     truth = json.load(open(os.path.join(examples, t, "specification.json")))
@@ -36,7 +37,6 @@ assert right >= 6, "fewer than 6 of the 8 examples have the right panel count"
 # the hooded tee (a type training never saw) keeps a seam 0.9 cm open, as 3
 # of the 10 in the model card's test set do.
 sewn = []
-checked = "refit.sewn" in json.load(open(os.path.join(out, "tee", "tee_scan", "summary.json"))).get("metrics", {})
 for t in sorted(os.listdir(examples)) if checked else []:
     s = json.load(open(os.path.join(out, t, t + "_scan", "summary.json")))
     assert s["metadata"]["refit.placed"] == "as given (the input lies on the body)", (t, s["metadata"])
@@ -82,9 +82,10 @@ for v in plain turned; do
     $([ $v = turned ] && echo "--set pcl.align.up=+z --set pcl.align.front=-y")
 done
 grep -q "metres" "$work/turned.out/tee/tee_scan/summary.json" || { echo "the unit guess was not reported"; exit 1; }
-python3 - "$work/plain.out/tee/tee_scan" "$work/turned.out/tee/tee_scan" <<'PY'
+python3 - "$work/plain.out/tee/tee_scan" "$work/turned.out/tee/tee_scan" "$checked" <<'PY'
 import json, math, sys
-a, b = (json.load(open(d + "/specification.json"))["pattern"]["panels"] for d in sys.argv[1:])
+checked = sys.argv[3] == "1"
+a, b = (json.load(open(d + "/specification.json"))["pattern"]["panels"] for d in sys.argv[1:3])
 assert sorted(a) == sorted(b), (sorted(a), sorted(b))
 worst = max(abs(p - q) for name in a for u, v in zip(a[name]["vertices"], b[name]["vertices"]) for p, q in zip(u, v))
 print(f"largest vertex difference between the plain and the turned scan: {worst:.4f} cm")
@@ -117,9 +118,9 @@ def first_vertex(d):
 pa, pb = first_vertex(sys.argv[1]), first_vertex(sys.argv[2])
 expected = [pa[0] / 100 + 2, -pa[2] / 100 + 3, pa[1] / 100 + 0.5]
 assert max(abs(p - q) for p, q in zip(pb, expected)) < 0.01, (pb, expected)
-sa, sb = (json.load(open(d + "/summary.json")) for d in sys.argv[1:])
-if "refit.sewn" not in sa.get("metrics", {}):
+if not checked:
     sys.exit(0)
+sa, sb = (json.load(open(d + "/summary.json")) for d in sys.argv[1:3])
 assert sb["metadata"]["refit.placed"].startswith("on the body: "), sb["metadata"]
 assert sa["metrics"]["refit.sewn"] == sb["metrics"]["refit.sewn"] == 1, (sa["metadata"], sb["metadata"])
 ca, cb = sa["metrics"]["refit.chamfer_cm"], sb["metrics"]["refit.chamfer_cm"]

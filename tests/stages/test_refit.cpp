@@ -14,6 +14,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 namespace fs = std::filesystem;
 
 namespace nt {
@@ -93,43 +95,73 @@ TEST(Refit, APanelThatCannotBeMeshedIsAPatternThatCannotBeSewn) {
   EXPECT_THROW(refit("must_sew: true").run(strict), StageError);
 }
 
-// The skirt as pcl.align leaves a scan from a scanner's frame: Z up, in
-// metres, and (2, 3, 0.5) m off the origin. The mesh and the pattern are in
-// the networks' frame (centred), and to_training says how the scan got there.
-Packet skirt_from_a_scanner() {
+// The skirt as pcl.align leaves a scan from a scanner's frame: the mesh and
+// the pattern in the networks' frame (centred), and to_training saying how
+// the scan got there, for scanner = R * body * cm_to_unit + offset.
+Packet skirt_from_a_scanner(const Eigen::Matrix3d& r, double cm_to_unit, const Eigen::Vector3d& offset) {
   Packet p = skirt_packet();
   const Eigen::RowVector3f mean = p.mesh->vertices.colwise().mean();
   p.mesh->vertices.rowwise() -= mean;
   const Eigen::Vector3d centroid = mean.transpose().cast<double>();
   move_pattern(*p.pattern, Eigen::Matrix3d::Identity(), -centroid);
-  // scanner = R * body / 100 + offset, with R taking +Y (up) to +Z.
-  Eigen::Matrix3d r;
-  r << 1, 0, 0, 0, 0, -1, 0, 1, 0;
-  const Eigen::Vector3d offset(2, 3, 0.5);
   Eigen::Affine3d to_training = Eigen::Affine3d::Identity();
-  to_training.linear() = 100 * r.transpose();
-  to_training.translation() = -100 * r.transpose() * offset - centroid;
+  to_training.linear() = r.transpose() / cm_to_unit;
+  to_training.translation() = -r.transpose() * offset / cm_to_unit - centroid;
   p.to_training = to_training.matrix();
   return p;
 }
 
+// Z up (R takes +Y to +Z), in metres, (2, 3, 0.5) m off the origin.
+Packet skirt_from_a_z_up_scanner() {
+  Eigen::Matrix3d r;
+  r << 1, 0, 0, 0, 0, -1, 0, 1, 0;
+  return skirt_from_a_scanner(r, 0.01, Eigen::Vector3d(2, 3, 0.5));
+}
+
 TEST(Refit, AGarmentFromAScannersFrameIsCheckedWhereItFitsTheBody) {
-  Packet p = skirt_from_a_scanner();
+  Packet p = skirt_from_a_z_up_scanner();
   refit("").run(p);
   EXPECT_EQ(p.metadata.at("refit.placed").rfind("on the body: ", 0), 0u) << p.metadata.at("refit.placed");
   EXPECT_EQ(p.metrics.at("refit.sewn"), 1) << p.metadata.at("refit.sewn");
   EXPECT_LT(p.metrics.at("refit.chamfer_cm"), 1.5);  // as close as in the body's own frame
+  EXPECT_EQ(p.metrics.count("refit.fit_off_given_cm"), 0u);  // turned: no distance between the frames to give
   // Draped where the scanner put it, it falls: the check before it could place.
-  Packet as_given = skirt_from_a_scanner();
+  Packet as_given = skirt_from_a_z_up_scanner();
   refit("place: as_given").run(as_given);
+  EXPECT_EQ(as_given.metadata.at("refit.placed"), "as given (place: as_given)");
   EXPECT_EQ(as_given.metrics.at("refit.sewn"), 0);
   EXPECT_NE(as_given.metadata.at("refit.sewn").find("fell to the floor"), std::string::npos)
       << as_given.metadata.at("refit.sewn");
-  // In the body's frame, auto keeps the input's own placement.
+}
+
+TEST(Refit, AnUprightGarmentIsCheckedAsGivenOnlyWhereItLiesOnTheBody) {
+  // In the body's frame, auto keeps the input's own placement ...
   Packet plain = skirt_packet();
   refit("").run(plain);
   EXPECT_EQ(plain.metadata.at("refit.placed"), "as given (the input lies on the body)");
   EXPECT_LT(plain.metrics.at("refit.fit_off_given_cm"), 2.0);
+  // ... and on_body finds the same place by itself.
+  Packet fitted = skirt_packet();
+  refit("place: on_body").run(fitted);
+  EXPECT_EQ(fitted.metadata.at("refit.placed").rfind("on the body: ", 0), 0u);
+  EXPECT_EQ(fitted.metrics.at("refit.sewn"), 1) << fitted.metadata.at("refit.sewn");
+  EXPECT_NEAR(fitted.metrics.at("refit.chamfer_cm"), plain.metrics.at("refit.chamfer_cm"), 0.5);
+  // Upright, in cm, but 2.5 m off to the side and 1 m up: far from the body,
+  // where every point costs the most there is, whatever the fit costs.
+  Packet far = skirt_from_a_scanner(Eigen::Matrix3d::Identity(), 1, Eigen::Vector3d(250, 100, -40));
+  refit("").run(far);
+  EXPECT_EQ(far.metadata.at("refit.placed").rfind("on the body: ", 0), 0u) << far.metadata.at("refit.placed");
+  EXPECT_GT(far.metrics.at("refit.fit_off_given_cm"), 200);
+  EXPECT_EQ(far.metrics.at("refit.sewn"), 1) << far.metadata.at("refit.sewn");
+  EXPECT_LT(far.metrics.at("refit.chamfer_cm"), 1.5);
+  // So is a garment that fits the body nowhere well (the skirt made 1.8
+  // times larger): far away, it costs hardly more than where it fits best,
+  // and is still not taken to lie on the body.
+  Packet loose = skirt_from_a_scanner(Eigen::Matrix3d::Identity(), 1, Eigen::Vector3d(250, 100, -40));
+  loose.mesh->vertices *= 1.8f;
+  refit("").run(loose);
+  EXPECT_GT(loose.metrics.at("refit.fit_cost_cm"), 5.0);  // within 1 of the most a point costs (6)
+  EXPECT_EQ(loose.metadata.at("refit.placed").rfind("on the body: ", 0), 0u) << loose.metadata.at("refit.placed");
 }
 
 TEST(BodyFit, FindsWhereAGarmentWasWornFromItsSurfaceAlone) {
@@ -149,6 +181,11 @@ TEST(BodyFit, FindsWhereAGarmentWasWornFromItsSurfaceAlone) {
     for (const Eigen::Vector3d& off : {Eigen::Vector3d(0, -5, 0), Eigen::Vector3d(5, 0, 0), Eigen::Vector3d(0, 0, -5)})
       EXPECT_GT(synth::body_fit_at(worn, field, off).cost, worn_cost + 0.5) << example << " moved by " << off.transpose();
   }
+  // No points, or a point that is not a number, cannot be placed.
+  EXPECT_THROW(synth::fit_on_body(Eigen::MatrixX3f(0, 3), field), std::invalid_argument);
+  Eigen::MatrixX3f broken = Eigen::MatrixX3f::Zero(10, 3);
+  broken(4, 1) = std::numeric_limits<float>::quiet_NaN();
+  EXPECT_THROW(synth::fit_on_body(broken, field), std::invalid_argument);
 }
 
 }  // namespace
