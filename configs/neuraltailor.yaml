@@ -48,6 +48,8 @@ pipeline:
   - stage: post.refit
     with: {edge_cm: 1.75, cache: ../cache/body}
   # Where the fit check failed: the parts-and-outfits model, then the outfit model.
+  # Each fallback pipeline ends with its own post.refit (configs/fallback/),
+  # which `--set post.refit.OPTION=...` does not reach: set it there too.
   - stage: post.fallback
     with:
       pipelines: [fallback/neuraltailor_parts_outfits.yaml, fallback/neuraltailor_outfits.yaml]
