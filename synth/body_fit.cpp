@@ -29,6 +29,16 @@ Eigen::MatrixX3d checked(const Eigen::MatrixX3f& points) {
   return points.cast<double>();
 }
 
+// At most `count` of `points`, evenly: every k-th.
+Eigen::MatrixX3d thinned(const Eigen::MatrixX3d& points, int count) {
+  const Eigen::Index n = std::max(1, count);
+  if (points.rows() <= n) return points;
+  const Eigen::Index k = (points.rows() + n - 1) / n;
+  Eigen::MatrixX3d every((points.rows() + k - 1) / k, 3);
+  for (Eigen::Index i = 0; i < every.rows(); ++i) every.row(i) = points.row(i * k);
+  return every;
+}
+
 struct Cell {
   Eigen::Vector3d shift;
   double cost;
@@ -38,16 +48,13 @@ struct Cell {
 
 BodyFit body_fit_at(const Eigen::MatrixX3f& points, const DistanceField& field, const Eigen::Vector3d& shift,
                     const BodyFitSettings& settings) {
-  return evaluate(checked(points), field, shift, settings);
+  return evaluate(thinned(checked(points), settings.fit_points), field, shift, settings);
 }
 
 BodyFit fit_on_body(const Eigen::MatrixX3f& points, const DistanceField& field, const BodyFitSettings& settings) {
-  const Eigen::MatrixX3d all = checked(points);
+  const Eigen::MatrixX3d all = thinned(checked(points), settings.fit_points);
   const Eigen::RowVector3d centroid = all.colwise().mean();
-  // An even subsample for the grid: every k-th point.
-  const Eigen::Index step = std::max<Eigen::Index>(1, all.rows() / std::max(1, settings.coarse_points));
-  Eigen::MatrixX3d coarse((all.rows() + step - 1) / step, 3);
-  for (Eigen::Index i = 0, r = 0; i < all.rows(); i += step, ++r) coarse.row(r) = all.row(i);
+  const Eigen::MatrixX3d coarse = thinned(all, settings.coarse_points);
 
   // Shifts that put the centroid anywhere within the body's height, and near
   // its middle across and front to back.
@@ -63,7 +70,7 @@ BodyFit fit_on_body(const Eigen::MatrixX3f& points, const DistanceField& field, 
       }
   std::sort(cells.begin(), cells.end(), [](const Cell& a, const Cell& b) { return a.cost < b.cost; });
 
-  // The best cells at least two steps apart, each refined on all points.
+  // The best cells at least two steps apart, each refined on the larger subsample.
   std::vector<Cell> starts;
   for (const Cell& c : cells) {
     if (static_cast<int>(starts.size()) >= settings.starts) break;

@@ -16,7 +16,8 @@
 // garment touches the body where it is held (a waist, shoulders, a crotch),
 // and shifted any way from there it either stands off or goes in, so the
 // minimum is where it was worn. A coarse grid over the body's bounds on a
-// subsample of the points, then a pattern search from the best few on all.
+// subsample of the points, then a pattern search from the best few on a
+// larger one.
 
 #include "synth/collision.hpp"
 
@@ -30,7 +31,8 @@ struct BodyFitSettings {
   double grid_cm = 3;          // coarse grid step
   double side_range_cm = 15;   // how far the centroid may lie off the body's centre in X and Z
   double tolerance_cm = 0.1;   // pattern search stops at this step
-  int coarse_points = 256;     // subsample for the grid
+  int coarse_points = 256;     // subsample for the grid (at most this many, every k-th point)
+  int fit_points = 2000;       // subsample for the pattern search: a cloud of 100,000 points fits no better
   int starts = 6;              // best grid cells refined
 };
 

@@ -51,7 +51,9 @@ class Refit : public Stage {
   void run(Packet& packet) const override {
     // In the input's frame, in cm, as io.write_pattern writes it, where that is
     // the body's; else shifted from the networks' frame to where it fits the body.
-    const Eigen::Isometry3d to_input = placement(packet);
+    // The input's surface, for the fit on the body and the Chamfer distance.
+    const Eigen::MatrixX3f on_input = input_points(packet);
+    const Eigen::Isometry3d to_input = placement(packet, on_input);
     Pattern placed = *packet.pattern;
     move_pattern(placed, to_input.linear(), to_input.translation());
 
@@ -76,7 +78,7 @@ class Refit : public Stage {
     }
     if (drape && drape->result.finite) {
       const synth::PatternDrape& d = *drape;
-      const Chamfer c = chamfer_to_input(packet, d, to_input);
+      const Chamfer c = chamfer_to_input(packet, d, on_input, to_input);
       packet.metrics["refit.chamfer_cm"] = c.symmetric();
       packet.metrics["refit.input_to_draped_cm"] = c.a_to_b;
       packet.metrics["refit.draped_to_input_cm"] = c.b_to_a;
@@ -90,19 +92,12 @@ class Refit : public Stage {
   // The motion from the networks' frame to the frame the garment is draped
   // in; says which in the packet's metadata "refit.placed" (and, where the fit
   // ran, its metrics refit.fit_cost_cm and refit.fit_off_given_cm).
-  Eigen::Isometry3d placement(Packet& packet) const {
+  Eigen::Isometry3d placement(Packet& packet, const Eigen::MatrixX3f& points) const {
     Eigen::Isometry3d given = Eigen::Isometry3d::Identity();
     if (packet.to_training) given = input_motion_cm(Eigen::Affine3d(*packet.to_training));
     if (place_ == "as_given") {
       packet.metadata["refit.placed"] = "as given (place: as_given)";
       return given;
-    }
-    Eigen::MatrixX3f points = input_points(packet, kFitPoints);
-    if (points.rows() > kFitPoints) {  // a cloud: every k-th point
-      const Eigen::Index k = (points.rows() + kFitPoints - 1) / kFitPoints;
-      Eigen::MatrixX3f every((points.rows() + k - 1) / k, 3);
-      for (Eigen::Index i = 0; i < every.rows(); ++i) every.row(i) = points.row(i * k);
-      points = std::move(every);
     }
     const synth::BodyFit fit = synth::fit_on_body(points, body_.model().field);
     packet.metrics["refit.fit_cost_cm"] = fit.cost;
@@ -128,28 +123,25 @@ class Refit : public Stage {
   }
   // The input's surface in the networks' frame: area-sampled where it is a
   // mesh, its points where it is a cloud.
-  static Eigen::MatrixX3f input_points(const Packet& packet, int samples) {
-    const std::uint64_t seed = std::hash<std::string>{}(packet.id) + 1;
-    if (packet.mesh && packet.mesh->faces.rows() > 0) return sample_surface(*packet.mesh, samples, seed).points;
+  Eigen::MatrixX3f input_points(const Packet& packet) const {
+    const std::uint64_t seed = std::hash<std::string>{}(packet.id);
+    if (packet.mesh && packet.mesh->faces.rows() > 0) return sample_surface(*packet.mesh, samples_, seed).points;
     if (packet.cloud) return cloud_points(*packet.cloud);
     throw StageError("no input mesh or cloud to place and compare the draped pattern with");
   }
-  static constexpr int kFitPoints = 2000;
   // How far from where its surface fits the body best an upright input may
   // lie and still be taken to be on the body already, cm.
   static constexpr double kNearFitCm = 6.0;
 
   // Area-sampled both ways where the input is a mesh; its points where it is a cloud.
-  Chamfer chamfer_to_input(const Packet& packet, const synth::PatternDrape& d,
+  Chamfer chamfer_to_input(const Packet& packet, const synth::PatternDrape& d, const Eigen::MatrixX3f& on_input,
                            const Eigen::Isometry3d& to_input) const {
     const Mesh draped = draped_mesh(d);
     const std::uint64_t seed = std::hash<std::string>{}(packet.id);
     const Eigen::MatrixX3f on_draped = sample_surface(draped, samples_, seed).points;
-    Eigen::MatrixX3f on_input = input_points(packet, samples_);
     const Eigen::Matrix3f linear = to_input.linear().cast<float>();
     const Eigen::RowVector3f shift = to_input.translation().cast<float>().transpose();
-    on_input = ((on_input * linear.transpose()).rowwise() + shift).eval();
-    return chamfer_distance(on_input, on_draped);
+    return chamfer_distance(((on_input * linear.transpose()).rowwise() + shift).eval(), on_draped);
   }
 };
 
