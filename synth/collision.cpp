@@ -11,6 +11,7 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <limits>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -177,11 +178,18 @@ DistanceField DistanceField::build_cached(const Vertices& vertices, const Triang
 }
 
 double DistanceField::distance(const Eigen::Vector3d& p) const {
-  Eigen::Vector3d unused;
-  return distance(p, unused);
+  return sample(p, nullptr, -std::numeric_limits<double>::infinity());
 }
 
 double DistanceField::distance(const Eigen::Vector3d& p, Eigen::Vector3d& gradient) const {
+  return sample(p, &gradient, std::numeric_limits<double>::infinity());
+}
+
+double DistanceField::distance_within(const Eigen::Vector3d& p, double limit, Eigen::Vector3d& gradient) const {
+  return sample(p, &gradient, limit);
+}
+
+double DistanceField::sample(const Eigen::Vector3d& p, Eigen::Vector3d* gradient, double gradient_below) const {
   // Outside the grid: the clamped point's value plus the distance to the grid.
   Eigen::Vector3d q = (p - origin_) / h_;
   Eigen::Vector3d clamped;
@@ -200,20 +208,24 @@ double DistanceField::distance(const Eigen::Vector3d& p, Eigen::Vector3d& gradie
   const double x2 = c001 + t[0] * (c101 - c001), x3 = c011 + t[0] * (c111 - c011);
   const double y0 = x0 + t[1] * (x1 - x0), y1 = x2 + t[1] * (x3 - x2);
   double d = y0 + t[2] * (y1 - y0);
-  const double dx0 = c100 - c000, dx1 = c110 - c010, dx2 = c101 - c001, dx3 = c111 - c011;
-  const double gx = (1 - t[2]) * (dx0 + t[1] * (dx1 - dx0)) + t[2] * (dx2 + t[1] * (dx3 - dx2));
-  const double gy = (1 - t[2]) * (x1 - x0) + t[2] * (x3 - x2);
-  const double gz = y1 - y0;
-  gradient = Eigen::Vector3d(gx, gy, gz);
   // Inside the grid (nearly always) no square root: it is on the cloth
   // solver's critical path.
   const Eigen::Vector3d away = (q - clamped) * h_;
-  if (const double outside2 = away.squaredNorm(); outside2 > 0) {
-    d += std::sqrt(outside2);
-    gradient = away;
+  const double outside2 = away.squaredNorm();
+  if (outside2 > 0) d += std::sqrt(outside2);
+  // The gradient only where it is asked for: the cloth solver needs it only
+  // where a vertex touches.
+  if (!gradient || d >= gradient_below) return d;
+  Eigen::Vector3d& g = *gradient;
+  if (outside2 > 0) {
+    g = away;
+  } else {
+    const double dx0 = c100 - c000, dx1 = c110 - c010, dx2 = c101 - c001, dx3 = c111 - c011;
+    g = Eigen::Vector3d((1 - t[2]) * (dx0 + t[1] * (dx1 - dx0)) + t[2] * (dx2 + t[1] * (dx3 - dx2)),
+                        (1 - t[2]) * (x1 - x0) + t[2] * (x3 - x2), y1 - y0);
   }
-  const double norm = gradient.norm();
-  gradient = norm > 1e-12 ? Eigen::Vector3d(gradient / norm) : Eigen::Vector3d::UnitY();
+  const double norm = g.norm();
+  g = norm > 1e-12 ? Eigen::Vector3d(g / norm) : Eigen::Vector3d::UnitY();
   return d;
 }
 

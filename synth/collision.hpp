@@ -43,6 +43,10 @@ class DistanceField {
   double distance(const Eigen::Vector3d& p) const;
   // Also the unit gradient (the outward normal near the surface).
   double distance(const Eigen::Vector3d& p, Eigen::Vector3d& gradient) const;
+  // The distance, and the gradient only where the distance is below `limit`
+  // (else `gradient` is left as it is): a collision test needs the normal
+  // only where a point touches.
+  double distance_within(const Eigen::Vector3d& p, double limit, Eigen::Vector3d& gradient) const;
 
   // Bounds of the mesh the field was built from (min row 0, max row 1).
   const Eigen::Matrix<double, 2, 3>& mesh_bounds() const { return mesh_bounds_; }
@@ -54,6 +58,7 @@ class DistanceField {
   static DistanceField load(const std::filesystem::path& file);
 
  private:
+  double sample(const Eigen::Vector3d& p, Eigen::Vector3d* gradient, double gradient_below) const;
   float node(int i, int j, int k) const { return values_[(static_cast<std::size_t>(k) * n_.y() + j) * n_.x() + i]; }
   Eigen::Vector3d origin_{0, 0, 0};
   double h_ = 1;

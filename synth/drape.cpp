@@ -144,20 +144,31 @@ class Simulation {
   }
 
  private:
-  // One substep: gravity (ramped in after sewing), stretch with the seams
-  // pulling each pair no farther apart than a shrinking fraction of its start
-  // distance, bending, collision, and the velocities from the positions.
+  // One substep: the last one's velocities from its positions, gravity
+  // (ramped in after sewing), stretch with the seams pulling each pair no
+  // farther apart than a shrinking fraction of its start distance, bending,
+  // collision.
   void substep(bool sewing) {
     time_ += h_;
     if (!sewing) gravity_time_ += h_;
     const double g = s_.gravity_cm_s2 * std::min(1.0, gravity_time_ / std::max(s_.gravity_ramp_s, 1e-9));
     const Vec gravity_step(0, -g * h_, 0);
     const double decay = std::exp(-s_.damping_per_s * h_);
+    // The velocities of the last substep are taken from its positions here,
+    // in the same pass as this one's prediction: one pass over the vertices
+    // instead of two.
+    const double inverse_h = 1 / h_, max_speed2 = s_.max_speed_cm_s * s_.max_speed_cm_s;
     for (std::size_t i = 0; i < n_; ++i) {
+      if (velocities_pending_) {
+        v_[i] = (x_[i] - previous_[i]) * inverse_h;
+        const double speed2 = v_[i].squaredNorm();
+        if (speed2 > max_speed2) v_[i] *= std::sqrt(max_speed2 / speed2);
+      }
       v_[i] = (v_[i] + gravity_step) * decay;
       previous_[i] = x_[i];
       x_[i] += h_ * v_[i];
     }
+    velocities_pending_ = true;
     const double closing = std::max(0.0, 1 - time_ / std::max(s_.stitch_ramp_s, 1e-9));
     for (int k = 0; k < s_.stretch_iterations; ++k) {
       // The same order every substep: alternating it between substeps resonates.
@@ -169,12 +180,8 @@ class Simulation {
     // The seams have the last word: where the body pinches them (armpits,
     // crotch) collision alone would hold a pair apart by twice the thickness.
     for (const Link& st : stitches_) project(x_, st, closing * st.rest, true);
-    const double inverse_h = 1 / h_, max_speed2 = s_.max_speed_cm_s * s_.max_speed_cm_s;
-    for (std::size_t i = 0; i < n_; ++i) {
-      v_[i] = (x_[i] - previous_[i]) * inverse_h;
-      const double speed2 = v_[i].squaredNorm();
-      if (speed2 > max_speed2) v_[i] *= std::sqrt(max_speed2 / speed2);
-    }
+    // The velocities, (x - previous) / h clamped to max_speed, follow at the
+    // start of the next substep.
   }
 
   // Speed over whole frames since `start`, `frames` ago (a vertex jittering
@@ -206,7 +213,7 @@ class Simulation {
       clearance_[i] -= (x_[i] - from[i]).cwiseAbs().sum();
       if (clearance_[i] > 0) continue;
       Vec normal;
-      const double d = collider_.distance(x_[i], normal);
+      const double d = collider_.distance_within(x_[i], s_.thickness_cm, normal);
       clearance_[i] = d - s_.thickness_cm;
       if (d >= s_.thickness_cm) continue;
       const double push = s_.thickness_cm - d;
@@ -238,6 +245,7 @@ class Simulation {
   std::vector<Link> stitches_;
   std::vector<double> initial_y_;  // as placed
   double initial_top_ = -1e30, time_ = 0, gravity_time_ = 0;
+  bool velocities_pending_ = false;  // the last substep's velocities are still to be taken from its positions
 };
 
 }  // namespace
