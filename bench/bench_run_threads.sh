@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: BSD-3-Clause
 # `run` throughput over a folder of scans with 1 and 2 runner threads, at
-# --batch 1 and 16, in one run, as a table of scans/s (model loading included:
-# it is what a user waits for).
+# --batch 1 and 16, in one run, as a table of scans/s to three significant
+# digits (model loading included: it is what a user waits for).
 #
 #   bash bench/bench_run_threads.sh build/apps/neuraltailor [CONFIG [COPIES]]
 #
@@ -25,12 +25,12 @@ for threads in 1 2; do
     "$nt" run "$config" --input "$work/in" --output "$out" --threads "$threads" --batch "$batch" --quiet 2> "$work/log" \
       || { cat "$work/log"; exit 1; }
     end=$(date +%s.%N)
-    rate[$threads,$batch]=$(python3 -c "print(f'{$scans / ($end - $start):.1f}')")
+    rate[$threads,$batch]=$(python3 -c "print(f'{$scans / ($end - $start):.3g}')")
     # The runner's own time (run_report.json): the scans, without the
     # process's start (loading libtorch, about 0.85 s here).
     inner[$threads,$batch]=$(python3 - "$out/run_report.json" "$scans" <<'PY'
 import json, sys
-print(f"{int(sys.argv[2]) / json.load(open(sys.argv[1]))['seconds']:.1f}")
+print(f"{int(sys.argv[2]) / json.load(open(sys.argv[1]))['seconds']:.3g}")
 PY
 )
   done

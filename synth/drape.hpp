@@ -21,7 +21,8 @@
 // each other.
 // Timing (one core, CPU time; bench/drape_table.cpp, bench/results_drape.md):
 // 0.38 s per garment on average over the 19 garment types, 0.18 to 0.58 s,
-// with the AVX-512 link projections (synth/drape_links.hpp; 0.44 s without).
+// with the AVX-512 link projections (synth/drape_links.hpp; 0.44 s without),
+// on the CPU of 2026-12-17; 0.47 to 0.53 s on an AMD EPYC host (0.69 without).
 // Stops when, after sewing and the gravity ramp, (nearly) no vertex moved
 // faster than rest_speed over the last two frames (a vertex flipping between
 // two places frame by frame is at rest) and every seam is within the stitch
