@@ -74,6 +74,30 @@ TEST(DrapeField, GradientIsTheOutwardNormal) {
   EXPECT_GT(n.x(), 0.8);
 }
 
+// The collision test's query: the same distance as distance(), the normal
+// only below the limit (else the caller's vector is left as it was), and
+// then the same normal as distance() gives, inside the grid and outside it.
+TEST(DrapeField, TheNormalIsGivenOnlyBelowTheLimit) {
+  const DistanceField& f = body_field();
+  const Landmarks& lm = default_landmarks();
+  const Eigen::Vector3d sentinel(7, 8, 9);
+  const std::vector<Eigen::Vector3d> points = {
+      {0, lm.waist_height, lm.waist_center_z + lm.waist_depth / 2 + 0.2},  // just in front of the belly
+      {0, lm.waist_height, lm.waist_center_z},                              // inside
+      {lm.hip_width / 2 + 2, lm.hip_height, lm.hip_center_z},              // 2 cm beside the hip
+      {0, lm.head_top + 500, 0}};                                           // far outside the grid
+  for (const Eigen::Vector3d& p : points) {
+    Eigen::Vector3d expected;
+    const double d = f.distance(p, expected);
+    Eigen::Vector3d n = sentinel;
+    EXPECT_EQ(f.distance_within(p, d - 0.01, n), d) << p.transpose();
+    EXPECT_EQ(n, sentinel) << "a normal was computed above the limit at " << p.transpose();
+    EXPECT_EQ(f.distance_within(p, d + 0.01, n), d) << p.transpose();
+    EXPECT_EQ(n, expected) << p.transpose();
+    EXPECT_EQ(f.distance(p), d) << p.transpose();
+  }
+}
+
 TEST(DrapeField, BoxDistancesAndFileRoundTrip) {
   Vertices v;
   Triangles t;
