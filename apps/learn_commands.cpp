@@ -369,8 +369,8 @@ Pipeline eval_pipeline(const EvalPlan& plan) {
   // The fallback pipelines keep their own models: the tables would mix theirs in.
   if (has_fallback && !own_model)
     std::fprintf(stderr,
-                 "eval: %s has post.fallback, whose pipelines predict again with their own models where the fit "
-                 "check fails: the tables mix their patterns with %s's (--config configs/neuraltailor_fast.yaml "
+                 "eval: %s has post.fallback, whose pipelines predict again with their own models (where the fit "
+                 "check fails, or for a second opinion): the tables mix their patterns with %s's (--config configs/neuraltailor_fast.yaml "
                  "measures %s alone)\n",
                  plan.config.string().c_str(), plan.model.string().c_str(), plan.model.string().c_str());
   if (plan.noise_sigma_cm > 0) {

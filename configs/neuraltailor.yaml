@@ -47,11 +47,17 @@ pipeline:
   # The fit check, on the pattern as it will be written.
   - stage: post.refit
     with: {edge_cm: 1.75, cache: ../cache/body}
-  # Where the fit check failed: the parts-and-outfits model, then the outfit model.
-  # Each fallback pipeline ends with its own post.refit (configs/fallback/),
-  # which `--set post.refit.OPTION=...` does not reach: set it there too.
+  # A second opinion: the parts-and-outfits model (trained on garments with a
+  # component taken away and on two garments worn together) reads every input
+  # too. Where it reads other panel classes than the first model, the garment is
+  # likely unlike the first model's training types, and its pattern is kept if
+  # it sews. Where the fit check failed: the parts-and-outfits model, then the
+  # outfit model. Each fallback pipeline ends with its own post.refit
+  # (configs/fallback/), which `--set post.refit.OPTION=...` does not reach: set
+  # it there too.
   - stage: post.fallback
     with:
+      choose: disagreement
       pipelines: [fallback/neuraltailor_parts_outfits.yaml, fallback/neuraltailor_outfits.yaml]
   - stage: io.write_pattern
     with: {formats: [json, svg, dxf, obj, attention, summary], source: prediction}

@@ -6,6 +6,7 @@
 #include "pipeline/registry.hpp"
 #include "pipeline/suggest.hpp"
 
+#include <algorithm>
 #include <map>
 
 namespace nt {
@@ -224,12 +225,15 @@ std::string in_context(const Stage& stage, const Packet& packet, std::string mes
 
 }  // namespace
 
-void Pipeline::run(Packet& packet) const {
-  for (const auto& s : stages_) {
+void Pipeline::run(Packet& packet) const { run(packet, 0, stages_.size()); }
+
+void Pipeline::run(Packet& packet, size_t begin, size_t end) const {
+  for (size_t i = begin; i < std::min(end, stages_.size()); ++i) {
+    const Stage& stage = *stages_[i].stage;
     try {
-      s.stage->run(packet);
+      stage.run(packet);
     } catch (const std::exception& e) {
-      throw StageError(in_context(*s.stage, packet, error_text(e)));
+      throw StageError(in_context(stage, packet, error_text(e)));
     }
   }
 }

@@ -51,6 +51,8 @@ class Pipeline {
 
   // Every stage in order on one packet. An exception names the stage that threw.
   void run(Packet& packet) const;
+  // Stages [begin, end) in order on one packet (the first ones, then the rest).
+  void run(Packet& packet, size_t begin, size_t end) const;
   // Every stage in order on a batch, each stage seeing the packets that have not
   // failed so far. Returns one error per packet ("stage: message"), empty for
   // those that went through.

@@ -7,7 +7,13 @@
 // so the cost is paid only where the first prediction failed. When no
 // alternative sews either, the first prediction stays, with its warning.
 // With `choose: closest` every alternative runs, and of the patterns that sew
-// the one whose drape lies closest to the input is kept.
+// the one whose drape lies closest to the input is kept. With `choose:
+// disagreement` the first alternative predicts every input too (its networks
+// only, its fit check where it matters): where its panel classes differ from
+// the first prediction's, the two models disagree about what garment this is,
+// and its pattern is kept if it sews. The default pipeline uses this to let
+// the model trained on parts and outfits answer for garments unlike the first
+// model's training types, and the first model everywhere else.
 //
 //   - stage: post.refit
 //   - stage: post.fallback
@@ -32,6 +38,22 @@ namespace {
 // nn.decode_panels' warnings): they go with the pattern they describe.
 bool about_the_prediction(const std::string& warning) {
   return warning.rfind("refit:", 0) == 0 || warning.rfind("panel ", 0) == 0;
+}
+
+// The panel classes of a prediction, in order (nn.decode_panels names each panel by its class).
+std::vector<std::string> class_set(const Packet& packet) {
+  std::vector<std::string> classes;
+  if (packet.pattern)
+    for (const Panel& panel : packet.pattern->panels)
+      classes.push_back(panel.panel_class.empty() ? panel.name : panel.panel_class);
+  std::sort(classes.begin(), classes.end());
+  return classes;
+}
+
+std::string joined(const std::vector<std::string>& words) {
+  std::string text;
+  for (const auto& w : words) text += (text.empty() ? "" : ", ") + w;
+  return text;
 }
 
 bool sewn(const Packet& packet) {
@@ -64,10 +86,12 @@ class Fallback : public Stage {
           "Config files (relative to this file) of the alternatives, in order; each runs from the aligned cloud "
           "and must end with post.refit")
         .must_exist();
-    p.add_choice("choose", &choose_, "first_sewn", {"first_sewn", "closest"},
+    p.add_choice("choose", &choose_, "first_sewn", {"first_sewn", "closest", "disagreement"},
                  "first_sewn: only where the pattern cannot be sewn, the first alternative whose pattern sews; "
                  "closest: every alternative runs, and of the patterns that sew (the first one included) the one "
-                 "whose drape lies closest to the input (Chamfer) is kept");
+                 "whose drape lies closest to the input (Chamfer) is kept; disagreement: the first alternative "
+                 "predicts every input, and where its panel classes differ from the first prediction's its pattern "
+                 "is kept if it sews (otherwise as first_sewn)");
   }
 
   void prepare() override {
@@ -95,7 +119,8 @@ class Fallback : public Stage {
 
   Needs needs() const override { return Data::Stitches; }
 
-  // The packet as it was before the prediction, predicted again by pipeline i.
+  // The packet as it was before the prediction, predicted again by pipeline i
+  // up to its fit check (its last stage), which check_fit then runs.
   Packet predict_again(const Packet& packet, size_t i) const {
     Packet again = packet;
     again.codes.resize(0, 0);
@@ -105,8 +130,12 @@ class Fallback : public Stage {
     again.warnings.clear();
     erase_refit(again.metrics);
     erase_refit(again.metadata);
-    pipelines_[i].run(again);
+    pipelines_[i].run(again, 0, pipelines_[i].stages().size() - 1);
     return again;
+  }
+  void check_fit(Packet& again, size_t i) const {
+    const size_t last = pipelines_[i].stages().size() - 1;
+    pipelines_[i].run(again, last, last + 1);
   }
 
   // `chosen` replaces `packet`, keeping the warnings that were not about the prediction.
@@ -125,19 +154,51 @@ class Fallback : public Stage {
     if (!packet.metrics.count("refit.sewn"))
       throw StageError("no fit check to act on: put post.refit before post.fallback");
     const bool closest = choose_ == "closest";
+    std::vector<std::string> tried;
+    // disagreement: the first alternative's prediction, before its fit check.
+    std::optional<Packet> second;
+    size_t start = 0;
+    if (choose_ == "disagreement") {
+      const std::string name = files_[0].filename().string();
+      try {
+        second.emplace(predict_again(packet, 0));
+        const std::vector<std::string> first_classes = class_set(packet), second_classes = class_set(*second);
+        if (second_classes != first_classes) {
+          check_fit(*second, 0);
+          if (sewn(*second)) {
+            adopt(packet, std::move(*second), 0,
+                  name + " reads other panel classes (" + joined(second_classes) + " against " +
+                      joined(first_classes) + ") and its pattern sews");
+            return;
+          }
+          tried.push_back(name + " reads other panel classes but cannot be sewn either");
+          second.reset();
+          start = 1;
+        }
+      } catch (const std::exception& e) {
+        tried.push_back(name + " failed: " + error_text(e));
+        second.reset();
+        start = 1;
+      }
+      if (sewn(packet)) {
+        packet.metadata["fallback"] = start == 0 ? "not needed: " + name + " reads the same panel classes"
+                                                 : "kept: " + tried.back();
+        return;
+      }
+    }
     if (!closest && sewn(packet)) {
       packet.metadata["fallback"] = "not needed";
       return;
     }
-    std::vector<std::string> tried;
     std::optional<Packet> best;
     size_t best_index = 0;
     double best_cm = sewn(packet) ? chamfer_cm(packet) : std::numeric_limits<double>::infinity();
-    for (size_t i = 0; i < pipelines_.size(); ++i) {
+    for (size_t i = start; i < pipelines_.size(); ++i) {
       const std::string name = files_[i].filename().string();
       std::optional<Packet> again;
       try {
-        again.emplace(predict_again(packet, i));
+        again.emplace(i == 0 && second ? std::move(*second) : predict_again(packet, i));
+        check_fit(*again, i);
       } catch (const std::exception& e) {
         tried.push_back(name + " failed: " + error_text(e));
         continue;
@@ -175,7 +236,7 @@ class Fallback : public Stage {
 };
 
 NT_REGISTER_STAGE(Fallback, "post.fallback",
-                  "Where post.refit found the pattern cannot be sewn, predict again with other pipelines and keep "
-                  "the first that sews");
+                  "Where post.refit found the pattern cannot be sewn (or another model reads other panel classes), "
+                  "predict again with other pipelines and keep the first that sews");
 
 }  // namespace nt

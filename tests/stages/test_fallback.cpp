@@ -121,6 +121,36 @@ TEST(Fallback, ClosestKeepsTheSewnPatternThatDrapesNearestToTheInput) {
   EXPECT_LT(kept.metrics.at("refit.chamfer_cm"), 1.5);
 }
 
+TEST(Fallback, DisagreementKeepsTheAlternativeThatReadsOtherClassesWhereItSews) {
+  const fs::path dir = fallback_configs();
+  // The first pattern, the skirt's, sews; the alternative reads a tee (other
+  // panel classes) that sews too: the models disagree, and the tee is kept,
+  // though first_sewn would not have asked.
+  Packet p = skirt_packet();
+  checked("broken: false", "tee.yaml, good.yaml", dir, "disagreement").run(p);
+  EXPECT_EQ(fs::path(p.metadata.at("fallback")).filename(), "tee.yaml");
+  EXPECT_EQ(p.metadata.at("note.fallback").rfind("fallback: tee.yaml reads other panel classes (", 0), 0u)
+      << p.metadata.at("note.fallback");
+  EXPECT_NE(p.pattern->panels.size(), 4u);
+  EXPECT_EQ(p.metrics.at("refit.sewn"), 1);
+  EXPECT_GT(p.metrics.at("refit.chamfer_cm"), 5.0);  // the tee's drape, not the skirt's
+
+  // Where the alternative reads the same classes the first pattern stays,
+  // fit-checked once.
+  Packet same = skirt_packet();
+  checked("broken: false", "good.yaml", dir, "disagreement").run(same);
+  EXPECT_EQ(same.metadata.at("fallback"), "not needed: good.yaml reads the same panel classes");
+  EXPECT_LT(same.metrics.at("refit.chamfer_cm"), 1.5);
+
+  // Where the first cannot be sewn it is as first_sewn: the alternative that
+  // agrees and sews replaces it.
+  Packet broken = skirt_packet();
+  checked("broken: true", "broken.yaml, good.yaml", dir, "disagreement").run(broken);
+  EXPECT_EQ(fs::path(broken.metadata.at("fallback")).filename(), "good.yaml");
+  EXPECT_EQ(broken.pattern->stitches.size(), 8u);
+  EXPECT_EQ(broken.metrics.at("refit.sewn"), 1);
+}
+
 TEST(Fallback, SaysWhatIsMissing) {
   const fs::path dir = fallback_configs();
   // A fallback pipeline must end with the fit check that decides.
