@@ -1,12 +1,15 @@
 # The default NeuralTailor pipeline: a garment scan in, a sewing pattern out
 # that sews. Every predicted pattern is sewn and draped on the body
-# (post.refit, the fit check); where it cannot be sewn, the two other shipped
-# models predict it again in turn (post.fallback), and the first of their
+# (post.refit, the fit check). The parts-and-outfits model reads every scan
+# too: where it reads other panel classes, its pattern is kept if it sews
+# (post.fallback, choose: disagreement). Where the pattern cannot be sewn, the
+# two other shipped models predict it again in turn, and the first of their
 # patterns that sews is written instead. A scan in a frame of its own (a
 # scanner's origin) is draped where its surface fits the body best. A pattern
 # that sews costs the fit check only (0.2 to 4 s per input on
-# data/fresh_test); one that does not, up to two more predictions and fit
-# checks (over the examples, 1.2 scans/s on two threads).
+# data/fresh_test); one that does not, or where the models disagree, up to two
+# more predictions and fit checks (over the examples, 1.2 scans/s on two
+# threads).
 # configs/neuraltailor_fast.yaml is the networks alone (about 50 scans/s;
 # 8 % of its patterns cannot be sewn). models/neuraltailor/CARD.md gives the
 # tables of both.
