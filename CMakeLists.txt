@@ -34,7 +34,7 @@ endif()
 option(NEURALTAILOR_WITH_PCL "Build the PCL stages, the runner and the command (off: garment/ and nn/ only)" ON)
 
 include(GNUInstallDirs)
-set(NT_ABI_VERSION 3)
+set(NT_ABI_VERSION 4)
 # Installed libraries find each other relative to the executable.
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 

@@ -26,6 +26,12 @@ struct Design {
   std::uint64_t seed = 0;
 };
 
+// A warning about an input, with the stage that gave it (its registered name).
+struct Warning {
+  std::string stage;
+  std::string text;
+};
+
 struct Packet {
   std::string id;                    // unique within a run: the input path relative to the input root
   std::filesystem::path source;      // the input file
@@ -33,7 +39,7 @@ struct Packet {
   // Free-form, stages may add. A key "note.NAME" is also said on the input's
   // progress line when it finishes ("ok a.obj (1.0 s): refit: sewn, 0.9 cm ...").
   std::map<std::string, std::string> metadata;
-  std::vector<std::string> warnings;            // reported with the packet's result
+  std::vector<Warning> warnings;                // reported with the packet's result
   std::optional<Design> design;                 // Data::Design
 
   // Data::Alignment: the motion pcl.align applied, from the input's frame and

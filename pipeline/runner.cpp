@@ -458,7 +458,7 @@ void finish_packet(const Packet& packet, std::string error, double seconds, Inpu
     try {
       publish(packet.output_dir, r.output);
       r.status = InputStatus::Ok;
-      r.warnings = packet.warnings;
+      for (const Warning& w : packet.warnings) r.warnings.push_back(w.text);
     } catch (const std::exception& e) {
       error = e.what();
     }

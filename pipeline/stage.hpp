@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#define NT_ABI_VERSION 3
+#define NT_ABI_VERSION 4
 
 namespace nt {
 

@@ -60,15 +60,15 @@ class LoadScan : public Stage {
     }
   }
 
-  static void attach_labels(Packet& packet) {
+  void attach_labels(Packet& packet) const {
     const std::string stem = packet.source.stem().string();
     const fs::path file = packet.source.parent_path() / (stem + "_segmentation.txt");
     if (!fs::exists(file)) return;
     const std::vector<std::string> labels = read_segmentation_labels(file);
     Mesh& mesh = *packet.mesh;
     if (Eigen::Index(labels.size()) != mesh.vertices.rows()) {
-      packet.warnings.push_back(file.string() + ": " + std::to_string(labels.size()) + " labels for " +
-                                std::to_string(mesh.vertices.rows()) + " vertices; labels ignored");
+      packet.warnings.push_back({name(), file.string() + ": " + std::to_string(labels.size()) + " labels for " +
+                                             std::to_string(mesh.vertices.rows()) + " vertices; labels ignored"});
       return;
     }
     std::map<std::string, int> index;

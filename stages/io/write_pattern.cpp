@@ -76,7 +76,7 @@ std::string summary_json(const Pattern& pattern, const Packet& packet, const std
     const Eigen::Matrix4d& m = *packet.to_training;
     for (int r = 0; r < 4; ++r) j["to_training"].push_back({m(r, 0), m(r, 1), m(r, 2), m(r, 3)});
   }
-  if (!packet.warnings.empty()) j["warnings"] = packet.warnings;
+  for (const Warning& w : packet.warnings) j["warnings"].push_back(w.text);
   return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";  // file names need not be UTF-8
 }
 
@@ -138,7 +138,7 @@ class WritePattern : public Stage {
       const std::string why = "no " + (source_ == "auto" ? std::string("predicted or ground-truth") : source_) +
                               " pattern to write (no prediction stage, and no specification.json beside the input)";
       if (required_) throw StageError(why);
-      packet.warnings.push_back(why);
+      packet.warnings.push_back({name(), why});
       return;
     }
     // The truth is read in the input's frame already; a prediction is in the networks'.
@@ -177,9 +177,9 @@ class WritePattern : public Stage {
   void write_attention(Packet& packet, const Eigen::Affine3d& to_output) const {
     if (!packet.cloud || packet.attention.rows() == 0 ||
         packet.attention.rows() != Eigen::Index(packet.cloud->size())) {
-      packet.warnings.push_back("no attention.ply: " + std::string(packet.attention.rows() == 0
-                                                                       ? "the model gives no per-point attention"
-                                                                       : "the cloud changed after nn.encode"));
+      packet.warnings.push_back({name(), "no attention.ply: " + std::string(packet.attention.rows() == 0
+                                                                                ? "the model gives no per-point attention"
+                                                                                : "the cloud changed after nn.encode")});
       return;
     }
     pcl::PointCloud<pcl::PointXYZRGB> coloured;

@@ -83,7 +83,7 @@ class DecodePanels : public Stage {
           }
           validate(predicted.pattern, "the predicted pattern");
           for (const auto& panel : predicted.open_loops)
-            packet.warnings.push_back("panel " + panel + " did not close; an edge was added");
+            packet.warnings.push_back({name(), "panel " + panel + " did not close; an edge was added"});
           packet.open_loops = predicted.open_loops;
           packet.pattern = std::move(predicted.pattern);
         } catch (const std::exception& e) {

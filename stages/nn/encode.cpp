@@ -50,9 +50,9 @@ class Encode : public Stage {
       Packet& packet = *group[i];
       const double ratio = double(packet.cloud->size()) / double(trained);
       if (ratio > 1.5 || ratio < 1 / 1.5)
-        packet.warnings.push_back("the cloud has " + std::to_string(packet.cloud->size()) +
-                                  " points but the model was trained on " + std::to_string(trained) +
-                                  " (set pcl.resample points to match)");
+        packet.warnings.push_back({name(), "the cloud has " + std::to_string(packet.cloud->size()) +
+                                               " points but the model was trained on " + std::to_string(trained) +
+                                               " (set pcl.resample points to match)"});
       const torch::Tensor c = codes[int64_t(i)].contiguous().to(torch::kFloat32);
       packet.codes = Eigen::Map<const Rows>(c.data_ptr<float>(), c.size(0), c.size(1));
       if (attention.defined()) {

@@ -61,7 +61,7 @@ class Align : public Stage {
       packet.cloud = moved;
     }
     packet.to_training = a.to_training.matrix() * packet.to_training.value_or(Eigen::Matrix4d::Identity());
-    for (auto& note : a.notes) packet.warnings.push_back(note);
+    for (auto& note : a.notes) packet.warnings.push_back({name(), note});
   }
 };
 

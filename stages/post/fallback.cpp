@@ -28,17 +28,12 @@
 #include <iterator>
 #include <limits>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
 namespace nt {
 namespace {
-
-// What the stages of a prediction said about it (post.refit's and
-// nn.decode_panels' warnings): they go with the pattern they describe.
-bool about_the_prediction(const std::string& warning) {
-  return warning.rfind("refit:", 0) == 0 || warning.rfind("panel ", 0) == 0;
-}
 
 // The panel classes of a prediction, in order (nn.decode_panels names each panel by its class).
 std::vector<std::string> class_set(const Packet& packet) {
@@ -80,6 +75,9 @@ class Fallback : public Stage {
   std::vector<std::filesystem::path> files_;
   std::string choose_;
   std::vector<Pipeline> pipelines_;
+  // The stages the alternatives run (the nn stages, post.symmetry,
+  // post.refit): what they said of the first prediction goes with it.
+  std::set<std::string> prediction_stages_;
 
   void declare(Params& p) override {
     p.add("pipelines", &files_, {},
@@ -97,6 +95,7 @@ class Fallback : public Stage {
   void prepare() override {
     if (files_.empty()) throw StageError("'pipelines' lists no config file to fall back on");
     pipelines_.clear();
+    prediction_stages_.clear();
     // The fallback files being loaded on this thread, outermost first: one that
     // leads back to itself through post.fallback would load forever.
     thread_local std::vector<std::filesystem::path> loading;
@@ -113,6 +112,7 @@ class Fallback : public Stage {
       const auto& stages = p.stages();
       if (stages.empty() || stages.back().stage->name() != "post.refit")
         throw StageError(file.string() + ": a fallback pipeline must end with post.refit (its fit check decides)");
+      for (const auto& slot : stages) prediction_stages_.insert(slot.stage->name());
       pipelines_.push_back(std::move(p));
     }
   }
@@ -140,9 +140,9 @@ class Fallback : public Stage {
 
   // `chosen` replaces `packet`, keeping the warnings that were not about the prediction.
   void adopt(Packet& packet, Packet chosen, size_t i, const std::string& note) const {
-    std::vector<std::string> warnings;
-    for (const auto& w : packet.warnings)
-      if (!about_the_prediction(w)) warnings.push_back(w);
+    std::vector<Warning> warnings;
+    for (const Warning& w : packet.warnings)
+      if (!prediction_stages_.count(w.stage)) warnings.push_back(w);
     warnings.insert(warnings.end(), chosen.warnings.begin(), chosen.warnings.end());
     chosen.warnings = std::move(warnings);
     chosen.metadata["fallback"] = files_[i].string();
@@ -231,7 +231,7 @@ class Fallback : public Stage {
     std::string why;
     for (const auto& t : tried) why += (why.empty() ? "" : "; ") + t;
     packet.metadata["fallback"] = "none sews: " + why;
-    packet.warnings.push_back("fallback: no alternative pattern sews (" + why + "); the first prediction is kept");
+    packet.warnings.push_back({name(), "fallback: no alternative pattern sews (" + why + "); the first prediction is kept"});
   }
 };
 

@@ -74,7 +74,7 @@ class Refit : public Stage {
     if (!failure.empty()) {
       const std::string why = "refit: the pattern cannot be sewn: " + failure;
       if (must_sew_) throw StageError(why);
-      packet.warnings.push_back(why);
+      packet.warnings.push_back({name(), why});
     }
     if (drape && drape->result.finite) {
       const synth::PatternDrape& d = *drape;

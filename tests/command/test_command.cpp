@@ -55,7 +55,7 @@ int ply_points(const fs::path& f) {
 TEST(Command, VersionAndHelp) {
   Result v = nt_command("--version");
   EXPECT_EQ(v.code, 0);
-  EXPECT_EQ(v.output, "neuraltailor " NT_VERSION_TEXT " (plugin ABI 3)\n");
+  EXPECT_EQ(v.output, "neuraltailor " NT_VERSION_TEXT " (plugin ABI 4)\n");
   Result h = nt_command("--help");
   EXPECT_EQ(h.code, 0);
   EXPECT_NE(h.output.find("neuraltailor run CONFIG --input DIR|FILE --output DIR"), std::string::npos);

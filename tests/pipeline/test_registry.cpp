@@ -86,7 +86,7 @@ TEST(Registry, RefusesAPluginWithoutAbiSymbols) {
 
 TEST(Registry, RefusesAPluginForAnotherAbi) {
   const std::string f = std::string(NT_TEST_PLUGIN_DIR) + "/libnt_test_wrong_abi.so";
-  EXPECT_EQ(plugin_error(f), "plugin " + f + ": built for plugin ABI 44 (core 9.9.9), this is ABI 3 (core " +
+  EXPECT_EQ(plugin_error(f), "plugin " + f + ": built for plugin ABI 45 (core 9.9.9), this is ABI 4 (core " +
                                  std::string(NT_VERSION_TEXT) + "); rebuild the plugin against this neuraltailor");
   EXPECT_EQ(Registry::instance().find("test.wrong_abi"), nullptr);
 }

@@ -33,10 +33,18 @@ class PredictSkirt : public Stage {
   Data provides() const override { return Data::Panels | Data::Stitches; }
   void run(Packet& packet) const override {
     predict_skirt(packet, broken_, tee_);
-    packet.warnings.push_back("panel skirt_front did not close; an edge was added");  // as nn.decode_panels says
+    packet.warnings.push_back({name(), "panel skirt_front did not close; an edge was added"});  // as nn.decode_panels says
   }
 };
 NT_REGISTER_STAGE(PredictSkirt, "test.predict_skirt", "The skirt example's pattern as a prediction");
+
+// test.warn: a stage before the prediction with something to say.
+class Warn : public Stage {
+  std::string text_;
+  void declare(Params& p) override { p.add("text", &text_, std::string(), "The warning"); }
+  void run(Packet& packet) const override { packet.warnings.push_back({name(), text_}); }
+};
+NT_REGISTER_STAGE(Warn, "test.warn", "Add a warning");
 
 Packet skirt_packet() { return test::skirt_input("fallback"); }
 std::string cache() { return test::body_cache(); }
@@ -74,8 +82,8 @@ TEST(Fallback, APatternThatCannotBeSewnIsReplacedByTheFirstAlternativeThatSews) 
   EXPECT_EQ(fs::path(p.metadata.at("fallback")).filename(), "good.yaml");
   EXPECT_LT(p.metrics.at("refit.chamfer_cm"), 1.5);
   // The first prediction's warnings went with it; the kept one's came along.
-  ASSERT_EQ(p.warnings.size(), 1u) << p.warnings[0];
-  EXPECT_EQ(p.warnings[0], "panel skirt_front did not close; an edge was added");
+  ASSERT_EQ(p.warnings.size(), 1u) << p.warnings[0].text;
+  EXPECT_EQ(p.warnings[0].text, "panel skirt_front did not close; an edge was added");
 }
 
 TEST(Fallback, APatternThatSewsIsKeptAndAnUnsewableOneWithoutBetterStays) {
@@ -92,9 +100,9 @@ TEST(Fallback, APatternThatSewsIsKeptAndAnUnsewableOneWithoutBetterStays) {
   EXPECT_EQ(bad.pattern->stitches.size(), 9u);
   EXPECT_EQ(bad.metadata.at("fallback"), "none sews: broken.yaml cannot be sewn either");
   ASSERT_EQ(bad.warnings.size(), 3u);
-  EXPECT_EQ(bad.warnings[1].rfind("refit: the pattern cannot be sewn: ", 0), 0u) << bad.warnings[1];
-  EXPECT_EQ(bad.warnings[2].rfind("fallback: no alternative pattern sews (broken.yaml cannot be sewn either)", 0), 0u)
-      << bad.warnings[2];
+  EXPECT_EQ(bad.warnings[1].text.rfind("refit: the pattern cannot be sewn: ", 0), 0u) << bad.warnings[1].text;
+  EXPECT_EQ(bad.warnings[2].text.rfind("fallback: no alternative pattern sews (broken.yaml cannot be sewn either)", 0), 0u)
+      << bad.warnings[2].text;
 }
 
 TEST(Fallback, ClosestKeepsTheSewnPatternThatDrapesNearestToTheInput) {
@@ -119,6 +127,25 @@ TEST(Fallback, ClosestKeepsTheSewnPatternThatDrapesNearestToTheInput) {
   checked("broken: false", "tee.yaml", dir, "closest").run(kept);
   EXPECT_EQ(kept.metadata.at("fallback"), "kept: the first pattern drapes closest to the input");
   EXPECT_LT(kept.metrics.at("refit.chamfer_cm"), 1.5);
+}
+
+// Which warnings go with the replaced prediction is decided by the stage that
+// gave them (those the alternatives run), not by their words.
+TEST(Fallback, TheWarningsOfStagesBeforeThePredictionStay) {
+  const fs::path dir = fallback_configs();
+  const Pipeline pipeline = test::pipeline_of(
+      "pipeline:\n  - stage: test.warn\n    with: {text: \"panel labels: 3 of 5 read\"}\n"
+      "  - stage: test.predict_skirt\n    with: {broken: true}\n  - stage: post.refit\n    with: {cache: " +
+          cache() + "}\n  - stage: post.fallback\n    with: {pipelines: [good.yaml]}\n",
+      dir.string(), Data::Mesh);
+  Packet p = skirt_packet();
+  pipeline.run(p);
+  EXPECT_EQ(fs::path(p.metadata.at("fallback")).filename(), "good.yaml");
+  ASSERT_EQ(p.warnings.size(), 2u);
+  EXPECT_EQ(p.warnings[0].stage, "test.warn");
+  EXPECT_EQ(p.warnings[0].text, "panel labels: 3 of 5 read");
+  EXPECT_EQ(p.warnings[1].stage, "test.predict_skirt");  // the kept prediction's, once
+  EXPECT_EQ(p.warnings[1].text, "panel skirt_front did not close; an edge was added");
 }
 
 TEST(Fallback, DisagreementKeepsTheAlternativeThatReadsOtherClassesWhereItSews) {

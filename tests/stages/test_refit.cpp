@@ -67,10 +67,10 @@ TEST(Refit, APatternThatCannotBeSewnSaysWhy) {
   EXPECT_EQ(p.metrics.at("refit.sewn"), 0);
   EXPECT_EQ(p.pattern->stitches.size(), 9u);  // the pattern is left as it was
   ASSERT_EQ(p.warnings.size(), 1u);
-  EXPECT_EQ(p.warnings[0].rfind("refit: the pattern cannot be sewn: stitch gap ", 0), 0u) << p.warnings[0];
-  EXPECT_NE(p.warnings[0].find("(widest at stitch "), std::string::npos) << p.warnings[0];
+  EXPECT_EQ(p.warnings[0].text.rfind("refit: the pattern cannot be sewn: stitch gap ", 0), 0u) << p.warnings[0].text;
+  EXPECT_NE(p.warnings[0].text.find("(widest at stitch "), std::string::npos) << p.warnings[0].text;
   EXPECT_EQ(p.metadata.at("refit.sewn"),
-            "no: " + p.warnings[0].substr(std::string("refit: the pattern cannot be sewn: ").size()));
+            "no: " + p.warnings[0].text.substr(std::string("refit: the pattern cannot be sewn: ").size()));
   EXPECT_GT(p.metrics.at("refit.chamfer_cm"), 2.0);  // crumpled
   // must_sew makes it the input's failure.
   Packet strict = skirt_packet();
@@ -87,7 +87,7 @@ TEST(Refit, APanelThatCannotBeMeshedIsAPatternThatCannotBeSewn) {
   EXPECT_EQ(p.metrics.at("refit.sewn"), 0);
   EXPECT_EQ(p.metrics.count("refit.chamfer_cm"), 0u);  // nothing was draped to measure
   ASSERT_EQ(p.warnings.size(), 1u);
-  EXPECT_EQ(p.warnings[0],
+  EXPECT_EQ(p.warnings[0].text,
             "refit: the pattern cannot be sewn: panel 'skirt_front': its sampled outline crosses itself "
             "and cannot be meshed");
   Packet strict = skirt_packet();
