@@ -5,11 +5,11 @@
 # (post.fallback, choose: disagreement). Where the pattern cannot be sewn, the
 # two other shipped models predict it again in turn, and the first of their
 # patterns that sews is written instead. A scan in a frame of its own (a
-# scanner's origin) is draped where its surface fits the body best. A pattern
-# that sews costs the fit check only (0.2 to 4 s per input on
-# data/fresh_test); one that does not, or where the models disagree, up to two
-# more predictions and fit checks (over the examples, 1.2 scans/s on two
-# threads).
+# scanner's origin) is draped where its surface fits the body best. Every
+# input costs two predictions (one pass of each model's networks) and the fit
+# check (0.2 to 4 s per input on data/fresh_test); where the models disagree,
+# or the pattern cannot be sewn, up to two more fit checks and one more
+# prediction (over the examples, 1.2 to 1.3 scans/s on two threads).
 # configs/neuraltailor_fast.yaml is the networks alone (about 50 scans/s;
 # 8 % of its patterns cannot be sewn). models/neuraltailor/CARD.md gives the
 # tables of both.

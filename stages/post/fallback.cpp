@@ -35,8 +35,8 @@
 namespace nt {
 namespace {
 
-// The panel classes of a prediction, in order (nn.decode_panels names each panel by its class).
-std::vector<std::string> class_set(const Packet& packet) {
+// The panel classes of a prediction, sorted (nn.decode_panels names each panel by its class).
+std::vector<std::string> panel_classes(const Packet& packet) {
   std::vector<std::string> classes;
   if (packet.pattern)
     for (const Panel& panel : packet.pattern->panels)
@@ -45,9 +45,14 @@ std::vector<std::string> class_set(const Packet& packet) {
   return classes;
 }
 
-std::string joined(const std::vector<std::string>& words) {
+// What `b` has that `a` has not, as "+x +y", then what it lacks, as "-z" (sorted lists).
+std::string class_difference(const std::vector<std::string>& a, const std::vector<std::string>& b) {
+  std::vector<std::string> added, missing;
+  std::set_difference(b.begin(), b.end(), a.begin(), a.end(), std::back_inserter(added));
+  std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(missing));
   std::string text;
-  for (const auto& w : words) text += (text.empty() ? "" : ", ") + w;
+  for (const auto& c : added) text += (text.empty() ? "+" : " +") + c;
+  for (const auto& c : missing) text += (text.empty() ? "-" : " -") + c;
   return text;
 }
 
@@ -75,9 +80,9 @@ class Fallback : public Stage {
   std::vector<std::filesystem::path> files_;
   std::string choose_;
   std::vector<Pipeline> pipelines_;
-  // The stages the alternatives run (the nn stages, post.symmetry,
+  // The stages each alternative runs (the nn stages, post.symmetry,
   // post.refit): what they said of the first prediction goes with it.
-  std::set<std::string> prediction_stages_;
+  std::vector<std::set<std::string>> prediction_stages_;
 
   void declare(Params& p) override {
     p.add("pipelines", &files_, {},
@@ -112,7 +117,8 @@ class Fallback : public Stage {
       const auto& stages = p.stages();
       if (stages.empty() || stages.back().stage->name() != "post.refit")
         throw StageError(file.string() + ": a fallback pipeline must end with post.refit (its fit check decides)");
-      for (const auto& slot : stages) prediction_stages_.insert(slot.stage->name());
+      prediction_stages_.emplace_back();
+      for (const auto& slot : stages) prediction_stages_.back().insert(slot.stage->name());
       pipelines_.push_back(std::move(p));
     }
   }
@@ -142,7 +148,7 @@ class Fallback : public Stage {
   void adopt(Packet& packet, Packet chosen, size_t i, const std::string& note) const {
     std::vector<Warning> warnings;
     for (const Warning& w : packet.warnings)
-      if (!prediction_stages_.count(w.stage)) warnings.push_back(w);
+      if (!prediction_stages_[i].count(w.stage)) warnings.push_back(w);
     warnings.insert(warnings.end(), chosen.warnings.begin(), chosen.warnings.end());
     chosen.warnings = std::move(warnings);
     chosen.metadata["fallback"] = files_[i].string();
@@ -162,16 +168,16 @@ class Fallback : public Stage {
       const std::string name = files_[0].filename().string();
       try {
         second.emplace(predict_again(packet, 0));
-        const std::vector<std::string> first_classes = class_set(packet), second_classes = class_set(*second);
+        const std::vector<std::string> first_classes = panel_classes(packet), second_classes = panel_classes(*second);
         if (second_classes != first_classes) {
           check_fit(*second, 0);
           if (sewn(*second)) {
             adopt(packet, std::move(*second), 0,
-                  name + " reads other panel classes (" + joined(second_classes) + " against " +
-                      joined(first_classes) + ") and its pattern sews");
+                  name + " reads other panel classes (" + class_difference(first_classes, second_classes) + ")" +
+                      (sewn(packet) ? "" : ", the first pattern cannot be sewn") + ", and its pattern sews");
             return;
           }
-          tried.push_back(name + " reads other panel classes but cannot be sewn either");
+          tried.push_back(name + " reads other panel classes, but its pattern cannot be sewn");
           second.reset();
           start = 1;
         }
@@ -179,6 +185,8 @@ class Fallback : public Stage {
         tried.push_back(name + " failed: " + error_text(e));
         second.reset();
         start = 1;
+        // A second opinion that fails on every input would otherwise go unnoticed where the first pattern sews.
+        if (sewn(packet)) packet.warnings.push_back({this->name(), "fallback: the second opinion, " + tried.back()});
       }
       if (sewn(packet)) {
         packet.metadata["fallback"] = start == 0 ? "not needed: " + name + " reads the same panel classes"

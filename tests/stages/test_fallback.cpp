@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+
 namespace fs = std::filesystem;
 
 namespace nt {
@@ -16,10 +18,12 @@ const fs::path sample = test::skirt_example;  // a generated garment
 
 // The skirt's own pattern as the prediction, with the front's hem (edge 0)
 // sewn to the back's waist (edge 3) where `broken`: a stitch that cannot close.
-// Or the tee example's pattern, which sews but drapes far from the skirt.
+// Or the tee example's pattern, which sews but drapes far from the skirt
+// (broken: the front's edge 0 sewn to the right back sleeve's edge 2).
 void predict_skirt(Packet& p, bool broken, bool tee) {
   p.pattern = read_specification(tee ? sample.parent_path() / "tee/specification.json" : sample / "specification.json");
-  if (broken) p.pattern->stitches.push_back({{"skirt_front", 0}, {"skirt_back", 3}});
+  if (broken && tee) p.pattern->stitches.push_back({{"top_front", 0}, {"sleeve_rb", 2}});
+  if (broken && !tee) p.pattern->stitches.push_back({{"skirt_front", 0}, {"skirt_back", 3}});
 }
 
 // test.predict_skirt: a stand-in for a model's stages.
@@ -46,10 +50,20 @@ class Warn : public Stage {
 };
 NT_REGISTER_STAGE(Warn, "test.warn", "Add a warning");
 
+// test.count: counts the packets it sees (how often an alternative predicts).
+std::atomic<int> counted{0};
+class Count : public Stage {
+  void declare(Params&) override {}
+  void run(Packet&) const override { ++counted; }
+};
+NT_REGISTER_STAGE(Count, "test.count", "Count the packets");
+
 Packet skirt_packet() { return test::skirt_input("fallback"); }
 std::string cache() { return test::body_cache(); }
 
-// A folder with two fallback configs: one that cannot be sewn, one that can.
+// A folder of fallback configs: the skirt that cannot be sewn and the one that
+// can, the tee (that sews, and that cannot be sewn), the skirt counted, a tee
+// whose fit check throws, and one without a fit check.
 fs::path fallback_configs() {
   const fs::path dir = test::temp_dir("fallback_configs");
   const std::string refit = "  - stage: post.refit\n    with: {cache: " + cache() + "}\n";
@@ -57,6 +71,11 @@ fs::path fallback_configs() {
   test::write_text(dir / "good.yaml", "pipeline:\n  - stage: test.predict_skirt\n" + refit);
   test::write_text(dir / "no_check.yaml", "pipeline:\n  - stage: test.predict_skirt\n");
   test::write_text(dir / "tee.yaml", "pipeline:\n  - stage: test.predict_skirt\n    with: {tee: true}\n" + refit);
+  test::write_text(dir / "tee_broken.yaml",
+                   "pipeline:\n  - stage: test.predict_skirt\n    with: {tee: true, broken: true}\n" + refit);
+  test::write_text(dir / "counted.yaml", "pipeline:\n  - stage: test.predict_skirt\n  - stage: test.count\n" + refit);
+  test::write_text(dir / "failing.yaml", "pipeline:\n  - stage: test.predict_skirt\n    with: {tee: true, broken: true}\n"
+                                         "  - stage: post.refit\n    with: {must_sew: true, cache: " + cache() + "}\n");
   return dir;
 }
 
@@ -156,26 +175,65 @@ TEST(Fallback, DisagreementKeepsTheAlternativeThatReadsOtherClassesWhereItSews) 
   Packet p = skirt_packet();
   checked("broken: false", "tee.yaml, good.yaml", dir, "disagreement").run(p);
   EXPECT_EQ(fs::path(p.metadata.at("fallback")).filename(), "tee.yaml");
-  EXPECT_EQ(p.metadata.at("note.fallback").rfind("fallback: tee.yaml reads other panel classes (", 0), 0u)
-      << p.metadata.at("note.fallback");
-  EXPECT_NE(p.pattern->panels.size(), 4u);
+  EXPECT_EQ(p.metadata.at("note.fallback"),
+            "fallback: tee.yaml reads other panel classes (+sleeve_lb +sleeve_lf +sleeve_rb +sleeve_rf +top_back "
+            "+top_front -skirt_back -skirt_front -skirt_left -skirt_right), and its pattern sews");
+  EXPECT_EQ(p.pattern->panels.size(), 6u);
   EXPECT_EQ(p.metrics.at("refit.sewn"), 1);
   EXPECT_GT(p.metrics.at("refit.chamfer_cm"), 5.0);  // the tee's drape, not the skirt's
+  ASSERT_EQ(p.warnings.size(), 1u);  // the tee's; the skirt's went with it
+  EXPECT_EQ(p.warnings[0].stage, "test.predict_skirt");
 
-  // Where the alternative reads the same classes the first pattern stays,
-  // fit-checked once.
+  // Where the alternative reads the same classes the first pattern stays.
   Packet same = skirt_packet();
-  checked("broken: false", "good.yaml", dir, "disagreement").run(same);
-  EXPECT_EQ(same.metadata.at("fallback"), "not needed: good.yaml reads the same panel classes");
+  counted = 0;
+  checked("broken: false", "counted.yaml", dir, "disagreement").run(same);
+  EXPECT_EQ(same.metadata.at("fallback"), "not needed: counted.yaml reads the same panel classes");
   EXPECT_LT(same.metrics.at("refit.chamfer_cm"), 1.5);
+  EXPECT_EQ(counted, 1);
 
   // Where the first cannot be sewn it is as first_sewn: the alternative that
-  // agrees and sews replaces it.
+  // agrees and sews replaces it, predicted once.
   Packet broken = skirt_packet();
-  checked("broken: true", "broken.yaml, good.yaml", dir, "disagreement").run(broken);
-  EXPECT_EQ(fs::path(broken.metadata.at("fallback")).filename(), "good.yaml");
+  counted = 0;
+  checked("broken: true", "counted.yaml", dir, "disagreement").run(broken);
+  EXPECT_EQ(fs::path(broken.metadata.at("fallback")).filename(), "counted.yaml");
+  EXPECT_EQ(broken.metadata.at("note.fallback"),
+            "fallback: the first pattern could not be sewn; counted.yaml's sews");
   EXPECT_EQ(broken.pattern->stitches.size(), 8u);
   EXPECT_EQ(broken.metrics.at("refit.sewn"), 1);
+  EXPECT_EQ(counted, 1);
+}
+
+TEST(Fallback, DisagreementKeepsTheFirstPatternWhereTheOtherCannotBeSewnOrFails) {
+  const fs::path dir = fallback_configs();
+  // Other classes, but a pattern that cannot be sewn: the skirt stays, its warning with it.
+  Packet p = skirt_packet();
+  checked("broken: false", "tee_broken.yaml", dir, "disagreement").run(p);
+  EXPECT_EQ(p.metadata.at("fallback"), "kept: tee_broken.yaml reads other panel classes, but its pattern cannot be sewn");
+  EXPECT_EQ(p.pattern->panels.size(), 4u);
+  EXPECT_EQ(p.pattern->stitches.size(), 8u);
+  EXPECT_LT(p.metrics.at("refit.chamfer_cm"), 1.5);
+  ASSERT_EQ(p.warnings.size(), 1u);
+  EXPECT_EQ(p.warnings[0].text, "panel skirt_front did not close; an edge was added");
+
+  // A second opinion that throws is said as a warning where the first pattern sews.
+  Packet failed = skirt_packet();
+  checked("broken: false", "failing.yaml", dir, "disagreement").run(failed);
+  EXPECT_EQ(failed.metadata.at("fallback").rfind("kept: failing.yaml failed: ", 0), 0u)
+      << failed.metadata.at("fallback");
+  ASSERT_EQ(failed.warnings.size(), 2u);
+  EXPECT_EQ(failed.warnings[1].stage, "post.fallback");
+  EXPECT_EQ(failed.warnings[1].text.rfind("fallback: the second opinion, failing.yaml failed: ", 0), 0u)
+      << failed.warnings[1].text;
+
+  // Where the first cannot be sewn either, the next alternative is asked.
+  Packet next = skirt_packet();
+  counted = 0;
+  checked("broken: true", "failing.yaml, counted.yaml", dir, "disagreement").run(next);
+  EXPECT_EQ(fs::path(next.metadata.at("fallback")).filename(), "counted.yaml");
+  EXPECT_EQ(next.metrics.at("refit.sewn"), 1);
+  EXPECT_EQ(counted, 1);
 }
 
 TEST(Fallback, SaysWhatIsMissing) {
