@@ -156,41 +156,48 @@ class Fallback : public Stage {
     packet = std::move(chosen);
   }
 
+  // choose: disagreement. The first alternative predicts; where it reads other
+  // panel classes its pattern is fit-checked and, if it sews, replaces the
+  // first one (true). Where it reads the same classes its prediction is left
+  // in `pending`, for the fallbacks to reuse; otherwise what became of it is
+  // added to `tried`.
+  bool second_opinion(Packet& packet, std::optional<Packet>& pending, std::vector<std::string>& tried) const {
+    const std::string file = files_[0].filename().string();
+    try {
+      Packet second = predict_again(packet, 0);
+      const std::vector<std::string> first_classes = panel_classes(packet), second_classes = panel_classes(second);
+      if (second_classes == first_classes) {
+        pending = std::move(second);
+        return false;
+      }
+      check_fit(second, 0);
+      if (sewn(second)) {
+        adopt(packet, std::move(second), 0,
+              file + " reads other panel classes (" + class_difference(first_classes, second_classes) + ")" +
+                  (sewn(packet) ? "" : ", the first pattern cannot be sewn") + ", and its pattern sews");
+        return true;
+      }
+      tried.push_back(file + " reads other panel classes, but its pattern cannot be sewn");
+    } catch (const std::exception& e) {
+      tried.push_back(file + " failed: " + error_text(e));
+      // A second opinion that fails on every input would otherwise go unnoticed where the first pattern sews.
+      if (sewn(packet)) packet.warnings.push_back({name(), "fallback: the second opinion, " + tried.back()});
+    }
+    return false;
+  }
+
   void run(Packet& packet) const override {
     if (!packet.metrics.count("refit.sewn"))
       throw StageError("no fit check to act on: put post.refit before post.fallback");
     const bool closest = choose_ == "closest";
     std::vector<std::string> tried;
-    // disagreement: the first alternative's prediction, before its fit check.
-    std::optional<Packet> second;
-    size_t start = 0;
+    std::optional<Packet> pending;  // disagreement: the first alternative's prediction, where it agreed
     if (choose_ == "disagreement") {
-      const std::string name = files_[0].filename().string();
-      try {
-        second.emplace(predict_again(packet, 0));
-        const std::vector<std::string> first_classes = panel_classes(packet), second_classes = panel_classes(*second);
-        if (second_classes != first_classes) {
-          check_fit(*second, 0);
-          if (sewn(*second)) {
-            adopt(packet, std::move(*second), 0,
-                  name + " reads other panel classes (" + class_difference(first_classes, second_classes) + ")" +
-                      (sewn(packet) ? "" : ", the first pattern cannot be sewn") + ", and its pattern sews");
-            return;
-          }
-          tried.push_back(name + " reads other panel classes, but its pattern cannot be sewn");
-          second.reset();
-          start = 1;
-        }
-      } catch (const std::exception& e) {
-        tried.push_back(name + " failed: " + error_text(e));
-        second.reset();
-        start = 1;
-        // A second opinion that fails on every input would otherwise go unnoticed where the first pattern sews.
-        if (sewn(packet)) packet.warnings.push_back({this->name(), "fallback: the second opinion, " + tried.back()});
-      }
+      if (second_opinion(packet, pending, tried)) return;
       if (sewn(packet)) {
-        packet.metadata["fallback"] = start == 0 ? "not needed: " + name + " reads the same panel classes"
-                                                 : "kept: " + tried.back();
+        packet.metadata["fallback"] =
+            pending ? "not needed: " + files_[0].filename().string() + " reads the same panel classes"
+                    : "kept: " + tried.back();
         return;
       }
     }
@@ -201,11 +208,12 @@ class Fallback : public Stage {
     std::optional<Packet> best;
     size_t best_index = 0;
     double best_cm = sewn(packet) ? chamfer_cm(packet) : std::numeric_limits<double>::infinity();
-    for (size_t i = start; i < pipelines_.size(); ++i) {
+    // An alternative the second opinion already heard out is not asked again.
+    for (size_t i = tried.empty() ? 0 : 1; i < pipelines_.size(); ++i) {
       const std::string name = files_[i].filename().string();
       std::optional<Packet> again;
       try {
-        again.emplace(i == 0 && second ? std::move(*second) : predict_again(packet, i));
+        again.emplace(i == 0 && pending ? std::move(*pending) : predict_again(packet, i));
         check_fit(*again, i);
       } catch (const std::exception& e) {
         tried.push_back(name + " failed: " + error_text(e));
