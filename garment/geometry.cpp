@@ -114,4 +114,25 @@ double signed_area(const Panel& panel) {
   return 0.5 * twice_area;
 }
 
+void split_edge(Panel& panel, int edge) {
+  const Bezier b = bezier_of(panel, edge);
+  const Edge old = panel.edges[size_t(edge)];
+  const Eigen::Vector2d middle = b.at(0.5);
+  const int at = old.start + 1;  // the new vertex's index
+  for (Edge& e : panel.edges) {
+    if (e.start >= at) ++e.start;
+    if (e.end >= at) ++e.end;
+  }
+  panel.vertices.insert(panel.vertices.begin() + at, middle);
+  Edge first = panel.edges[size_t(edge)], second = first;
+  first.end = at;
+  second.start = at;
+  if (old.curved) {
+    first.curvature = relative_curvature(b.s, middle, 0.5 * (b.s + b.c));
+    second.curvature = relative_curvature(middle, b.e, 0.5 * (b.c + b.e));
+  }
+  panel.edges[size_t(edge)] = first;
+  panel.edges.insert(panel.edges.begin() + edge + 1, second);
+}
+
 }  // namespace nt

@@ -39,4 +39,11 @@ double edge_length(const Panel& panel, int edge);
 // loop runs counter-clockwise. Assumes a closed loop.
 double signed_area(const Panel& panel);
 
+// Splits the edge in two at its middle parameter (t = 0.5; a curve by de
+// Casteljau, so the two halves trace the same curve): a new vertex after the
+// edge's start in the vertex list, the second half after the first in the
+// edge list. Later edges' indices grow by one; stitches that name the panel's
+// edges are the caller's to renumber.
+void split_edge(Panel& panel, int edge);
+
 }  // namespace nt

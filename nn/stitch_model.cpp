@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "nn/stitch_model.hpp"
 
+#include "garment/geometry.hpp"
 #include "garment/placement.hpp"
 
 #include <algorithm>
@@ -99,31 +100,49 @@ std::vector<Stitch> predict_stitches(const StitchMlp& model, const StitchModelIn
   return select_stitches(pattern, info, std::move(scored), threshold);
 }
 
+namespace {
+
+std::string class_of(const Panel& p) { return p.panel_class.empty() ? p.name : p.panel_class; }
+
+// What the kinds of seam allow. Two panel shapes the training garments sew
+// together are sewn only as they are there; two panels of classes they never
+// sew together not at all; two of those classes in shapes they never show
+// together are left to the model. A pattern with the panel classes of some
+// training garments is sewn as those garments are (a waistband dress's bodice
+// to its waistband, not to its skirt as a dress without one has it).
+struct SeamRules {
+  using Shape = std::pair<std::string, int>;  // panel class, edge count
+  const std::set<SeamKind>* seams = nullptr;
+  bool same_garments = false;  // some training garments have the pattern's panel classes
+  std::set<std::pair<Shape, Shape>> shapes;
+  std::set<std::pair<std::string, std::string>> classes;
+
+  SeamRules(const Pattern& pattern, const StitchModelInfo& info) {
+    same_garments = info.garment_seams.find(class_set(pattern)) != info.garment_seams.end();
+    seams = same_garments ? &info.garment_seams.at(class_set(pattern)) : &info.seams;
+    for (const SeamKind& k : *seams) {
+      shapes.insert({{k.class_a, k.edges_a}, {k.class_b, k.edges_b}});
+      classes.insert({k.class_a, k.class_b});
+    }
+  }
+  bool refused(const Pattern& pattern, const EdgePair& pair) const {
+    if (seams->empty()) return false;
+    const SeamKind k = seam_kind(pattern, pair.a, pair.b);
+    if (shapes.count({{k.class_a, k.edges_a}, {k.class_b, k.edges_b}})) return !seams->count(k);
+    return !classes.count({k.class_a, k.class_b});
+  }
+  // Some training garment sews a panel of shape a to one of shape b.
+  bool sewn(const Shape& a, const Shape& b) const { return shapes.count({a, b}) || shapes.count({b, a}); }
+};
+
+}  // namespace
+
 std::vector<Stitch> select_stitches(const Pattern& pattern, const StitchModelInfo& info, std::vector<ScoredPair> scored,
                                     double threshold) {
   std::stable_sort(scored.begin(), scored.end(),
                    [](const ScoredPair& x, const ScoredPair& y) { return x.probability > y.probability; });
-  // Two panel shapes the training garments sew together are sewn only as they
-  // are there; two panels of classes they never sew together not at all; two
-  // of those classes in shapes they never show together are left to the model.
-  // A pattern with the panel classes of some training garments is sewn as
-  // those garments are (a waistband dress's bodice to its waistband, not to
-  // its skirt as a dress without one has it).
-  const auto same_garments = info.garment_seams.find(class_set(pattern));
-  const std::set<SeamKind>& seams = same_garments != info.garment_seams.end() ? same_garments->second : info.seams;
-  using Shape = std::pair<std::string, int>;  // panel class, edge count
-  std::set<std::pair<Shape, Shape>> shapes;
-  std::set<std::pair<std::string, std::string>> classes;
-  for (const SeamKind& k : seams) {
-    shapes.insert({{k.class_a, k.edges_a}, {k.class_b, k.edges_b}});
-    classes.insert({k.class_a, k.class_b});
-  }
-  auto refused = [&](const EdgePair& pair) {
-    if (seams.empty()) return false;
-    const SeamKind k = seam_kind(pattern, pair.a, pair.b);
-    if (shapes.count({{k.class_a, k.edges_a}, {k.class_b, k.edges_b}})) return !seams.count(k);
-    return !classes.count({k.class_a, k.class_b});
-  };
+  const SeamRules rules(pattern, info);
+  auto refused = [&](const EdgePair& pair) { return rules.refused(pattern, pair); };
   using EdgeKey = std::pair<std::string, int>;
   auto key = [](const EdgeRef& e) { return EdgeKey{e.panel, e.edge}; };
   std::set<EdgeKey> used;
@@ -191,6 +210,139 @@ std::vector<Stitch> select_stitches(const Pattern& pattern, const StitchModelInf
         }
     }
   return out;
+}
+
+namespace {
+
+// Where training garments sew a panel's class to other classes of a pattern
+// no training garment has the classes of, in shapes with one edge more than
+// the panel has: those classes. Where the panel's own shape is never sewn to
+// some of them, those only; where it is sewn to all (a tee's back and a
+// sleeveless jumpsuit's both have 8 edges, but only the latter's edges 0 and 1
+// are its waist), all, and `shape_known`.
+struct SplitQuestion {
+  std::set<std::string> partners;
+  bool shape_known = false;
+};
+
+SplitQuestion split_question(const Pattern& pattern, const Panel& panel, const SeamRules& rules) {
+  SplitQuestion unknown, known;
+  known.shape_known = true;
+  if (rules.same_garments) return unknown;
+  const std::string c = class_of(panel);
+  const int n = static_cast<int>(panel.edges.size());
+  for (const Panel& other : pattern.panels) {
+    const std::string d = class_of(other);
+    const SeamRules::Shape o{d, static_cast<int>(other.edges.size())};
+    if (d == c || !rules.sewn({c, n + 1}, o)) continue;
+    (rules.sewn({c, n}, o) ? known : unknown).partners.insert(d);
+  }
+  return unknown.partners.empty() ? known : unknown;
+}
+
+// The kinds of seam of `info`, and those of the shape (class c, n edges)
+// with the shapes that c's n + 1 edges are never sewn to, carried over to the
+// n + 1 edges that splitting edge `split` gives: the edges after it numbered
+// one higher, the split edge's own seams left out (its halves are sewn as
+// the n + 1 shape is). A tee's front split at its hem is sewn to its sleeves
+// as a tee's front is.
+StitchModelInfo carried_over(const StitchModelInfo& info, const SeamRules& rules, const std::string& c, int n,
+                             int split) {
+  StitchModelInfo out = info;
+  for (const SeamKind& k : info.seams) {
+    const bool a = k.class_a == c && k.edges_a == n, b = k.class_b == c && k.edges_b == n;
+    if (a == b) continue;  // not this shape, or a seam within the class
+    const int edge = a ? k.edge_a : k.edge_b;
+    const SeamRules::Shape other = a ? SeamRules::Shape{k.class_b, k.edges_b} : SeamRules::Shape{k.class_a, k.edges_a};
+    if (edge == split || rules.sewn({c, n + 1}, other)) continue;
+    auto x = std::make_tuple(c, edge < split ? edge : edge + 1, n + 1);
+    auto y = std::make_tuple(other.first, a ? k.edge_b : k.edge_a, other.second);
+    if (y < x) std::swap(x, y);
+    out.seams.insert({std::get<0>(x), std::get<1>(x), std::get<2>(x), std::get<0>(y), std::get<1>(y), std::get<2>(y)});
+  }
+  return out;
+}
+
+double probability_of(const std::vector<ScoredPair>& scores, const Stitch& st) {
+  for (const ScoredPair& sp : scores)
+    if ((sp.pair.a == st.a && sp.pair.b == st.b) || (sp.pair.a == st.b && sp.pair.b == st.a)) return sp.probability;
+  return 0;
+}
+
+}  // namespace
+
+std::vector<Stitch> predict_stitches_splitting(const StitchMlp& model, const StitchModelInfo& info, Pattern& pattern,
+                                               double threshold, std::vector<EdgeRef>* splits) {
+  std::vector<ScoredPair> scores;
+  std::vector<Stitch> stitches = predict_stitches(model, info, pattern, threshold, &scores);
+  const SeamRules rules(pattern, info);  // a split changes no panel's class
+  StitchModelInfo current = info;        // with the kinds the splits so far carry over
+  for (size_t i = 0; i < pattern.panels.size(); ++i) {
+    const SplitQuestion question = split_question(pattern, pattern.panels[i], rules);
+    if (question.partners.empty()) continue;
+    const std::string panel = pattern.panels[i].name;
+    // The stitches of the panel's edges `first` and `first + 1` to panels of
+    // those classes: their probabilities summed, how many are sewn as a
+    // training garment sews them, and to which panels.
+    struct Sewn {
+      double probability = 0;
+      int known = 0;
+      std::set<std::string> to;
+    };
+    auto sewn = [&](const Pattern& p, const std::vector<Stitch>& found, const std::vector<ScoredPair>& s, int first) {
+      Sewn out;
+      for (const Stitch& st : found)
+        for (const auto& [mine, theirs] : {std::pair{st.a, st.b}, std::pair{st.b, st.a}}) {
+          if (mine.panel != panel || (mine.edge != first && mine.edge != first + 1)) continue;
+          if (!question.partners.count(class_of(*p.find(theirs.panel)))) continue;
+          out.probability += probability_of(s, st);
+          out.known += rules.seams->count(seam_kind(p, st.a, st.b)) ? 1 : 0;
+          out.to.insert(theirs.panel);
+        }
+      return out;
+    };
+    // A split counts where both halves are sewn to panels of those classes,
+    // each as a training garment sews them; of those, the most probable pair.
+    // Where the panel's shape is one training garments sew to those classes
+    // too, the pair must also be more probable than the panel's stitches to
+    // the same panels without the split.
+    int chosen = -1;
+    double best = 0;
+    Pattern chosen_pattern;
+    std::vector<Stitch> chosen_stitches;
+    std::vector<ScoredPair> chosen_scores;
+    StitchModelInfo chosen_info;
+    for (int e = 0; e < static_cast<int>(pattern.panels[i].edges.size()); ++e) {
+      Pattern candidate = pattern;
+      split_edge(candidate.panels[i], e);
+      StitchModelInfo carried =
+          carried_over(current, rules, class_of(pattern.panels[i]), int(pattern.panels[i].edges.size()), e);
+      std::vector<ScoredPair> candidate_scores;
+      std::vector<Stitch> found = predict_stitches(model, carried, candidate, threshold, &candidate_scores);
+      const Sewn halves = sewn(candidate, found, candidate_scores, e);
+      if (halves.known != 2 || halves.probability <= best) continue;
+      if (question.shape_known) {
+        double before = 0;
+        for (const Stitch& st : stitches)
+          if ((st.a.panel == panel && halves.to.count(st.b.panel)) || (st.b.panel == panel && halves.to.count(st.a.panel)))
+            before += probability_of(scores, st);
+        if (halves.probability <= before) continue;
+      }
+      best = halves.probability;
+      chosen = e;
+      chosen_pattern = std::move(candidate);
+      chosen_stitches = std::move(found);
+      chosen_scores = std::move(candidate_scores);
+      chosen_info = std::move(carried);
+    }
+    if (chosen < 0) continue;
+    if (splits) splits->push_back({panel, chosen});
+    pattern = std::move(chosen_pattern);
+    stitches = std::move(chosen_stitches);
+    scores = std::move(chosen_scores);
+    current = std::move(chosen_info);
+  }
+  return stitches;
 }
 
 }  // namespace nt::nn

@@ -63,6 +63,25 @@ std::map<std::vector<std::string>, std::set<SeamKind>> garment_seam_kinds(const 
 std::vector<Stitch> predict_stitches(const StitchMlp& model, const StitchModelInfo& info, const Pattern& pattern,
                                      double threshold = 0.5, std::vector<ScoredPair>* scores = nullptr);
 
+// predict_stitches, where a panel may have one edge too few to be sewn. In a
+// pattern whose panel classes no training garment has, a panel of class c
+// with n edges is in question where training garments sew c with n + 1 edges
+// to other classes of the pattern ("partners"): those its n-edge shape is
+// never sewn to (a tee's front, one hem edge, beside trousers, which training
+// garments sew to a top whose waist is in two halves), or, where there are
+// none, those it is sewn to both ways (a tee's back has the 8 edges of a
+// sleeveless jumpsuit's back, whose edges 0 and 1 are its waist). Each edge
+// of it is split in two at its middle in turn (split_edge); a split counts
+// where both halves are then sewn to partners as training garments sew them,
+// and, for the second case, more probably than the panel was sewn to those
+// panels before. The most probable split is kept. The split panel is sewn to
+// the other classes as its n-edge shape is (those seams carried over, the
+// edges after the split numbered one higher), where no training garment sews
+// its n + 1 shape to them. `pattern` is changed where an edge is split;
+// `splits` (optional) receives the edges split, numbered as before.
+std::vector<Stitch> predict_stitches_splitting(const StitchMlp& model, const StitchModelInfo& info, Pattern& pattern,
+                                               double threshold, std::vector<EdgeRef>* splits = nullptr);
+
 // The read-out of predict_stitches from scored pairs: those above the
 // threshold most probable first, each edge in one stitch, within the kinds
 // of seam; a stitch gives way to two sure ones that its edges would

@@ -9,12 +9,16 @@ namespace nt {
 class ClassifyStitches : public Stage {
   ModelOption model_;
   double threshold_ = -1;
+  bool split_edges_ = true;
 
   void declare(Params& p) override {
     model_.declare(p);
     p.add("threshold", &threshold_, -1.0,
           "Edge pairs more probable than this are stitched; -1: the model's own, tuned on validation")
         .range(-1, 1);
+    p.add("split_edges", &split_edges_, true,
+          "Split an edge in two where a panel has one edge too few for the seams its classes make (a tee's hem "
+          "sewn to trousers' two waist halves); the split whose stitches are most probable is kept");
   }
   void prepare() override {
     if (!model_.get().stitch) throw StageError(model_.folder.string() + ": no stitch model (stitch/) in the folder");
@@ -25,8 +29,14 @@ class ClassifyStitches : public Stage {
   void run(Packet& packet) const override {
     const LoadedModels& m = model_.get();
     const double threshold = threshold_ < 0 ? m.stitch_info.threshold : threshold_;
-    packet.pattern->stitches =
-        without_torch_trace([&] { return nn::predict_stitches(m.stitch, m.stitch_info, *packet.pattern, threshold); });
+    std::vector<EdgeRef> splits;
+    packet.pattern->stitches = without_torch_trace([&] {
+      return split_edges_ ? nn::predict_stitches_splitting(m.stitch, m.stitch_info, *packet.pattern, threshold, &splits)
+                          : nn::predict_stitches(m.stitch, m.stitch_info, *packet.pattern, threshold);
+    });
+    for (const EdgeRef& e : splits)
+      packet.warnings.push_back({name(), "panel " + e.panel + ": edge " + std::to_string(e.edge) +
+                                             " split in two, to be sewn as its classes are"});
     validate(*packet.pattern, "the predicted pattern");
   }
 };

@@ -106,8 +106,11 @@ TEST(Command, TheLauncherNamesTheProgramItCannotStart) {
 // Two example scans written as one OBJ, a tee over trousers: the outfit
 // models (configs/neuraltailor_outfits.yaml, and
 // configs/neuraltailor_parts_outfits.yaml, which learned from outfits too)
-// read both garments, the default model drops the tee's sleeves
-// (models/neuraltailor_outfits/CARD.md).
+// read both garments; the default model alone drops the tee's sleeves
+// (models/neuraltailor_outfits/CARD.md), but the default pipeline keeps the
+// second opinion's pattern, which sews once the tee's front and back hems
+// are split and sewn to the trousers' waist halves (nn.classify_stitches
+// split_edges): all of both garments' classes.
 TEST(Command, TheOutfitModelReadsATeeOverTrousers) {
   const fs::path root = fs::path(NT_TEST_DATA_DIR) / ".." / "..";
   if (nt_command("stages").output.find("nn.encode") == std::string::npos)
@@ -143,9 +146,10 @@ TEST(Command, TheOutfitModelReadsATeeOverTrousers) {
   both.insert(trousers.begin(), trousers.end());
   EXPECT_EQ(classes("neuraltailor_outfits"), both);
   EXPECT_EQ(classes("neuraltailor_parts_outfits"), both);
-  const std::set<std::string> by_default = classes("neuraltailor");
-  for (const auto& c : trousers) EXPECT_TRUE(by_default.count(c)) << c;
-  for (const auto& c : sleeves) EXPECT_FALSE(by_default.count(c)) << c;
+  const std::set<std::string> alone = classes("neuraltailor_fast");
+  for (const auto& c : trousers) EXPECT_TRUE(alone.count(c)) << c;
+  for (const auto& c : sleeves) EXPECT_FALSE(alone.count(c)) << c;
+  EXPECT_EQ(classes("neuraltailor"), both);
 }
 
 TEST(Command, StagesVerboseListsEveryOption) {

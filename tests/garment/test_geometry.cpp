@@ -105,5 +105,43 @@ TEST(Geometry, SignedAreaCountsCurvesAndOrientation) {
   EXPECT_NEAR(signed_area(reversed), -(100.0 - 20.0 / 3.0), 1e-12);
 }
 
+TEST(Geometry, SplitEdgeKeepsTheOutlineAndRenumbersTheLoop) {
+  Panel square = test::rectangle("square", 10, 10);
+  square.edges[0].curved = true;
+  square.edges[0].curvature = {0.3, 0.2};
+  const double area = signed_area(square), length = edge_length(square, 0);
+  const std::vector<Eigen::Vector2d> curve = sample_edge(square, 0, 9);
+
+  Panel split = square;
+  split_edge(split, 0);
+  ASSERT_EQ(split.edges.size(), 5u);
+  ASSERT_EQ(split.vertices.size(), 5u);
+  // Still a loop edge i -> i + 1, the new vertex second.
+  for (int e = 0; e < 5; ++e) {
+    EXPECT_EQ(split.edges[e].start, e);
+    EXPECT_EQ(split.edges[e].end, (e + 1) % 5);
+  }
+  EXPECT_TRUE((split.vertices[1] - edge_point(square, 0, 0.5)).norm() < 1e-12);
+  EXPECT_NEAR(signed_area(split), area, 1e-9);
+  EXPECT_NEAR(edge_length(split, 0) + edge_length(split, 1), length, 1e-9);
+  // The halves trace the original curve: its t = 0.25 and 0.75 are their middles.
+  EXPECT_TRUE((edge_point(split, 0, 0.5) - curve[2]).norm() < 1e-12);
+  EXPECT_TRUE((edge_point(split, 1, 0.5) - curve[6]).norm() < 1e-12);
+  EXPECT_EQ(split.edges[2].curved, false);
+  EXPECT_TRUE((split.vertices[2] - square.vertices[1]).norm() == 0);
+
+  // The closing edge (last vertex -> vertex 0): the new vertex goes last; a
+  // straight edge gives two straight halves.
+  Panel last = test::rectangle("square", 10, 10);
+  split_edge(last, 3);
+  ASSERT_EQ(last.edges.size(), 5u);
+  EXPECT_EQ(last.edges[3].end, 4);
+  EXPECT_EQ(last.edges[4].start, 4);
+  EXPECT_EQ(last.edges[4].end, 0);
+  EXPECT_FALSE(last.edges[3].curved || last.edges[4].curved);
+  EXPECT_TRUE((last.vertices[4] - 0.5 * (last.vertices[3] + last.vertices[0])).norm() < 1e-12);
+  EXPECT_NEAR(signed_area(last), 100.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace nt

@@ -3,6 +3,7 @@
 // inference rules, and a tiny shape training that checkpoints and resumes.
 #include "nn_test_support.hpp"
 
+#include "garment/geometry.hpp"
 #include "garment/mesh_io.hpp"
 #include "garment/placement.hpp"
 #include "garment/specification.hpp"
@@ -204,6 +205,92 @@ TEST(StitchInference, APatternWithTheClassesOfTrainingGarmentsIsSewnAsThoseAre) 
   const auto free = predict_stitches(model, info, p, 0.5);
   EXPECT_EQ(free.size(), 5u);
   EXPECT_NE(free.size(), kinds.size());
+}
+
+// A top over two trouser halves: the top's bottom in two halves (edges 0 and
+// 1), each sewn to the top edge (2) of one half; `split` false gives the top
+// with its bottom in one edge, as a model reading a tee's top would.
+Pattern top_over_trousers(bool split) {
+  Pattern p;
+  Panel top = test::rectangle("top_front", 40, 30, {-20, 100, 0});
+  if (split) split_edge(top, 0);
+  p.panels.push_back(top);
+  p.panels.push_back(test::rectangle("pant_front_right", 20, 60, {-20, 40, 0}));
+  p.panels.push_back(test::rectangle("pant_front_left", 20, 60, {0, 40, 0}));
+  if (split) p.stitches = {{{"top_front", 0}, {"pant_front_right", 2}}, {{"top_front", 1}, {"pant_front_left", 2}}};
+  return with_classes(p);
+}
+
+TEST(StitchInference, AnEdgeTooFewForTheSeamsOfItsClassesIsSplit) {
+  StitchMlp model = constant_stitch_model(3.0);  // every pair equally likely: the kinds decide
+  StitchModelInfo info;
+  info.seams = seam_kinds({top_over_trousers(true)});
+  ASSERT_EQ(info.seams.size(), 2u);
+
+  Pattern p = top_over_trousers(false);
+  const Eigen::Vector2d middle = 0.5 * (p.panels[0].vertices[0] + p.panels[0].vertices[1]);
+  std::vector<EdgeRef> splits;
+  const auto stitches = predict_stitches_splitting(model, info, p, 0.5, &splits);
+  // The bottom (edge 0) is split, the only split whose two halves are both
+  // sewn as the training garment sews them; the stitches are exactly its.
+  ASSERT_EQ(splits.size(), 1u);
+  EXPECT_EQ(splits[0], (EdgeRef{"top_front", 0}));
+  ASSERT_EQ(p.panels[0].edges.size(), 5u);
+  EXPECT_TRUE((p.panels[0].vertices[1] - middle).norm() < 1e-12);
+  std::set<SeamKind> got;
+  for (const auto& s : stitches) got.insert(seam_kind(p, s.a, s.b));
+  EXPECT_EQ(got, info.seams);
+  EXPECT_EQ(stitches.size(), 2u);
+  // Without the split the same model sews the undivided top anyhow: its shape
+  // is never sewn to trousers, so the kinds leave it to the model.
+  const Pattern undivided = top_over_trousers(false);
+  std::set<SeamKind> plain;
+  for (const auto& s : predict_stitches(model, info, undivided, 0.5)) plain.insert(seam_kind(undivided, s.a, s.b));
+  EXPECT_NE(plain, info.seams);
+
+  // Where training garments have the pattern's classes, its shapes are theirs:
+  // nothing is split. Nor is a top that already has its two halves.
+  StitchModelInfo same = info;
+  same.garment_seams = garment_seam_kinds({top_over_trousers(true)});
+  Pattern kept = top_over_trousers(false);
+  splits.clear();
+  predict_stitches_splitting(model, same, kept, 0.5, &splits);
+  EXPECT_TRUE(splits.empty());
+  EXPECT_EQ(kept, top_over_trousers(false));
+  Pattern halves = top_over_trousers(true);
+  halves.stitches.clear();
+  const Pattern before = halves;
+  predict_stitches_splitting(model, info, halves, 0.5, &splits);
+  EXPECT_TRUE(splits.empty());
+  EXPECT_EQ(halves, before);
+}
+
+TEST(StitchInference, ASplitPanelKeepsTheSeamsOfItsShapeWithOtherClasses) {
+  StitchMlp model = constant_stitch_model(3.0);
+  // Training garments: the top over trousers, and a top of 4 edges with a
+  // sleeve sewn to its right side (edge 1) by the sleeve's edge 0.
+  Pattern tee;
+  tee.panels.push_back(test::rectangle("top_front", 40, 30, {-20, 100, 0}));
+  tee.panels.push_back(test::rectangle("sleeve_lf", 20, 10, {20, 120, 0}));
+  tee.stitches = {{{"top_front", 1}, {"sleeve_lf", 0}}};
+  tee = with_classes(tee);
+  StitchModelInfo info;
+  info.seams = seam_kinds({top_over_trousers(true), tee});
+  ASSERT_EQ(info.seams.size(), 3u);
+
+  // A top of 4 edges with a sleeve and trousers: split at its bottom, its
+  // right side is edge 2, and the sleeve is sewn there, as the tee's is.
+  Pattern p = top_over_trousers(false);
+  p.panels.push_back(tee.panels[1]);
+  std::vector<EdgeRef> splits;
+  const auto stitches = predict_stitches_splitting(model, info, p, 0.5, &splits);
+  ASSERT_EQ(splits.size(), 1u);
+  EXPECT_EQ(splits[0], (EdgeRef{"top_front", 0}));
+  std::set<SeamKind> got;
+  for (const auto& s : stitches) got.insert(seam_kind(p, s.a, s.b));
+  std::set<SeamKind> expected = seam_kinds({top_over_trousers(true)});
+  expected.insert(SeamKind{"sleeve_lf", 0, 4, "top_front", 2, 5});
+  EXPECT_EQ(got, expected);
 }
 
 TEST(StitchInference, PanelsLeftApartAreJoinedIntoOnePiece) {
