@@ -240,26 +240,39 @@ SplitQuestion split_question(const Pattern& pattern, const Panel& panel, const S
   return unknown.partners.empty() ? known : unknown;
 }
 
-// The kinds of seam of `info`, and those of the shape (class c, n edges)
-// with the shapes that c's n + 1 edges are never sewn to, carried over to the
-// n + 1 edges that splitting edge `split` gives: the edges after it numbered
-// one higher, the split edge's own seams left out (its halves are sewn as
-// the n + 1 shape is). A tee's front split at its hem is sewn to its sleeves
-// as a tee's front is.
-StitchModelInfo carried_over(const StitchModelInfo& info, const SeamRules& rules, const std::string& c, int n,
-                             int split) {
+// The kinds of seam of `info` for a panel of class c whose edge `split` of n
+// is split in two. With each shape of a class other than the `partners`
+// (whose seams with c's n + 1 edges decide the halves) that the n-edge shape
+// is sewn to, the panel is sewn as the n-edge shape is: the edges after the
+// split numbered one higher, the split edge's own seams left out, and the
+// n + 1 shape's seams with it dropped (another garment's, whose extra edge
+// lies elsewhere). A tee's back split at its hem is sewn to its sleeves as a
+// tee's back is, not as a 9-edge back with its neck in two halves.
+StitchModelInfo carried_over(const StitchModelInfo& info, const std::set<std::string>& partners, const std::string& c,
+                             int n, int split) {
   StitchModelInfo out = info;
+  std::set<SeamRules::Shape> carried;  // the shapes whose seams with the n-edge shape are carried over
+  std::vector<SeamKind> added;
   for (const SeamKind& k : info.seams) {
     const bool a = k.class_a == c && k.edges_a == n, b = k.class_b == c && k.edges_b == n;
     if (a == b) continue;  // not this shape, or a seam within the class
-    const int edge = a ? k.edge_a : k.edge_b;
     const SeamRules::Shape other = a ? SeamRules::Shape{k.class_b, k.edges_b} : SeamRules::Shape{k.class_a, k.edges_a};
-    if (edge == split || rules.sewn({c, n + 1}, other)) continue;
+    if (partners.count(other.first)) continue;
+    carried.insert(other);
+    const int edge = a ? k.edge_a : k.edge_b;
+    if (edge == split) continue;
     auto x = std::make_tuple(c, edge < split ? edge : edge + 1, n + 1);
     auto y = std::make_tuple(other.first, a ? k.edge_b : k.edge_a, other.second);
     if (y < x) std::swap(x, y);
-    out.seams.insert({std::get<0>(x), std::get<1>(x), std::get<2>(x), std::get<0>(y), std::get<1>(y), std::get<2>(y)});
+    added.push_back({std::get<0>(x), std::get<1>(x), std::get<2>(x), std::get<0>(y), std::get<1>(y), std::get<2>(y)});
   }
+  for (auto it = out.seams.begin(); it != out.seams.end();) {
+    const bool a = it->class_a == c && it->edges_a == n + 1, b = it->class_b == c && it->edges_b == n + 1;
+    const SeamRules::Shape other =
+        a ? SeamRules::Shape{it->class_b, it->edges_b} : SeamRules::Shape{it->class_a, it->edges_a};
+    it = a != b && carried.count(other) ? out.seams.erase(it) : std::next(it);
+  }
+  out.seams.insert(added.begin(), added.end());
   return out;
 }
 
@@ -315,11 +328,21 @@ std::vector<Stitch> predict_stitches_splitting(const StitchMlp& model, const Sti
     for (int e = 0; e < static_cast<int>(pattern.panels[i].edges.size()); ++e) {
       Pattern candidate = pattern;
       split_edge(candidate.panels[i], e);
-      StitchModelInfo carried =
-          carried_over(current, rules, class_of(pattern.panels[i]), int(pattern.panels[i].edges.size()), e);
+      // First with every class in question kept to the n + 1 shape's seams;
+      // then with only those the halves are sewn to, the panel's other seams
+      // as its n-edge shape's.
+      const int n = static_cast<int>(pattern.panels[i].edges.size());
+      StitchModelInfo carried = carried_over(current, question.partners, class_of(pattern.panels[i]), n, e);
       std::vector<ScoredPair> candidate_scores;
       std::vector<Stitch> found = predict_stitches(model, carried, candidate, threshold, &candidate_scores);
-      const Sewn halves = sewn(candidate, found, candidate_scores, e);
+      Sewn halves = sewn(candidate, found, candidate_scores, e);
+      std::set<std::string> sewn_to;
+      for (const std::string& name : halves.to) sewn_to.insert(class_of(*candidate.find(name)));
+      if (halves.known == 2 && sewn_to != question.partners) {
+        carried = carried_over(current, sewn_to, class_of(pattern.panels[i]), n, e);
+        found = predict_stitches(model, carried, candidate, threshold, &candidate_scores);
+        halves = sewn(candidate, found, candidate_scores, e);
+      }
       if (halves.known != 2 || halves.probability <= best) continue;
       if (question.shape_known) {
         double before = 0;

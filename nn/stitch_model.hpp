@@ -74,11 +74,12 @@ std::vector<Stitch> predict_stitches(const StitchMlp& model, const StitchModelIn
 // of it is split in two at its middle in turn (split_edge); a split counts
 // where both halves are then sewn to partners as training garments sew them,
 // and, for the second case, more probably than the panel was sewn to those
-// panels before. The most probable split is kept. The split panel is sewn to
-// the other classes as its n-edge shape is (those seams carried over, the
-// edges after the split numbered one higher), where no training garment sews
-// its n + 1 shape to them. `pattern` is changed where an edge is split;
-// `splits` (optional) receives the edges split, numbered as before.
+// panels before. The most probable split is kept. Beyond the classes its
+// halves are sewn to, the split panel is sewn as its n-edge shape is (those
+// seams carried over, the edges after the split numbered one higher, in place
+// of other garments' seams of the n + 1 shape, whose extra edge lies
+// elsewhere). `pattern` is changed where an edge is split; `splits`
+// (optional) receives the edges split, numbered as before.
 std::vector<Stitch> predict_stitches_splitting(const StitchMlp& model, const StitchModelInfo& info, Pattern& pattern,
                                                double threshold, std::vector<EdgeRef>* splits = nullptr);
 

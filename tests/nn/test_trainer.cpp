@@ -291,6 +291,20 @@ TEST(StitchInference, ASplitPanelKeepsTheSeamsOfItsShapeWithOtherClasses) {
   std::set<SeamKind> expected = seam_kinds({top_over_trousers(true)});
   expected.insert(SeamKind{"sleeve_lf", 0, 4, "top_front", 2, 5});
   EXPECT_EQ(got, expected);
+
+  // Also where another training garment sews a 5-edge top to a sleeve, by
+  // its edge 3 (its extra edge lies elsewhere): the split top is sewn to
+  // the sleeve as the 4-edge top is.
+  Pattern other = tee;
+  split_edge(other.panels[0], 2);
+  other.stitches = {{{"top_front", 3}, {"sleeve_lf", 0}}};
+  info.seams.insert(seam_kind(other, other.stitches[0].a, other.stitches[0].b));
+  ASSERT_EQ(info.seams.size(), 4u);
+  Pattern again = top_over_trousers(false);
+  again.panels.push_back(tee.panels[1]);
+  got.clear();
+  for (const auto& s : predict_stitches_splitting(model, info, again, 0.5)) got.insert(seam_kind(again, s.a, s.b));
+  EXPECT_EQ(got, expected);
 }
 
 TEST(StitchInference, PanelsLeftApartAreJoinedIntoOnePiece) {
