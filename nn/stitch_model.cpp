@@ -52,16 +52,27 @@ torch::Tensor pair_features(const Pattern& pattern, const std::vector<EdgePair>&
   return out.to(torch::kFloat32);
 }
 
+namespace {
+
+using Side = std::tuple<std::string, int, int>;  // panel class, edge, edge count
+
+// The kind of seam between two sides, the smaller side first.
+SeamKind kind_of(Side x, Side y) {
+  if (y < x) std::swap(x, y);
+  return {std::get<0>(x), std::get<1>(x), std::get<2>(x), std::get<0>(y), std::get<1>(y), std::get<2>(y)};
+}
+
+std::string class_of(const Panel& p) { return p.panel_class.empty() ? p.name : p.panel_class; }
+
+}  // namespace
+
 SeamKind seam_kind(const Pattern& pattern, const EdgeRef& a, const EdgeRef& b) {
   auto side = [&](const EdgeRef& r) {
     const Panel* p = pattern.find(r.panel);
     if (!p) throw std::invalid_argument("seam_kind: no panel '" + r.panel + "'");
-    return std::make_tuple(p->panel_class.empty() ? p->name : p->panel_class, r.edge,
-                           static_cast<int>(p->edges.size()));
+    return Side{class_of(*p), r.edge, static_cast<int>(p->edges.size())};
   };
-  auto x = side(a), y = side(b);
-  if (y < x) std::swap(x, y);
-  return {std::get<0>(x), std::get<1>(x), std::get<2>(x), std::get<0>(y), std::get<1>(y), std::get<2>(y)};
+  return kind_of(side(a), side(b));
 }
 
 std::set<SeamKind> seam_kinds(const std::vector<Pattern>& patterns) {
@@ -73,7 +84,7 @@ std::set<SeamKind> seam_kinds(const std::vector<Pattern>& patterns) {
 
 std::vector<std::string> class_set(const Pattern& pattern) {
   std::set<std::string> names;
-  for (const Panel& p : pattern.panels) names.insert(p.panel_class.empty() ? p.name : p.panel_class);
+  for (const Panel& p : pattern.panels) names.insert(class_of(p));
   return {names.begin(), names.end()};
 }
 
@@ -102,8 +113,6 @@ std::vector<Stitch> predict_stitches(const StitchMlp& model, const StitchModelIn
 
 namespace {
 
-std::string class_of(const Panel& p) { return p.panel_class.empty() ? p.name : p.panel_class; }
-
 // What the kinds of seam allow. Two panel shapes the training garments sew
 // together are sewn only as they are there; two panels of classes they never
 // sew together not at all; two of those classes in shapes they never show
@@ -118,8 +127,9 @@ struct SeamRules {
   std::set<std::pair<std::string, std::string>> classes;
 
   SeamRules(const Pattern& pattern, const StitchModelInfo& info) {
-    same_garments = info.garment_seams.find(class_set(pattern)) != info.garment_seams.end();
-    seams = same_garments ? &info.garment_seams.at(class_set(pattern)) : &info.seams;
+    const auto same = info.garment_seams.find(class_set(pattern));
+    same_garments = same != info.garment_seams.end();
+    seams = same_garments ? &same->second : &info.seams;
     for (const SeamKind& k : *seams) {
       shapes.insert({{k.class_a, k.edges_a}, {k.class_b, k.edges_b}});
       classes.insert({k.class_a, k.class_b});
@@ -132,7 +142,7 @@ struct SeamRules {
     return !classes.count({k.class_a, k.class_b});
   }
   // Some training garment sews a panel of shape a to one of shape b.
-  bool sewn(const Shape& a, const Shape& b) const { return shapes.count({a, b}) || shapes.count({b, a}); }
+  bool sews(const Shape& a, const Shape& b) const { return shapes.count({a, b}) || shapes.count({b, a}); }
 };
 
 }  // namespace
@@ -214,12 +224,11 @@ std::vector<Stitch> select_stitches(const Pattern& pattern, const StitchModelInf
 
 namespace {
 
-// Where training garments sew a panel's class to other classes of a pattern
-// no training garment has the classes of, in shapes with one edge more than
-// the panel has: those classes. Where the panel's own shape is never sewn to
-// some of them, those only; where it is sewn to all (a tee's back and a
-// sleeveless jumpsuit's both have 8 edges, but only the latter's edges 0 and 1
-// are its waist), all, and `shape_known`.
+// The classes of the pattern that training garments sew to the panel's class
+// with one edge more (none where training garments have the pattern's
+// classes). Those its own shape is never sewn to where there are such;
+// otherwise all, and `shape_known` (a tee's back has the 8 edges of a
+// sleeveless jumpsuit's back, whose edges 0 and 1 are its waist).
 struct SplitQuestion {
   std::set<std::string> partners;
   bool shape_known = false;
@@ -234,19 +243,17 @@ SplitQuestion split_question(const Pattern& pattern, const Panel& panel, const S
   for (const Panel& other : pattern.panels) {
     const std::string d = class_of(other);
     const SeamRules::Shape o{d, static_cast<int>(other.edges.size())};
-    if (d == c || !rules.sewn({c, n + 1}, o)) continue;
-    (rules.sewn({c, n}, o) ? known : unknown).partners.insert(d);
+    if (d == c || !rules.sews({c, n + 1}, o)) continue;
+    (rules.sews({c, n}, o) ? known : unknown).partners.insert(d);
   }
   return unknown.partners.empty() ? known : unknown;
 }
 
-// The kinds of seam of `info` for a panel of class c whose edge `split` of n
-// is split in two. With each shape of a class other than the `partners`
-// (whose seams with c's n + 1 edges decide the halves) that the n-edge shape
-// is sewn to, the panel is sewn as the n-edge shape is: the edges after the
-// split numbered one higher, the split edge's own seams left out, and the
-// n + 1 shape's seams with it dropped (another garment's, whose extra edge
-// lies elsewhere). A tee's back split at its hem is sewn to its sleeves as a
+// The kinds of seam for a panel of class c whose edge `split` of n is split:
+// to shapes of classes other than `partners` (which sew the halves), it is
+// sewn as its n-edge shape is, edges after the split one higher, in place of
+// the n + 1 shape's seams with them (another garment's, whose extra edge lies
+// elsewhere). A tee's back split at its hem is sewn to its sleeves as a
 // tee's back is, not as a 9-edge back with its neck in two halves.
 StitchModelInfo carried_over(const StitchModelInfo& info, const std::set<std::string>& partners, const std::string& c,
                              int n, int split) {
@@ -254,23 +261,22 @@ StitchModelInfo carried_over(const StitchModelInfo& info, const std::set<std::st
   std::set<SeamRules::Shape> carried;  // the shapes whose seams with the n-edge shape are carried over
   std::vector<SeamKind> added;
   for (const SeamKind& k : info.seams) {
-    const bool a = k.class_a == c && k.edges_a == n, b = k.class_b == c && k.edges_b == n;
-    if (a == b) continue;  // not this shape, or a seam within the class
-    const SeamRules::Shape other = a ? SeamRules::Shape{k.class_b, k.edges_b} : SeamRules::Shape{k.class_a, k.edges_a};
+    const bool on_a = k.class_a == c && k.edges_a == n, on_b = k.class_b == c && k.edges_b == n;
+    if (on_a == on_b) continue;  // not this shape, or this shape on both sides
+    const SeamRules::Shape other =
+        on_a ? SeamRules::Shape{k.class_b, k.edges_b} : SeamRules::Shape{k.class_a, k.edges_a};
     if (partners.count(other.first)) continue;
     carried.insert(other);
-    const int edge = a ? k.edge_a : k.edge_b;
+    const int edge = on_a ? k.edge_a : k.edge_b;
     if (edge == split) continue;
-    auto x = std::make_tuple(c, edge < split ? edge : edge + 1, n + 1);
-    auto y = std::make_tuple(other.first, a ? k.edge_b : k.edge_a, other.second);
-    if (y < x) std::swap(x, y);
-    added.push_back({std::get<0>(x), std::get<1>(x), std::get<2>(x), std::get<0>(y), std::get<1>(y), std::get<2>(y)});
+    added.push_back(kind_of({c, edge < split ? edge : edge + 1, n + 1},
+                            {other.first, on_a ? k.edge_b : k.edge_a, other.second}));
   }
   for (auto it = out.seams.begin(); it != out.seams.end();) {
-    const bool a = it->class_a == c && it->edges_a == n + 1, b = it->class_b == c && it->edges_b == n + 1;
+    const bool on_a = it->class_a == c && it->edges_a == n + 1, on_b = it->class_b == c && it->edges_b == n + 1;
     const SeamRules::Shape other =
-        a ? SeamRules::Shape{it->class_b, it->edges_b} : SeamRules::Shape{it->class_a, it->edges_a};
-    it = a != b && carried.count(other) ? out.seams.erase(it) : std::next(it);
+        on_a ? SeamRules::Shape{it->class_b, it->edges_b} : SeamRules::Shape{it->class_a, it->edges_a};
+    it = on_a != on_b && carried.count(other) ? out.seams.erase(it) : std::next(it);
   }
   out.seams.insert(added.begin(), added.end());
   return out;
@@ -290,60 +296,61 @@ std::vector<Stitch> predict_stitches_splitting(const StitchMlp& model, const Sti
   std::vector<Stitch> stitches = predict_stitches(model, info, pattern, threshold, &scores);
   const SeamRules rules(pattern, info);  // a split changes no panel's class
   StitchModelInfo current = info;        // with the kinds the splits so far carry over
+  std::set<SeamRules::Shape> split_shapes;  // one panel of a shape is split: the kinds carried are the shape's
   for (size_t i = 0; i < pattern.panels.size(); ++i) {
     const SplitQuestion question = split_question(pattern, pattern.panels[i], rules);
-    if (question.partners.empty()) continue;
-    const std::string panel = pattern.panels[i].name;
-    // The stitches of the panel's edges `first` and `first + 1` to panels of
+    const std::string panel = pattern.panels[i].name, c = class_of(pattern.panels[i]);
+    const int n = static_cast<int>(pattern.panels[i].edges.size());
+    if (question.partners.empty() || split_shapes.count({c, n})) continue;
+    // The stitches of the halves (edges `first` and `first + 1`) to panels of
     // those classes: their probabilities summed, how many are sewn as a
     // training garment sews them, and to which panels.
-    struct Sewn {
+    struct HalfSeams {
       double probability = 0;
-      int known = 0;
+      int known_seams = 0;
       std::set<std::string> to;
     };
-    auto sewn = [&](const Pattern& p, const std::vector<Stitch>& found, const std::vector<ScoredPair>& s, int first) {
-      Sewn out;
+    auto half_seams = [&](const Pattern& p, const std::vector<Stitch>& found, const std::vector<ScoredPair>& s,
+                          int first) {
+      HalfSeams out;
       for (const Stitch& st : found)
         for (const auto& [mine, theirs] : {std::pair{st.a, st.b}, std::pair{st.b, st.a}}) {
           if (mine.panel != panel || (mine.edge != first && mine.edge != first + 1)) continue;
           if (!question.partners.count(class_of(*p.find(theirs.panel)))) continue;
           out.probability += probability_of(s, st);
-          out.known += rules.seams->count(seam_kind(p, st.a, st.b)) ? 1 : 0;
+          out.known_seams += rules.seams->count(seam_kind(p, st.a, st.b)) ? 1 : 0;
           out.to.insert(theirs.panel);
         }
       return out;
     };
-    // A split counts where both halves are sewn to panels of those classes,
-    // each as a training garment sews them; of those, the most probable pair.
-    // Where the panel's shape is one training garments sew to those classes
-    // too, the pair must also be more probable than the panel's stitches to
-    // the same panels without the split.
+    // A split counts where both halves are sewn to panels of those classes
+    // as a training garment sews them (and, where the panel's shape is sewn
+    // to those classes too, more probably than the panel was to the same
+    // panels); the most probable such split is kept.
     int chosen = -1;
     double best = 0;
     Pattern chosen_pattern;
     std::vector<Stitch> chosen_stitches;
     std::vector<ScoredPair> chosen_scores;
     StitchModelInfo chosen_info;
-    for (int e = 0; e < static_cast<int>(pattern.panels[i].edges.size()); ++e) {
+    for (int e = 0; e < n; ++e) {
+      if (edge_length(pattern.panels[i], e) < 1e-6) continue;  // no middle to split at
       Pattern candidate = pattern;
       split_edge(candidate.panels[i], e);
-      // First with every class in question kept to the n + 1 shape's seams;
-      // then with only those the halves are sewn to, the panel's other seams
-      // as its n-edge shape's.
-      const int n = static_cast<int>(pattern.panels[i].edges.size());
-      StitchModelInfo carried = carried_over(current, question.partners, class_of(pattern.panels[i]), n, e);
+      // First with every class in question held to the n + 1 shape's seams;
+      // then only those the halves are sewn to, the rest as the n-edge shape.
+      StitchModelInfo carried = carried_over(current, question.partners, c, n, e);
       std::vector<ScoredPair> candidate_scores;
       std::vector<Stitch> found = predict_stitches(model, carried, candidate, threshold, &candidate_scores);
-      Sewn halves = sewn(candidate, found, candidate_scores, e);
-      std::set<std::string> sewn_to;
-      for (const std::string& name : halves.to) sewn_to.insert(class_of(*candidate.find(name)));
-      if (halves.known == 2 && sewn_to != question.partners) {
-        carried = carried_over(current, sewn_to, class_of(pattern.panels[i]), n, e);
+      HalfSeams halves = half_seams(candidate, found, candidate_scores, e);
+      std::set<std::string> half_classes;
+      for (const std::string& name : halves.to) half_classes.insert(class_of(*candidate.find(name)));
+      if (halves.known_seams == 2 && half_classes != question.partners) {
+        carried = carried_over(current, half_classes, c, n, e);
         found = predict_stitches(model, carried, candidate, threshold, &candidate_scores);
-        halves = sewn(candidate, found, candidate_scores, e);
+        halves = half_seams(candidate, found, candidate_scores, e);
       }
-      if (halves.known != 2 || halves.probability <= best) continue;
+      if (halves.known_seams != 2 || halves.probability <= best) continue;
       if (question.shape_known) {
         double before = 0;
         for (const Stitch& st : stitches)
@@ -360,11 +367,13 @@ std::vector<Stitch> predict_stitches_splitting(const StitchMlp& model, const Sti
     }
     if (chosen < 0) continue;
     if (splits) splits->push_back({panel, chosen});
+    split_shapes.insert({c, n});
     pattern = std::move(chosen_pattern);
     stitches = std::move(chosen_stitches);
     scores = std::move(chosen_scores);
     current = std::move(chosen_info);
   }
+  pattern.stitches = stitches;
   return stitches;
 }
 

@@ -78,8 +78,9 @@ std::vector<Stitch> predict_stitches(const StitchMlp& model, const StitchModelIn
 // halves are sewn to, the split panel is sewn as its n-edge shape is (those
 // seams carried over, the edges after the split numbered one higher, in place
 // of other garments' seams of the n + 1 shape, whose extra edge lies
-// elsewhere). `pattern` is changed where an edge is split; `splits`
-// (optional) receives the edges split, numbered as before.
+// elsewhere). One panel of a shape is split at most. `pattern` is changed
+// where an edge is split and gets the stitches returned; `splits` (optional)
+// receives the edges split, numbered as before.
 std::vector<Stitch> predict_stitches_splitting(const StitchMlp& model, const StitchModelInfo& info, Pattern& pattern,
                                                double threshold, std::vector<EdgeRef>* splits = nullptr);
 

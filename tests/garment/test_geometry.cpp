@@ -141,6 +141,24 @@ TEST(Geometry, SplitEdgeKeepsTheOutlineAndRenumbersTheLoop) {
   EXPECT_FALSE(last.edges[3].curved || last.edges[4].curved);
   EXPECT_TRUE((last.vertices[4] - 0.5 * (last.vertices[3] + last.vertices[0])).norm() < 1e-12);
   EXPECT_NEAR(signed_area(last), 100.0, 1e-12);
+
+  // A middle edge of a loop that does not run i -> i + 1 (vertices listed in
+  // another order): the new vertex goes after the edge's start, and every
+  // index at or past it moves up, the closing edge's included.
+  Panel shuffled;
+  shuffled.name = "shuffled";
+  shuffled.vertices = {{0, 0}, {10, 10}, {10, 0}, {0, 10}};
+  shuffled.edges = {{0, 2, false, {}}, {2, 1, false, {}}, {1, 3, false, {}}, {3, 0, false, {}}};
+  split_edge(shuffled, 1);  // (10, 0) -> (10, 10)
+  ASSERT_EQ(shuffled.vertices.size(), 5u);
+  EXPECT_TRUE((shuffled.vertices[3] - Eigen::Vector2d(10, 5)).norm() < 1e-12);
+  const std::vector<std::pair<int, int>> loop{{0, 2}, {2, 3}, {3, 1}, {1, 4}, {4, 0}};
+  ASSERT_EQ(shuffled.edges.size(), loop.size());
+  for (std::size_t e = 0; e < loop.size(); ++e) {
+    EXPECT_EQ(shuffled.edges[e].start, loop[e].first) << e;
+    EXPECT_EQ(shuffled.edges[e].end, loop[e].second) << e;
+  }
+  EXPECT_NEAR(signed_area(shuffled), 100.0, 1e-12);
 }
 
 }  // namespace

@@ -241,6 +241,7 @@ TEST(StitchInference, AnEdgeTooFewForTheSeamsOfItsClassesIsSplit) {
   for (const auto& s : stitches) got.insert(seam_kind(p, s.a, s.b));
   EXPECT_EQ(got, info.seams);
   EXPECT_EQ(stitches.size(), 2u);
+  EXPECT_EQ(p.stitches, stitches);  // numbered as the split pattern's edges
   // Without the split the same model sews the undivided top anyhow: its shape
   // is never sewn to trousers, so the kinds leave it to the model.
   const Pattern undivided = top_over_trousers(false);
@@ -256,13 +257,15 @@ TEST(StitchInference, AnEdgeTooFewForTheSeamsOfItsClassesIsSplit) {
   splits.clear();
   predict_stitches_splitting(model, same, kept, 0.5, &splits);
   EXPECT_TRUE(splits.empty());
-  EXPECT_EQ(kept, top_over_trousers(false));
+  EXPECT_EQ(kept.panels, top_over_trousers(false).panels);
   Pattern halves = top_over_trousers(true);
   halves.stitches.clear();
   const Pattern before = halves;
-  predict_stitches_splitting(model, info, halves, 0.5, &splits);
+  const auto sewn = predict_stitches_splitting(model, info, halves, 0.5, &splits);
   EXPECT_TRUE(splits.empty());
-  EXPECT_EQ(halves, before);
+  EXPECT_EQ(halves.panels, before.panels);
+  EXPECT_EQ(halves.stitches, sewn);
+  EXPECT_EQ(sewn.size(), 2u);  // the two halves, as the training garment
 }
 
 TEST(StitchInference, ASplitPanelKeepsTheSeamsOfItsShapeWithOtherClasses) {
