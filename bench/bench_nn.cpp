@@ -115,12 +115,21 @@ void matmul(benchmark::State& state) {
 }
 BENCHMARK(matmul)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// The encoder's neighbour search (the points among themselves: half the
+// products), and the same as queries against the points.
 void knn(benchmark::State& state) {
+  const torch::Tensor x = torch::randn({kPoints, state.range(0)});
+  c10::InferenceMode guard;
+  for (auto _ : state) benchmark::DoNotOptimize(nearest_neighbours(x, 5).data_ptr());
+}
+BENCHMARK(knn)->Arg(3)->Arg(150)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void knn_queries(benchmark::State& state) {
   const torch::Tensor x = torch::randn({kPoints, state.range(0)});
   c10::InferenceMode guard;
   for (auto _ : state) benchmark::DoNotOptimize(nearest_neighbours(x, x, 5).data_ptr());
 }
-BENCHMARK(knn)->Arg(3)->Arg(150)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(knn_queries)->Arg(3)->Arg(150)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void topk(benchmark::State& state) {
   const torch::Tensor x = torch::randn({kPoints, kPoints});

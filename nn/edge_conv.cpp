@@ -4,6 +4,10 @@
 #include "nn/threads.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -55,6 +59,136 @@ torch::Tensor smallest_per_row(const torch::Tensor& values, int64_t k) {
   return out;
 }
 
+// values[c] = (norms ? norms[c] : norm) - 2 gram[c], and flags[c] = values[c]
+// <= (limits ? limits[c] : limit) for c >= from: vectorised passes, as the
+// flagged candidates are few.
+template <typename T>
+void distances_and_flags(const T* norms, const T* gram, T norm, int64_t count, T* values) {
+  if (norms)
+    for (int64_t c = 0; c < count; ++c) values[c] = norms[c] - 2 * gram[c];
+  else
+    for (int64_t c = 0; c < count; ++c) values[c] = norm - 2 * gram[c];
+}
+
+template <typename T>
+void flag_at_most(const T* values, T limit, const T* limits, int64_t from, int64_t count, uint8_t* flags) {
+  if (limits)
+    for (int64_t c = from; c < count; ++c) flags[c] = values[c] <= limits[c];
+  else
+    for (int64_t c = from; c < count; ++c) flags[c] = values[c] <= limit;
+}
+
+// offer(c) for each flagged c in [begin, end), in order, eight flags at a time.
+template <typename Offer>
+void offer_flagged(const uint8_t* flags, int64_t begin, int64_t end, Offer&& offer) {
+  int64_t c = begin;
+  for (; c + 8 <= end; c += 8) {
+    uint64_t word;
+    std::memcpy(&word, flags + c, 8);
+    if (word == 0) continue;
+    for (int64_t q = 0; q < 8; ++q)
+      if (flags[c + q]) offer(c + q);
+  }
+  for (; c < end; ++c)
+    if (flags[c]) offer(c);
+}
+
+// The k nearest of each of the N points of `points` [N, C] among them all,
+// by the order (distance, index). Distances are symmetric, so the Gram matrix
+// is computed only for tile pairs (i, j >= i): strip i is tile i's rows
+// against the points from tile i on, one product each, and every value serves
+// two rows, r (as |p_c|^2 - 2 p_r.p_c, the row's own |p_r|^2 dropped as it
+// does not change the ranking) and c (as |p_r|^2 - 2 p_r.p_c). Strips run
+// concurrently, each chunk of strips into its own best lists, merged at the
+// end; the tiles do not depend on the thread count, nor does the result.
+template <typename T>
+torch::Tensor smallest_among_themselves(const torch::Tensor& points, int64_t k) {
+  constexpr int64_t kTile = 128;
+  const torch::Tensor p = points.contiguous();
+  const int64_t n = p.size(0);
+  const torch::Tensor norm_tensor = p.pow(2).sum(1).contiguous();
+  const T* norm = norm_tensor.data_ptr<T>();
+  const int64_t strips = (n + kTile - 1) / kTile;
+  // Strips from both ends alternately, so that contiguous chunks get similar work.
+  std::vector<int64_t> order;
+  for (int64_t lo = 0, hi = strips - 1; lo <= hi; ++lo, --hi) {
+    order.push_back(lo);
+    if (hi != lo) order.push_back(hi);
+  }
+  struct Best {
+    std::vector<T> value;           // [n, k], ascending per row
+    std::vector<int64_t> index;     // [n, k]
+    std::vector<T> worst;           // [n]: value[r, k - 1], contiguous for the column test
+    Best(int64_t n, int64_t k)
+        : value(std::size_t(n * k), std::numeric_limits<T>::infinity()),
+          index(std::size_t(n * k), std::numeric_limits<int64_t>::max()),
+          worst(std::size_t(n), std::numeric_limits<T>::infinity()) {}
+    void offer(int64_t row, int64_t k, T v, int64_t column) {
+      T* bv = value.data() + row * k;
+      int64_t* bi = index.data() + row * k;
+      auto before = [&](int64_t j) { return v < bv[j] || (v == bv[j] && column < bi[j]); };
+      if (!before(k - 1)) return;  // NaN never enters
+      int64_t j = k - 1;
+      for (; j > 0 && before(j - 1); --j) bv[j] = bv[j - 1], bi[j] = bi[j - 1];
+      bv[j] = v, bi[j] = column;
+      worst[std::size_t(row)] = bv[k - 1];
+    }
+  };
+  std::mutex merging;
+  std::vector<Best> chunks;
+  at::parallel_for(0, strips, 1, [&](int64_t begin, int64_t end) {
+    Best best(n, k);
+    std::vector<T> values(static_cast<std::size_t>(n));
+    std::vector<uint8_t> flags(static_cast<std::size_t>(n) + 8);
+    for (int64_t s = begin; s < end; ++s) {
+      const int64_t i = order[std::size_t(s)], first = i * kTile, rows = std::min(kTile, n - first);
+      const torch::Tensor gram = torch::mm(p.narrow(0, first, rows), p.narrow(0, first, n - first).t()).contiguous();
+      const int64_t cols = n - first;
+      const T* g = gram.data_ptr<T>();
+      for (int64_t r = 0; r < rows; ++r) {
+        const int64_t row = first + r;
+        const T* gr = g + r * cols;
+        // As row `row`: every column from the tile on (the tile's own pairs
+        // are all in the strip), in order, skipping blocks of 16 whose least
+        // value cannot enter.
+        distances_and_flags<T>(norm + first, gr, T(0), cols, values.data());
+        int64_t c = 0;
+        for (; c + 16 <= cols; c += 16) {
+          const T* v = values.data() + c;
+          T low = v[0];
+          for (int64_t q = 1; q < 16; ++q) low = v[q] < low ? v[q] : low;
+          if (!(low <= best.worst[std::size_t(row)])) continue;
+          for (int64_t q = 0; q < 16; ++q) best.offer(row, k, v[q], first + c + q);
+        }
+        for (; c < cols; ++c) best.offer(row, k, values[std::size_t(c)], first + c);
+        // As a column of the later points' rows.
+        distances_and_flags<T>(nullptr, gr + rows, norm[row], cols - rows, values.data());
+        flag_at_most<T>(values.data(), T(0), best.worst.data() + first + rows, 0, cols - rows, flags.data());
+        offer_flagged(flags.data(), 0, cols - rows,
+                      [&](int64_t c) { best.offer(first + rows + c, k, values[std::size_t(c)], row); });
+      }
+    }
+    std::lock_guard<std::mutex> lock(merging);
+    chunks.push_back(std::move(best));
+  });
+  Best& all = chunks.front();
+  for (std::size_t m = 1; m < chunks.size(); ++m)
+    for (int64_t r = 0; r < n; ++r)
+      for (int64_t j = 0; j < k; ++j) {
+        const int64_t at = r * k + j;
+        if (chunks[m].index[std::size_t(at)] != std::numeric_limits<int64_t>::max())
+          all.offer(r, k, chunks[m].value[std::size_t(at)], chunks[m].index[std::size_t(at)]);
+      }
+  torch::Tensor out = torch::empty({n, k}, torch::kInt64);
+  int64_t* index = out.data_ptr<int64_t>();
+  for (int64_t r = 0; r < n; ++r)
+    for (int64_t j = 0; j < k; ++j) {
+      const int64_t found = all.index[std::size_t(r * k + j)];
+      index[r * k + j] = found == std::numeric_limits<int64_t>::max() ? r : found;  // only where values are NaN
+    }
+  return out;
+}
+
 }  // namespace
 
 torch::Tensor nearest_neighbours(const torch::Tensor& queries, const torch::Tensor& points, int64_t k) {
@@ -68,6 +202,17 @@ torch::Tensor nearest_neighbours(const torch::Tensor& queries, const torch::Tens
   if (distance.scalar_type() == torch::kFloat32) return smallest_per_row<float>(distance, k);
   if (distance.scalar_type() == torch::kFloat64) return smallest_per_row<double>(distance, k);
   return std::get<1>(distance.topk(k, /*dim=*/1, /*largest=*/false, /*sorted=*/false));
+}
+
+torch::Tensor nearest_neighbours(const torch::Tensor& points, int64_t k) {
+  if (k > points.size(0))
+    throw std::invalid_argument("nearest_neighbours: k = " + std::to_string(k) + " but only " +
+                                std::to_string(points.size(0)) + " points");
+  torch::NoGradGuard no_grad;
+  const torch::Tensor p = points.detach();
+  if (p.scalar_type() == torch::kFloat32) return smallest_among_themselves<float>(p, k);
+  if (p.scalar_type() == torch::kFloat64) return smallest_among_themselves<double>(p, k);
+  return nearest_neighbours(p, p, k);
 }
 
 EdgeConvImpl::EdgeConvImpl(const EdgeConvOptions& options) : options_(options) {
@@ -85,7 +230,7 @@ torch::Tensor EdgeConvImpl::forward(const torch::Tensor& x) {
 torch::Tensor EdgeConvImpl::forward_direct(const torch::Tensor& x) {
   const int64_t b = x.size(0), n = x.size(1), c = x.size(2), k = options_.k;
   std::vector<torch::Tensor> neighbours;
-  for (int64_t i = 0; i < b; ++i) neighbours.push_back(nearest_neighbours(x[i], x[i], k) + i * n);
+  for (int64_t i = 0; i < b; ++i) neighbours.push_back(nearest_neighbours(x[i], k) + i * n);
   const torch::Tensor index = torch::stack(neighbours).reshape({-1});  // [B*N*k]
   const torch::Tensor x_j = x.reshape({b * n, c}).index_select(0, index).reshape({b, n, k, c});
   const torch::Tensor x_i = x.unsqueeze(2).expand({b, n, k, c});
@@ -100,7 +245,10 @@ torch::Tensor EdgeConvImpl::forward_efficient(const torch::Tensor& x) {
   const torch::Tensor self_part = torch::addmm(first->bias, x.reshape({b * n, c}), (w_a - w_b).t()).reshape({b, n, -1});
   const torch::Tensor neighbour_part = x.matmul(w_b.t());  // [B, N, H]
 
-  // Work items are blocks of points of one cloud; each needs that whole cloud for its neighbours.
+  // Each cloud's neighbours first (a batch's clouds concurrently, or one cloud's strips).
+  std::vector<torch::Tensor> neighbours(static_cast<std::size_t>(b));
+  for_each_item(b, [&](int64_t cloud) { neighbours[static_cast<std::size_t>(cloud)] = nearest_neighbours(x[cloud], k); });
+  // Then blocks of points of one cloud.
   const int64_t blocks_per_cloud = std::max<int64_t>(1, (item_parallelism() + b - 1) / b);
   const int64_t step = (n + blocks_per_cloud - 1) / blocks_per_cloud;
   std::vector<torch::Tensor> outputs(static_cast<std::size_t>(b * blocks_per_cloud));
@@ -109,8 +257,7 @@ torch::Tensor EdgeConvImpl::forward_efficient(const torch::Tensor& x) {
     const int64_t begin = (item % blocks_per_cloud) * step;
     const int64_t rows = std::min(n, begin + step) - begin;
     if (rows <= 0) return;
-    const torch::Tensor points = x[cloud];
-    const torch::Tensor index = nearest_neighbours(points.narrow(0, begin, rows), points, k).reshape({-1});
+    const torch::Tensor index = neighbours[static_cast<std::size_t>(cloud)].narrow(0, begin, rows).reshape({-1});
     torch::Tensor pre = neighbour_part[cloud].index_select(0, index).reshape({rows, k, -1});
     pre.add_(self_part[cloud].narrow(0, begin, rows).unsqueeze(1));
     // amax, not max: no indices to write (a tenth of the time here); the same gradient where the maximum is unique.

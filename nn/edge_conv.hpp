@@ -18,6 +18,10 @@ namespace nt::nn {
 // squared Euclidean distance, of each of `queries` [rows, C] among `points` [N, C].
 // Not differentiable (the graph is data, not a function of the weights).
 torch::Tensor nearest_neighbours(const torch::Tensor& queries, const torch::Tensor& points, int64_t k);
+// The same for `points` [N, C] among themselves, in about half the products:
+// each distance serves both its points.
+// Runs on torch's threads; the result does not depend on how many.
+torch::Tensor nearest_neighbours(const torch::Tensor& points, int64_t k);
 
 class EdgeConvImpl : public torch::nn::Module {
  public:

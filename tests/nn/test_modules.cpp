@@ -69,16 +69,37 @@ TEST(EdgeConv, NeighboursAreTheKNearestOfEveryPoint) {
   torch::manual_seed(2);
   for (const auto dtype : {torch::kFloat32, torch::kFloat64}) {
     const torch::Tensor x = torch::cat({torch::randint(0, 6, {290, 3}), torch::zeros({3, 3})}).to(dtype);
-    for (const int64_t k : {1, 5, 20}) {
-      const torch::Tensor idx = nearest_neighbours(x, x, k);
-      const torch::Tensor d = (x.unsqueeze(1) - x.unsqueeze(0)).pow(2).sum(-1);  // [293, 293]
-      const torch::Tensor chosen = d.gather(1, idx);
-      const torch::Tensor expected = std::get<0>(d.topk(k, 1, /*largest=*/false, /*sorted=*/true));
-      EXPECT_TRUE(torch::equal(chosen, expected)) << "k = " << k;
-      EXPECT_TRUE(((idx >= 0) & (idx < 293)).all().item<bool>());
-      EXPECT_EQ(std::get<0>(idx.sort(1)).diff(1).eq(0).sum().item<int64_t>(), 0) << "a neighbour twice, k = " << k;
-    }
+    for (const int64_t k : {1, 5, 20})
+      for (const bool among_themselves : {false, true}) {
+        const torch::Tensor idx = among_themselves ? nearest_neighbours(x, k) : nearest_neighbours(x, x, k);
+        const torch::Tensor d = (x.unsqueeze(1) - x.unsqueeze(0)).pow(2).sum(-1);  // [293, 293]
+        const torch::Tensor chosen = d.gather(1, idx);
+        const torch::Tensor expected = std::get<0>(d.topk(k, 1, /*largest=*/false, /*sorted=*/true));
+        EXPECT_TRUE(torch::equal(chosen, expected)) << "k = " << k << ", among themselves " << among_themselves;
+        EXPECT_TRUE(((idx >= 0) & (idx < 293)).all().item<bool>());
+        EXPECT_EQ(std::get<0>(idx.sort(1)).diff(1).eq(0).sum().item<int64_t>(), 0) << "a neighbour twice, k = " << k;
+      }
   }
+}
+
+// Points among themselves: the same neighbours, in the same order, as the
+// queries against the points (150 features as in the second layer, small
+// integers so that both are exact and ties are many; 300 points: strips of
+// 128, 128 and 44), on one thread and on two.
+TEST(EdgeConv, NeighboursAmongThemselvesMatchTheQueriesOnAnyThreadCount) {
+  torch::manual_seed(4);
+  const torch::Tensor x = torch::randint(-2, 3, {300, 150}, torch::kFloat64);
+  const torch::Tensor expected = nearest_neighbours(x, x, 5);
+  const int threads = at::get_num_threads();
+  for (const int t : {1, 2}) {
+    at::set_num_threads(t);
+    EXPECT_TRUE(torch::equal(nearest_neighbours(x, 5), expected)) << t << " threads";
+    EXPECT_TRUE(torch::equal(nearest_neighbours(x.to(torch::kFloat32), 5), expected)) << t << " threads, float";
+    EXPECT_TRUE(torch::equal(nearest_neighbours(x.narrow(1, 0, 3), 5), nearest_neighbours(x.narrow(1, 0, 3), x.narrow(1, 0, 3), 5)))
+        << t << " threads, 3 features";
+  }
+  at::set_num_threads(threads);
+  EXPECT_TRUE((expected.select(1, 0) == torch::arange(300)).all().item<bool>());  // each point is its own nearest
 }
 
 TEST(EdgeConv, DirectAndEfficientAgreeInValueAndGradient) {
