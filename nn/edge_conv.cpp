@@ -248,6 +248,10 @@ torch::Tensor EdgeConvImpl::forward_efficient(const torch::Tensor& x) {
   // Each cloud's neighbours first (a batch's clouds concurrently, or one cloud's strips).
   std::vector<torch::Tensor> neighbours(static_cast<std::size_t>(b));
   for_each_item(b, [&](int64_t cloud) { neighbours[static_cast<std::size_t>(cloud)] = nearest_neighbours(x[cloud], k); });
+  // Each cloud's part of the products as one output of one unbind: `part[cloud]`
+  // would give each cloud a backward that fills a zero gradient of the whole
+  // batch, and autograd would add those up.
+  const std::vector<torch::Tensor> self_parts = self_part.unbind(0), neighbour_parts = neighbour_part.unbind(0);
   // Then blocks of points of one cloud.
   const int64_t blocks_per_cloud = std::max<int64_t>(1, (item_parallelism() + b - 1) / b);
   const int64_t step = (n + blocks_per_cloud - 1) / blocks_per_cloud;
@@ -258,8 +262,8 @@ torch::Tensor EdgeConvImpl::forward_efficient(const torch::Tensor& x) {
     const int64_t rows = std::min(n, begin + step) - begin;
     if (rows <= 0) return;
     const torch::Tensor index = neighbours[static_cast<std::size_t>(cloud)].narrow(0, begin, rows).reshape({-1});
-    torch::Tensor pre = neighbour_part[cloud].index_select(0, index).reshape({rows, k, -1});
-    pre.add_(self_part[cloud].narrow(0, begin, rows).unsqueeze(1));
+    torch::Tensor pre = neighbour_parts[static_cast<std::size_t>(cloud)].index_select(0, index).reshape({rows, k, -1});
+    pre.add_(self_parts[static_cast<std::size_t>(cloud)].narrow(0, begin, rows).unsqueeze(1));
     // amax, not max: no indices to write (a tenth of the time here); the same gradient where the maximum is unique.
     outputs[static_cast<std::size_t>(item)] = message_->forward_after_first(std::move(pre)).amax(1);
   });
