@@ -59,23 +59,20 @@ torch::Tensor smallest_per_row(const torch::Tensor& values, int64_t k) {
   return out;
 }
 
-// values[c] = (norms ? norms[c] : norm) - 2 gram[c], and flags[c] = values[c]
-// <= (limits ? limits[c] : limit) for c >= from: vectorised passes, as the
-// flagged candidates are few.
+// values[c] = (norms ? norms[c] : norm) - 2 gram[c]: one vectorised pass.
 template <typename T>
-void distances_and_flags(const T* norms, const T* gram, T norm, int64_t count, T* values) {
+void distances(const T* norms, const T* gram, T norm, int64_t count, T* values) {
   if (norms)
     for (int64_t c = 0; c < count; ++c) values[c] = norms[c] - 2 * gram[c];
   else
     for (int64_t c = 0; c < count; ++c) values[c] = norm - 2 * gram[c];
 }
 
+// flags[c] = values[c] <= limits[c]: one vectorised pass, as the flagged
+// candidates are few.
 template <typename T>
-void flag_at_most(const T* values, T limit, const T* limits, int64_t from, int64_t count, uint8_t* flags) {
-  if (limits)
-    for (int64_t c = from; c < count; ++c) flags[c] = values[c] <= limits[c];
-  else
-    for (int64_t c = from; c < count; ++c) flags[c] = values[c] <= limit;
+void flag_at_most(const T* values, const T* limits, int64_t count, uint8_t* flags) {
+  for (int64_t c = 0; c < count; ++c) flags[c] = values[c] <= limits[c];
 }
 
 // offer(c) for each flagged c in [begin, end), in order, eight flags at a time.
@@ -139,7 +136,7 @@ torch::Tensor smallest_among_themselves(const torch::Tensor& points, int64_t k) 
   at::parallel_for(0, strips, 1, [&](int64_t begin, int64_t end) {
     Best best(n, k);
     std::vector<T> values(static_cast<std::size_t>(n));
-    std::vector<uint8_t> flags(static_cast<std::size_t>(n) + 8);
+    std::vector<uint8_t> flags(static_cast<std::size_t>(n));
     for (int64_t s = begin; s < end; ++s) {
       const int64_t i = order[std::size_t(s)], first = i * kTile, rows = std::min(kTile, n - first);
       const torch::Tensor gram = torch::mm(p.narrow(0, first, rows), p.narrow(0, first, n - first).t()).contiguous();
@@ -151,7 +148,7 @@ torch::Tensor smallest_among_themselves(const torch::Tensor& points, int64_t k) 
         // As row `row`: every column from the tile on (the tile's own pairs
         // are all in the strip), in order, skipping blocks of 16 whose least
         // value cannot enter.
-        distances_and_flags<T>(norm + first, gr, T(0), cols, values.data());
+        distances<T>(norm + first, gr, T(0), cols, values.data());
         int64_t c = 0;
         for (; c + 16 <= cols; c += 16) {
           const T* v = values.data() + c;
@@ -162,8 +159,8 @@ torch::Tensor smallest_among_themselves(const torch::Tensor& points, int64_t k) 
         }
         for (; c < cols; ++c) best.offer(row, k, values[std::size_t(c)], first + c);
         // As a column of the later points' rows.
-        distances_and_flags<T>(nullptr, gr + rows, norm[row], cols - rows, values.data());
-        flag_at_most<T>(values.data(), T(0), best.worst.data() + first + rows, 0, cols - rows, flags.data());
+        distances<T>(nullptr, gr + rows, norm[row], cols - rows, values.data());
+        flag_at_most<T>(values.data(), best.worst.data() + first + rows, cols - rows, flags.data());
         offer_flagged(flags.data(), 0, cols - rows,
                       [&](int64_t c) { best.offer(first + rows + c, k, values[std::size_t(c)], row); });
       }
@@ -189,12 +186,16 @@ torch::Tensor smallest_among_themselves(const torch::Tensor& points, int64_t k) 
   return out;
 }
 
-}  // namespace
-
-torch::Tensor nearest_neighbours(const torch::Tensor& queries, const torch::Tensor& points, int64_t k) {
+void check_k(const torch::Tensor& points, int64_t k) {
   if (k > points.size(0))
     throw std::invalid_argument("nearest_neighbours: k = " + std::to_string(k) + " but only " +
                                 std::to_string(points.size(0)) + " points");
+}
+
+}  // namespace
+
+torch::Tensor nearest_neighbours(const torch::Tensor& queries, const torch::Tensor& points, int64_t k) {
+  check_k(points, k);
   torch::NoGradGuard no_grad;
   const torch::Tensor q = queries.detach(), p = points.detach();
   // |q - p|^2 = |q|^2 - 2 q.p + |p|^2; |q|^2 is the same along a row and does not change the ranking.
@@ -205,9 +206,7 @@ torch::Tensor nearest_neighbours(const torch::Tensor& queries, const torch::Tens
 }
 
 torch::Tensor nearest_neighbours(const torch::Tensor& points, int64_t k) {
-  if (k > points.size(0))
-    throw std::invalid_argument("nearest_neighbours: k = " + std::to_string(k) + " but only " +
-                                std::to_string(points.size(0)) + " points");
+  check_k(points, k);
   torch::NoGradGuard no_grad;
   const torch::Tensor p = points.detach();
   if (p.scalar_type() == torch::kFloat32) return smallest_among_themselves<float>(p, k);
