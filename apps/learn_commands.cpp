@@ -49,6 +49,8 @@ struct TrainConfig {
   int points = 2000, dense_points = 0, epochs = 350, batch = 30, patience = 50, seed = 1, threads = 2;
   int stitch_epochs = 60, stitch_patience = 15;
   double max_lr = 0.002, max_hours = 0, jitter_cm = 0.1, stitch_noise_cm = 0.3, outfits = 0, parts = 0;
+  double part_min_kept = 0.5;
+  bool outfit_parts = false;
 
   void declare(Params& p) {
     p.add("data", &data, fs::path(), "Dataset folder with split.json (relative to this file)");
@@ -67,6 +69,13 @@ struct TrainConfig {
           "nn/training_data.hpp) added to the training garments of both models, as a share of their number "
           "(0: none)")
         .range(0, 4);
+    p.add("part_min_kept", &part_min_kept, 0.5,
+          "A part keeps at least this share of its garment's mesh area (lower: also a bodice without its "
+          "trousers or skirt)")
+        .range(0.05, 1);
+    p.add("outfit_parts", &outfit_parts, false,
+          "Outfits may also pair parts, with garments or with each other (a bodice without its trousers over "
+          "waistband trousers), not only whole training garments");
     p.add("stitch_noise_cm", &stitch_noise_cm, 0.3,
           "The stitch model also learns from predictions on clouds with this much Gaussian noise (0: clean only)")
         .range(0, 10);
@@ -110,6 +119,8 @@ std::string recipe(const TrainConfig& c, const std::string& config_file, size_t 
                       {"jitter_cm", c.jitter_cm},
                       {"outfits", c.outfits},
                       {"parts", c.parts},
+                      {"part_min_kept", c.part_min_kept},
+                      {"outfit_parts", c.outfit_parts},
                       {"dense_points", c.dense_points},
                       {"init", c.init.empty() ? std::string() : fs::absolute(c.init).string()},
                       {"machine", std::to_string(std::thread::hardware_concurrency()) + " CPU threads"}};
@@ -186,13 +197,14 @@ int train_command(const std::string& config, const std::string& output, const st
   std::vector<nn::TrainingSample> train = nn::load_samples(train_data, split.train);
   const auto validation = nn::load_samples(data, split.validation);
   // Parts are garments with their own seams: both models learn from them
-  // (added after the outfits, which pair single garments).
+  // (added after the outfits, which pair single garments unless outfit_parts).
   std::vector<nn::TrainingSample> parts;
   if (c.parts > 0) {
     std::vector<nn::PatternTensors> tensors;
     for (const auto& s : train) tensors.push_back(s.tensors);
     const int count = int(std::lround(c.parts * double(train.size())));
-    parts = nn::part_samples(train, count, nn::fit_presence_groups(tensors), data, std::uint64_t(c.seed) + 11);
+    parts = nn::part_samples(train, count, nn::fit_presence_groups(tensors), data, std::uint64_t(c.seed) + 11,
+                             c.part_min_kept);
     if (writer && parts.empty())
       std::fprintf(stderr, "warning: parts: no training garment has a component that can be taken away\n");
     else if (writer)
@@ -203,12 +215,14 @@ int train_command(const std::string& config, const std::string& output, const st
   std::vector<nn::TrainingSample> shape_train = train;
   if (c.outfits > 0) {
     const int count = int(std::lround(c.outfits * double(train.size())));
-    std::vector<nn::TrainingSample> outfits = nn::outfit_samples(train, count, data, std::uint64_t(c.seed) + 7);
+    std::vector<nn::TrainingSample> wearers = train;
+    if (c.outfit_parts) wearers.insert(wearers.end(), parts.begin(), parts.end());
+    std::vector<nn::TrainingSample> outfits = nn::outfit_samples(wearers, count, data, std::uint64_t(c.seed) + 7);
     if (writer && outfits.empty())
       std::fprintf(stderr, "warning: outfits: no two garment types of the set can be worn together\n");
     else if (writer)
-      std::fprintf(stderr, "adding %zu outfits of two training garments (%s)\n", outfits.size(),
-                   sample_kinds(outfits).c_str());
+      std::fprintf(stderr, "adding %zu outfits of two training %s (%s)\n", outfits.size(),
+                   c.outfit_parts ? "garments or parts" : "garments", sample_kinds(outfits).c_str());
     shape_train.insert(shape_train.end(), std::make_move_iterator(outfits.begin()), std::make_move_iterator(outfits.end()));
   }
   shape_train.insert(shape_train.end(), parts.begin(), parts.end());

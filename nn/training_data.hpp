@@ -74,7 +74,10 @@ DatasetSplit read_dataset_split(const std::filesystem::path& root);  // <root>/s
 // garment of each; its pattern is both patterns, its cloud both dense clouds
 // mixed in proportion to their pattern areas (in random order, so every prefix
 // is a uniform sample), centred on the pair's area centroid. Its type is
-// "outfit:<upper>+<lower>". None when no pair of types qualifies.
+// "outfit:<upper>+<lower>". `samples` may hold parts (part_samples), each
+// kind of part a type of its own: a bodice without its trousers over waistband
+// trousers is then worn as a waistband jumpsuit is; the pair's cloud has as
+// many points as the smaller of the two. None when no pair of types qualifies.
 std::vector<TrainingSample> outfit_samples(const std::vector<TrainingSample>& samples, int count,
                                            const DataOptions& options, std::uint64_t seed, double above_cm = 10);
 

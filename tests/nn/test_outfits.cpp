@@ -95,6 +95,31 @@ TEST(Outfits, PairTypesWithoutACommonClassOneAboveTheOther) {
   EXPECT_LT(pants_in_prefix, 80);
 }
 
+TEST(Outfits, PairAPartWithAGarment) {
+  // A bodice (a jumpsuit without its trousers: fewer points than a garment)
+  // over waistband trousers, and a tee that shares the bodice's class.
+  std::vector<TrainingSample> set;
+  set.push_back(garment("part:jumpsuit-pant_front_left", {rectangle("top_front", 40, 40, {0, 125, 10})}, 100, 150, 0,
+                        150));
+  set.push_back(garment("wb_pants", {rectangle("wb_front", 40, 6, {0, 97, 10}),
+                                     rectangle("pant_front_left", 30, 90, {10, 50, 10})},
+                        10, 100, 0));
+  set.push_back(garment("tee", {rectangle("top_front", 40, 60, {0, 120, 10})}, 110, 150, 0));
+  const std::vector<TrainingSample> outfits = outfit_samples(set, 20, DataOptions{}, 3);
+  ASSERT_EQ(outfits.size(), 20u);
+  const PanelClasses classes = PanelClasses::defaults();
+  for (const TrainingSample& o : outfits) {
+    ASSERT_TRUE(o.type == "outfit:part:jumpsuit-pant_front_left+wb_pants" || o.type == "outfit:tee+wb_pants")
+        << o.type;
+    const bool bodice = o.type.find("part:") != std::string::npos;
+    // As many points as the smaller cloud: the part's 150 or the tee's 400.
+    EXPECT_EQ(o.points.size(0), bodice ? 150 : 400);
+    const auto counts = o.tensors.edge_counts.accessor<int64_t, 1>();
+    for (const char* c : {"top_front", "wb_front", "pant_front_left"}) EXPECT_EQ(counts[*classes.index_of(c)], 4) << c;
+    EXPECT_EQ((o.tensors.edge_counts > 0).sum().item<int64_t>(), 3);
+  }
+}
+
 TEST(Outfits, NoneWhenNoTwoTypesCanBeWornTogether) {
   std::vector<TrainingSample> set;
   set.push_back(garment("tee", {rectangle("top_front", 40, 60, {0, 120, 10})}, 120, 150, 0));
