@@ -49,7 +49,7 @@ struct TrainConfig {
   int points = 2000, dense_points = 0, epochs = 350, batch = 30, patience = 50, seed = 1, threads = 2;
   int stitch_epochs = 60, stitch_patience = 15;
   double max_lr = 0.002, max_hours = 0, jitter_cm = 0.1, stitch_noise_cm = 0.3, outfits = 0, parts = 0;
-  double part_min_kept = 0.5;
+  double part_min_kept = 0.5, outfit_part_min_kept = 0.5;
   bool outfit_parts = false;
 
   void declare(Params& p) {
@@ -76,6 +76,11 @@ struct TrainConfig {
     p.add("outfit_parts", &outfit_parts, false,
           "Outfits may also pair parts, with garments or with each other (a bodice without its trousers over "
           "waistband trousers), not only whole training garments");
+    p.add("outfit_part_min_kept", &outfit_part_min_kept, 0.5,
+          "With outfit_parts: the parts that outfits pair, drawn apart from those trained on alone, keep at least "
+          "this share of their garment's area (lower than part_min_kept: a bodice is worn in outfits, never alone, "
+          "where it would have a sleeveless tee's classes in another shape)")
+        .range(0.05, 1);
     p.add("stitch_noise_cm", &stitch_noise_cm, 0.3,
           "The stitch model also learns from predictions on clouds with this much Gaussian noise (0: clean only)")
         .range(0, 10);
@@ -121,6 +126,7 @@ std::string recipe(const TrainConfig& c, const std::string& config_file, size_t 
                       {"parts", c.parts},
                       {"part_min_kept", c.part_min_kept},
                       {"outfit_parts", c.outfit_parts},
+                      {"outfit_part_min_kept", c.outfit_part_min_kept},
                       {"dense_points", c.dense_points},
                       {"init", c.init.empty() ? std::string() : fs::absolute(c.init).string()},
                       {"machine", std::to_string(std::thread::hardware_concurrency()) + " CPU threads"}};
@@ -193,18 +199,18 @@ int train_command(const std::string& config, const std::string& output, const st
   std::fprintf(stderr, "reading %zu training and %zu validation samples of %s\n", split.train.size(),
                split.validation.size(), c.data.c_str());
   nn::DataOptions train_data = data;
-  train_data.point_slots = c.parts > 0;
+  train_data.point_slots = c.parts > 0 || (c.outfits > 0 && c.outfit_parts);
   std::vector<nn::TrainingSample> train = nn::load_samples(train_data, split.train);
   const auto validation = nn::load_samples(data, split.validation);
   // Parts are garments with their own seams: both models learn from them
   // (added after the outfits, which pair single garments unless outfit_parts).
+  std::vector<nn::PatternTensors> tensors;
+  for (const auto& s : train) tensors.push_back(s.tensors);
+  const nn::PresenceGroups groups = nn::fit_presence_groups(tensors);
   std::vector<nn::TrainingSample> parts;
   if (c.parts > 0) {
-    std::vector<nn::PatternTensors> tensors;
-    for (const auto& s : train) tensors.push_back(s.tensors);
     const int count = int(std::lround(c.parts * double(train.size())));
-    parts = nn::part_samples(train, count, nn::fit_presence_groups(tensors), data, std::uint64_t(c.seed) + 11,
-                             c.part_min_kept);
+    parts = nn::part_samples(train, count, groups, data, std::uint64_t(c.seed) + 11, c.part_min_kept);
     if (writer && parts.empty())
       std::fprintf(stderr, "warning: parts: no training garment has a component that can be taken away\n");
     else if (writer)
@@ -216,7 +222,14 @@ int train_command(const std::string& config, const std::string& output, const st
   if (c.outfits > 0) {
     const int count = int(std::lround(c.outfits * double(train.size())));
     std::vector<nn::TrainingSample> wearers = train;
-    if (c.outfit_parts) wearers.insert(wearers.end(), parts.begin(), parts.end());
+    if (c.outfit_parts) {
+      const std::vector<nn::TrainingSample> worn =
+          nn::part_samples(train, count, groups, data, std::uint64_t(c.seed) + 13, c.outfit_part_min_kept);
+      if (writer)
+        std::fprintf(stderr, "outfits may pair %zu parts of training garments (%s)\n", worn.size(),
+                     sample_kinds(worn).c_str());
+      wearers.insert(wearers.end(), worn.begin(), worn.end());
+    }
     std::vector<nn::TrainingSample> outfits = nn::outfit_samples(wearers, count, data, std::uint64_t(c.seed) + 7);
     if (writer && outfits.empty())
       std::fprintf(stderr, "warning: outfits: no two garment types of the set can be worn together\n");

@@ -14,16 +14,18 @@ for f in shape/model.json shape/weights.pt stitch/model.json training/shape/log.
   [ -s "$work/model/$f" ] || { echo "missing $f"; exit 1; }
 done
 [ "$(wc -l < "$work/model/training/shape/log.csv")" -eq 4 ] || { echo "log.csv should hold 3 epochs"; exit 1; }
-# Parts down to a quarter of a garment (a bodice without its trousers) and
-# outfits that pair parts too: the log names the kinds of both (a jumpsuit
-# without its trousers is a part only below half of the garment's area).
+# Outfits that pair parts too, drawn apart from the parts trained on alone and
+# down to a quarter of a garment: a jumpsuit without its trousers (a bodice)
+# is worn in outfits only. The log names the kinds of each.
 "$nt" train "$src/configs/train/tiny.yaml" --output "$work/outfit_parts" --set train.data="$data" --set train.epochs=1 \
-  --set train.stitch_epochs=1 --set train.parts=4 --set train.part_min_kept=0.25 --set train.outfits=4 \
-  --set train.outfit_parts=true 2> "$work/outfit_parts.log"
-grep -q "^adding [0-9]* parts of training garments (.*jumpsuit_sleeveless-pant_front_left" "$work/outfit_parts.log" &&
+  --set train.stitch_epochs=1 --set train.parts=4 --set train.outfits=4 --set train.outfit_parts=true \
+  --set train.outfit_part_min_kept=0.25 2> "$work/outfit_parts.log"
+grep -q "^adding [0-9]* parts of training garments (.*jumpsuit_sleeveless-top_front" "$work/outfit_parts.log" &&
+  ! grep -q "^adding [0-9]* parts of training garments (.*jumpsuit_sleeveless-pant_front_left" "$work/outfit_parts.log" &&
+  grep -q "^outfits may pair [0-9]* parts of training garments (.*jumpsuit_sleeveless-pant_front_left" "$work/outfit_parts.log" &&
   grep -q "^adding [0-9]* outfits of two training garments or parts (.*part:[a-z_]*-[a-z_]*+" "$work/outfit_parts.log" \
   || { cat "$work/outfit_parts.log"; exit 1; }
-python3 -c "import json,sys; r=json.load(open(sys.argv[1]))['recipe']; assert r['outfit_parts'] is True and r['part_min_kept'] == 0.25, r" \
+python3 -c "import json,sys; r=json.load(open(sys.argv[1]))['recipe']; assert r['outfit_parts'] is True and r['outfit_part_min_kept'] == 0.25 and r['part_min_kept'] == 0.5, r" \
   "$work/outfit_parts/training/summary.json"
 # The networks-only pipeline, read with a low presence threshold: the tiny model is
 # too short-trained to be sure of any panel, and the checks below need panels.
