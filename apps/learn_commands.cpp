@@ -199,14 +199,19 @@ int train_command(const std::string& config, const std::string& output, const st
   std::fprintf(stderr, "reading %zu training and %zu validation samples of %s\n", split.train.size(),
                split.validation.size(), c.data.c_str());
   nn::DataOptions train_data = data;
-  train_data.point_slots = c.parts > 0 || (c.outfits > 0 && c.outfit_parts);
+  const bool outfit_parts = c.outfits > 0 && c.outfit_parts;
+  train_data.point_slots = c.parts > 0 || outfit_parts;
   std::vector<nn::TrainingSample> train = nn::load_samples(train_data, split.train);
   const auto validation = nn::load_samples(data, split.validation);
   // Parts are garments with their own seams: both models learn from them
-  // (added after the outfits, which pair single garments unless outfit_parts).
-  std::vector<nn::PatternTensors> tensors;
-  for (const auto& s : train) tensors.push_back(s.tensors);
-  const nn::PresenceGroups groups = nn::fit_presence_groups(tensors);
+  // (added after the outfits, which pair single garments and, with
+  // outfit_parts, parts drawn for them alone).
+  nn::PresenceGroups groups;
+  if (train_data.point_slots) {
+    std::vector<nn::PatternTensors> tensors;
+    for (const auto& s : train) tensors.push_back(s.tensors);
+    groups = nn::fit_presence_groups(tensors);
+  }
   std::vector<nn::TrainingSample> parts;
   if (c.parts > 0) {
     const int count = int(std::lround(c.parts * double(train.size())));
@@ -221,21 +226,23 @@ int train_command(const std::string& config, const std::string& output, const st
   std::vector<nn::TrainingSample> shape_train = train;
   if (c.outfits > 0) {
     const int count = int(std::lround(c.outfits * double(train.size())));
-    std::vector<nn::TrainingSample> wearers = train;
-    if (c.outfit_parts) {
+    std::vector<nn::TrainingSample> wearers;  // with outfit_parts: the training garments and parts for outfits
+    if (outfit_parts) {
       const std::vector<nn::TrainingSample> worn =
           nn::part_samples(train, count, groups, data, std::uint64_t(c.seed) + 13, c.outfit_part_min_kept);
       if (writer)
         std::fprintf(stderr, "outfits may pair %zu parts of training garments (%s)\n", worn.size(),
                      sample_kinds(worn).c_str());
+      wearers = train;
       wearers.insert(wearers.end(), worn.begin(), worn.end());
     }
-    std::vector<nn::TrainingSample> outfits = nn::outfit_samples(wearers, count, data, std::uint64_t(c.seed) + 7);
+    std::vector<nn::TrainingSample> outfits =
+        nn::outfit_samples(outfit_parts ? wearers : train, count, data, std::uint64_t(c.seed) + 7);
     if (writer && outfits.empty())
       std::fprintf(stderr, "warning: outfits: no two garment types of the set can be worn together\n");
     else if (writer)
       std::fprintf(stderr, "adding %zu outfits of two training %s (%s)\n", outfits.size(),
-                   c.outfit_parts ? "garments or parts" : "garments", sample_kinds(outfits).c_str());
+                   outfit_parts ? "garments or parts" : "garments", sample_kinds(outfits).c_str());
     shape_train.insert(shape_train.end(), std::make_move_iterator(outfits.begin()), std::make_move_iterator(outfits.end()));
   }
   shape_train.insert(shape_train.end(), parts.begin(), parts.end());
