@@ -50,7 +50,8 @@ struct TrainConfig {
   int stitch_epochs = 60, stitch_patience = 15;
   double max_lr = 0.002, max_hours = 0, jitter_cm = 0.1, stitch_noise_cm = 0.3, outfits = 0, parts = 0;
   double part_min_kept = 0.5, outfit_part_min_kept = 0.5;
-  bool outfit_parts = false;
+  bool outfit_parts = false, stitch_only = false;
+  int stitch_inputs = nn::kEdgeInputs;
 
   void declare(Params& p) {
     p.add("data", &data, fs::path(), "Dataset folder with split.json (relative to this file)");
@@ -101,6 +102,13 @@ struct TrainConfig {
     p.add("threads", &threads, 2, "Torch threads").range(1, 256);
     p.add("stitch_epochs", &stitch_epochs, 60, "Epochs of the stitch model at most").min(1);
     p.add("stitch_patience", &stitch_patience, 15, "Stitch model: epochs without validation improvement").min(1);
+    p.add("stitch_inputs", &stitch_inputs, nn::kEdgeInputs,
+          "The stitch model's inputs per edge pair: 16 (both edges' ends and curvature) or 20 (and their lengths, "
+          "how much those differ, and how far apart the edges lie)")
+        .range(nn::kEdgeInputs, nn::kGeometryInputs);
+    p.add("stitch_only", &stitch_only, false,
+          "Train only the stitch model, on the predictions of init's shape model, which is kept as it is "
+          "(one process)");
   }
 };
 
@@ -128,6 +136,8 @@ std::string recipe(const TrainConfig& c, const std::string& config_file, size_t 
                       {"outfit_parts", c.outfit_parts},
                       {"outfit_part_min_kept", c.outfit_part_min_kept},
                       {"dense_points", c.dense_points},
+                      {"stitch_inputs", c.stitch_inputs},
+                      {"stitch_only", c.stitch_only},
                       {"init", c.init.empty() ? std::string() : fs::absolute(c.init).string()},
                       {"machine", std::to_string(std::thread::hardware_concurrency()) + " CPU threads"}};
   return j.dump();
@@ -171,9 +181,18 @@ int train_command(const std::string& config, const std::string& output, const st
   if (!c.init.empty() && !fs::is_directory(c.init / "shape"))
     throw ConfigError(block->get("init") ? block->get("init")->where : block->where, "train:", "init",
                       "\"" + c.init.string() + "\" is not a model folder (it has no shape/)");
+  if (c.stitch_inputs != nn::kEdgeInputs && c.stitch_inputs != nn::kGeometryInputs)
+    throw ConfigError(block->get("stitch_inputs") ? block->get("stitch_inputs")->where : block->where, "train:",
+                      "stitch_inputs", "must be 16 or 20");
+  if (c.stitch_only && c.init.empty())
+    throw ConfigError(block->where, "train:", "stitch_only", "needs init: the model whose shape model is kept");
   nn::configure_threads(c.threads);
   const auto start = std::chrono::steady_clock::now();
   std::vector<int> workers;
+  if (c.stitch_only && nproc > 1) {
+    std::fprintf(stderr, "stitch_only: the stitch model trains in one process (--nproc %d ignored)\n", nproc);
+    nproc = 1;
+  }
   if (nproc > 1 && !std::getenv("RANK")) {
     std::vector<std::string> args;
     for (size_t i = 0; i < argv.size(); ++i) {
@@ -224,7 +243,7 @@ int train_command(const std::string& config, const std::string& output, const st
   // The shape model also learns from outfits; the stitch model learns from
   // single garments and parts, whose seams it is asked for.
   std::vector<nn::TrainingSample> shape_train = train;
-  if (c.outfits > 0) {
+  if (c.outfits > 0 && !c.stitch_only) {
     const int count = int(std::lround(c.outfits * double(train.size())));
     std::vector<nn::TrainingSample> wearers;  // with outfit_parts: the training garments and parts for outfits
     if (outfit_parts) {
@@ -263,26 +282,31 @@ int train_command(const std::string& config, const std::string& output, const st
   so.parallel = parallel.get();
   so.progress = writer;
   const fs::path out(output);
-  if (writer)
-    std::fprintf(stderr, "training the %s shape model (%s sizes)\n", so.architecture.c_str(), c.sizes.c_str());
-  const nn::ShapeTrainingResult shape =
-      nn::train_shape_model(so, shape_train, validation, data.classes, out / "training" / "shape");
-  if (!writer) return 0;  // the other ranks' work ends with the shape model
-  if (nn::wait_for_workers(workers) > 0) throw std::runtime_error("a data-parallel training process failed");
-  replace_folder(out / "training" / "shape" / "model", out / "shape");
-  std::fprintf(stderr, "shape model: best validation loss %.4f at epoch %d of %d (%.2f h)%s\n", shape.best_validation,
-               shape.best_epoch + 1, shape.epochs_run, shape.hours,
-               shape.out_of_time     ? ", stopped by max_hours (run again to resume)"
-               : shape.stopped_early ? ", stopped early"
-                                     : "");
-
-  nlohmann::json summary = {{"shape",
-                             {{"epochs_run", shape.epochs_run},
-                              {"best_epoch", shape.best_epoch},
-                              {"best_validation_loss", shape.best_validation},
-                              {"hours", shape.hours},
-                              {"stopped_early", shape.stopped_early},
-                              {"out_of_time", shape.out_of_time}}}};
+  nn::ShapeTrainingResult shape;
+  nlohmann::json summary;
+  if (c.stitch_only) {
+    replace_folder(c.init / "shape", out / "shape");
+    std::fprintf(stderr, "stitch_only: the shape model of %s, kept as it is\n", c.init.c_str());
+    summary["shape"] = {{"from", fs::absolute(c.init / "shape").string()}};
+  } else {
+    if (writer)
+      std::fprintf(stderr, "training the %s shape model (%s sizes)\n", so.architecture.c_str(), c.sizes.c_str());
+    shape = nn::train_shape_model(so, shape_train, validation, data.classes, out / "training" / "shape");
+    if (!writer) return 0;  // the other ranks' work ends with the shape model
+    if (nn::wait_for_workers(workers) > 0) throw std::runtime_error("a data-parallel training process failed");
+    replace_folder(out / "training" / "shape" / "model", out / "shape");
+    std::fprintf(stderr, "shape model: best validation loss %.4f at epoch %d of %d (%.2f h)%s\n", shape.best_validation,
+                 shape.best_epoch + 1, shape.epochs_run, shape.hours,
+                 shape.out_of_time     ? ", stopped by max_hours (run again to resume)"
+                 : shape.stopped_early ? ", stopped early"
+                                       : "");
+    summary["shape"] = {{"epochs_run", shape.epochs_run},
+                        {"best_epoch", shape.best_epoch},
+                        {"best_validation_loss", shape.best_validation},
+                        {"hours", shape.hours},
+                        {"stopped_early", shape.stopped_early},
+                        {"out_of_time", shape.out_of_time}};
+  }
   if (!shape.out_of_time) {
     nn::ShapeModelInfo info;
     nn::ShapeModel model = nn::ShapeModel::load(out / "shape", &info);
@@ -315,6 +339,7 @@ int train_command(const std::string& config, const std::string& output, const st
     st.patience = c.stitch_patience;
     st.seed = std::uint64_t(c.seed);
     st.recipe_json = so.recipe_json;
+    st.inputs = c.stitch_inputs;
     const nn::StitchTrainingResult stitch =
         nn::train_stitch_model(st, examples(train, true), examples(validation, false), out / "training" / "stitch");
     replace_folder(out / "training" / "stitch" / "model", out / "stitch");

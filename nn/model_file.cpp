@@ -355,7 +355,10 @@ LoadedStitchMlp load_stitch_mlp(const fs::path& folder) {
   const Json j = expect_architecture(folder, "stitch_mlp");
   const Reader r(j, (folder / kDescription).string() + ":");
   StitchMlpOptions o;
-  o.in = r.at("sizes").integer("in", 16, 16);
+  o.in = r.at("sizes").integer("in", kEdgeInputs, kGeometryInputs);
+  if (o.in != kEdgeInputs && o.in != kGeometryInputs)
+    fail_at(r.at("sizes").at("in").where(), "must be " + std::to_string(kEdgeInputs) + " (the edges) or " +
+                                         std::to_string(kGeometryInputs) + " (and their lengths and distance)");
   o.hidden = r.at("sizes").integers("hidden", 1, kMaxWidth);
   StitchModelInfo info;
   info.feature_min = r.numbers("feature_min", std::size_t(o.in));

@@ -60,8 +60,11 @@ struct LstmBaselineOptions {
   bool stitch_tags = false;
 };
 
+// The stitch model's input counts (nn/stitch_model.hpp, raw_pair_inputs).
+constexpr int kEdgeInputs = 16, kGeometryInputs = 20;
+
 struct StitchMlpOptions {
-  int64_t in = 16;  // two edges: 3D start, 3D end, (cx, cy) each
+  int64_t in = 16;  // two edges: 3D start, 3D end, (cx, cy) each; 20: and their lengths and distance (stitch_model.hpp)
   std::vector<int64_t> hidden{200, 200, 200};
 };
 

@@ -38,18 +38,49 @@ std::vector<EdgePair> cross_panel_pairs(const Pattern& pattern) {
   return out;
 }
 
+double edge_distance(const EdgeFeature& a, const EdgeFeature& b) {
+  const double same = (a.head<3>() - b.head<3>()).norm() + (a.segment<3>(3) - b.segment<3>(3)).norm();
+  const double crossed = (a.head<3>() - b.segment<3>(3)).norm() + (a.segment<3>(3) - b.head<3>()).norm();
+  return std::min(same, crossed);
+}
+
+void raw_pair_inputs(const EdgeFeature& a, double la, const EdgeFeature& b, double lb, int inputs, double* out) {
+  if (inputs != kEdgeInputs && inputs != kGeometryInputs)
+    throw std::invalid_argument("the stitch model takes " + std::to_string(kEdgeInputs) + " or " +
+                                std::to_string(kGeometryInputs) + " inputs, not " + std::to_string(inputs));
+  for (int d = 0; d < 8; ++d) out[d] = a[d], out[d + 8] = b[d];
+  if (inputs == kEdgeInputs) return;
+  out[16] = la;
+  out[17] = lb;
+  out[18] = std::abs(la - lb) / std::max({la, lb, 1e-9});
+  out[19] = edge_distance(a, b);
+}
+
 torch::Tensor pair_features(const Pattern& pattern, const std::vector<EdgePair>& pairs, const StitchModelInfo& info) {
-  torch::Tensor out = torch::empty({long(pairs.size()), 16}, torch::kFloat64);
-  auto acc = out.accessor<double, 2>();
-  for (size_t k = 0; k < pairs.size(); ++k) {
-    const EdgeFeature a = edge_feature(*pattern.find(pairs[k].a.panel), pairs[k].a.edge);
-    const EdgeFeature b = edge_feature(*pattern.find(pairs[k].b.panel), pairs[k].b.edge);
-    for (int d = 0; d < 8; ++d) {
-      acc[long(k)][d] = (a[d] - info.feature_min[size_t(d)]) / info.feature_range[size_t(d)];
-      acc[long(k)][d + 8] = (b[d] - info.feature_min[size_t(d + 8)]) / info.feature_range[size_t(d + 8)];
-    }
+  const int inputs = int(info.feature_min.size());
+  const bool lengths = inputs == kGeometryInputs;
+  // Each edge's feature and length once, not once per pair.
+  struct EdgeInputs {
+    EdgeFeature feature;
+    double length = 0;
+  };
+  std::map<std::string, std::vector<EdgeInputs>> edges;
+  for (const Panel& panel : pattern.panels) {
+    std::vector<EdgeInputs>& list = edges[panel.name];
+    for (size_t e = 0; e < panel.edges.size(); ++e)
+      list.push_back({edge_feature(panel, int(e)), lengths ? edge_length(panel, int(e)) : 0.0});
   }
-  return out.to(torch::kFloat32);
+  torch::Tensor out = torch::empty({long(pairs.size()), inputs}, torch::kFloat32);
+  float* row = out.data_ptr<float>();
+  double raw[kGeometryInputs];
+  for (size_t k = 0; k < pairs.size(); ++k, row += inputs) {
+    const EdgeInputs& a = edges.at(pairs[k].a.panel).at(size_t(pairs[k].a.edge));
+    const EdgeInputs& b = edges.at(pairs[k].b.panel).at(size_t(pairs[k].b.edge));
+    raw_pair_inputs(a.feature, a.length, b.feature, b.length, inputs, raw);
+    for (int d = 0; d < inputs; ++d)
+      row[d] = float((raw[d] - info.feature_min[size_t(d)]) / info.feature_range[size_t(d)]);
+  }
+  return out;
 }
 
 namespace {

@@ -31,7 +31,21 @@ struct EdgePair {
 // All pairs of edges of different panels, in a fixed order.
 std::vector<EdgePair> cross_panel_pairs(const Pattern& pattern);
 
-// Pair features [pairs, 16], min-max normalised with the model's statistics.
+// The stitch model's inputs per pair (nn/options.hpp): kEdgeInputs (the two
+// edges' EdgeFeature) or kGeometryInputs (those, then each edge's length along
+// its curve, how much the two lengths differ relative to the longer, and
+// edge_distance: sewn edges are equally long and, placed, near each other).
+
+// How far apart two edges lie in 3D: the endpoint distances summed, in the
+// better of the two directions (cm).
+double edge_distance(const EdgeFeature& a, const EdgeFeature& b);
+
+// The `inputs` (kEdgeInputs or kGeometryInputs) values of one pair, before
+// normalisation, into `out`; la and lb are the edges' lengths.
+void raw_pair_inputs(const EdgeFeature& a, double la, const EdgeFeature& b, double lb, int inputs, double* out);
+
+// Pair features [pairs, inputs], min-max normalised with the model's
+// statistics (their count is the model's input count).
 torch::Tensor pair_features(const Pattern& pattern, const std::vector<EdgePair>& pairs, const StitchModelInfo& info);
 
 struct ScoredPair {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "nn/train_stitch.hpp"
 
+#include "garment/geometry.hpp"
 #include "nn/loss_log.hpp"
 #include "nn/one_cycle.hpp"
 
@@ -22,9 +23,13 @@ const Panel* panel_of_class(const Pattern& p, const std::string& cls) {
   return nullptr;
 }
 
-StitchModelInfo fit_feature_range(const std::vector<StitchExample>& examples) {
+// Min-max statistics of the model's inputs over the training patterns: of the
+// edge features both ways round, and (kGeometryInputs) of the edge lengths, the
+// relative length difference (0 to 1) and the distance of every pair.
+StitchModelInfo fit_feature_range(const std::vector<StitchExample>& examples, int inputs) {
   StitchModelInfo info;
   EdgeFeature lo = EdgeFeature::Constant(1e300), hi = EdgeFeature::Constant(-1e300);
+  double shortest = 1e300, longest = -1e300, farthest = 0;
   for (const auto& ex : examples)
     for (const auto& panel : ex.predicted.panels)
       for (size_t e = 0; e < panel.edges.size(); ++e) {
@@ -32,26 +37,48 @@ StitchModelInfo fit_feature_range(const std::vector<StitchExample>& examples) {
           lo = lo.cwiseMin(f);
           hi = hi.cwiseMax(f);
         }
+        if (inputs == kGeometryInputs) {
+          const double l = edge_length(panel, int(e));
+          shortest = std::min(shortest, l);
+          longest = std::max(longest, l);
+        }
       }
-  for (int d = 0; d < 16; ++d) {
-    const double l = lo[d % 8] < 1e299 ? lo[d % 8] : 0, range = hi[d % 8] - lo[d % 8];
-    info.feature_min[size_t(d)] = l;
+  if (inputs == kGeometryInputs)
+    for (const auto& ex : examples) {
+      std::vector<std::vector<EdgeFeature>> edges;  // per panel
+      for (const auto& panel : ex.predicted.panels) {
+        edges.emplace_back();
+        for (size_t e = 0; e < panel.edges.size(); ++e) edges.back().push_back(edge_feature(panel, int(e)));
+      }
+      for (size_t p = 0; p < edges.size(); ++p)
+        for (size_t q = p + 1; q < edges.size(); ++q)
+          for (const EdgeFeature& a : edges[p])
+            for (const EdgeFeature& b : edges[q]) farthest = std::max(farthest, edge_distance(a, b));
+    }
+  info.feature_min.assign(size_t(inputs), 0.0);
+  info.feature_range.assign(size_t(inputs), 1.0);
+  auto set = [&](int d, double l, double h) {
+    const double range = h - l;
+    info.feature_min[size_t(d)] = l < 1e299 ? l : 0;
     info.feature_range[size_t(d)] = range > 1e-9 && range < 1e299 ? range : 1.0;
+  };
+  for (int d = 0; d < 16; ++d) set(d, lo[d % 8], hi[d % 8]);
+  if (inputs == kGeometryInputs) {
+    set(16, shortest, longest);
+    set(17, shortest, longest);
+    set(18, 0, 1);
+    set(19, 0, farthest);
   }
   return info;
 }
 
-// How far apart two edges lie in 3D: the endpoint distances summed, in the
-// better of the two directions.
+// How far apart two edges of a pattern lie in 3D (edge_distance).
 double pair_distance(const Pattern& pattern, const EdgePair& p) {
-  const EdgeFeature a = edge_feature(*pattern.find(p.a.panel), p.a.edge);
-  const EdgeFeature b = edge_feature(*pattern.find(p.b.panel), p.b.edge);
-  const double same = (a.head<3>() - b.head<3>()).norm() + (a.segment<3>(3) - b.segment<3>(3)).norm();
-  const double crossed = (a.head<3>() - b.segment<3>(3)).norm() + (a.segment<3>(3) - b.head<3>()).norm();
-  return std::min(same, crossed);
+  return edge_distance(edge_feature(*pattern.find(p.a.panel), p.a.edge),
+                       edge_feature(*pattern.find(p.b.panel), p.b.edge));
 }
 
-// Features [2 * pairs_per_pattern, 16] and labels of one pattern's training pairs.
+// Features [2 * pairs_per_pattern, inputs] and labels of one pattern's training pairs.
 void sample_pairs(const StitchExample& ex, const StitchModelInfo& info, int count, double hard_share,
                   std::mt19937_64& rng, std::vector<float>& features, std::vector<float>& labels) {
   const auto pairs = cross_panel_pairs(ex.predicted);
@@ -67,16 +94,20 @@ void sample_pairs(const StitchExample& ex, const StitchModelInfo& info, int coun
   std::vector<const EdgePair*> hard;
   for (size_t k = 0; k < hard_count; ++k) hard.push_back(by_distance[k].second);
   std::bernoulli_distribution coin(0.5), take_hard(hard_share);
+  const int inputs = int(info.feature_min.size());
   auto emit = [&](const EdgePair& p, float label) {
-    EdgeFeature a = edge_feature(*ex.predicted.find(p.a.panel), p.a.edge);
-    EdgeFeature b = edge_feature(*ex.predicted.find(p.b.panel), p.b.edge);
+    const Panel &pa = *ex.predicted.find(p.a.panel), &pb = *ex.predicted.find(p.b.panel);
+    EdgeFeature a = edge_feature(pa, p.a.edge);
+    EdgeFeature b = edge_feature(pb, p.b.edge);
+    const bool lengths = inputs == kGeometryInputs;
+    double la = lengths ? edge_length(pa, p.a.edge) : 0, lb = lengths ? edge_length(pb, p.b.edge) : 0;
     if (coin(rng)) a = flipped(a);  // edges have no preferred direction
     if (coin(rng)) b = flipped(b);
-    if (coin(rng)) std::swap(a, b);  // nor a pair an order
-    for (int d = 0; d < 8; ++d)
-      features.push_back(float((a[d] - info.feature_min[size_t(d)]) / info.feature_range[size_t(d)]));
-    for (int d = 0; d < 8; ++d)
-      features.push_back(float((b[d] - info.feature_min[size_t(d + 8)]) / info.feature_range[size_t(d + 8)]));
+    if (coin(rng)) std::swap(a, b), std::swap(la, lb);  // nor a pair an order
+    double raw[kGeometryInputs];
+    raw_pair_inputs(a, la, b, lb, inputs, raw);
+    for (int d = 0; d < inputs; ++d)
+      features.push_back(float((raw[d] - info.feature_min[size_t(d)]) / info.feature_range[size_t(d)]));
     labels.push_back(label);
   };
   if (!pos.empty()) {
@@ -150,7 +181,7 @@ StitchTrainingResult train_stitch_model(const StitchTrainingOptions& o, const st
   if (train.empty()) throw std::invalid_argument("no training patterns for the stitch model");
   std::filesystem::create_directories(output);
   torch::manual_seed(o.seed);
-  StitchModelInfo info = fit_feature_range(train);
+  StitchModelInfo info = fit_feature_range(train, o.inputs);
   info.training_json = o.recipe_json;
   // The kinds of seam the training garments have, on the predicted panels.
   // Per class set, from the predictions that have their garment's classes.
@@ -162,7 +193,9 @@ StitchTrainingResult train_stitch_model(const StitchTrainingOptions& o, const st
       if (same) same->insert(k);
     }
   }
-  StitchMlp model{StitchMlpOptions{}};
+  StitchMlpOptions sizes;
+  sizes.in = o.inputs;
+  StitchMlp model{sizes};
   torch::optim::Adam optimizer(model->parameters(), torch::optim::AdamOptions(o.max_lr));
   const long batches_per_epoch = long((train.size() + size_t(o.patterns_per_batch) - 1) / size_t(o.patterns_per_batch));
   OneCycle schedule{o.max_lr, 0.3, 25, 1e4, std::max(1L, batches_per_epoch * o.epochs)};
@@ -187,7 +220,7 @@ StitchTrainingResult train_stitch_model(const StitchTrainingOptions& o, const st
       if (labels.empty()) continue;
       lr = schedule.at(step++);
       for (auto& g : optimizer.param_groups()) static_cast<torch::optim::AdamOptions&>(g.options()).lr(lr);
-      const auto x = torch::from_blob(features.data(), {long(labels.size()), 16}, torch::kFloat32);
+      const auto x = torch::from_blob(features.data(), {long(labels.size()), long(o.inputs)}, torch::kFloat32);
       const auto y = torch::from_blob(labels.data(), {long(labels.size())}, torch::kFloat32);
       const auto loss = torch::binary_cross_entropy_with_logits(model->forward(x).reshape({-1}), y);
       optimizer.zero_grad();

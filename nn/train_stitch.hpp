@@ -40,6 +40,7 @@ struct StitchTrainingOptions {
   std::uint64_t seed = 1;
   bool progress = true;
   std::string recipe_json = "{}";
+  int inputs = kEdgeInputs;  // or kGeometryInputs: the edges' lengths and distance too (stitch_model.hpp)
 };
 
 struct StitchScores {

@@ -27,6 +27,31 @@ grep -q "^adding [0-9]* parts of training garments (.*jumpsuit_sleeveless-top_fr
   || { cat "$work/outfit_parts.log"; exit 1; }
 python3 -c "import json,sys; r=json.load(open(sys.argv[1]))['recipe']; assert r['outfit_parts'] is True and r['outfit_part_min_kept'] == 0.25 and r['part_min_kept'] == 0.5, r" \
   "$work/outfit_parts/training/summary.json"
+# The stitch model alone (stitch_only), with the edges' lengths and distance
+# among its inputs, on the predictions of a model whose shape model stays as
+# it is; one process whatever --nproc says.
+"$nt" train "$src/configs/train/tiny.yaml" --output "$work/stitch_only" --set train.data="$data" \
+  --set train.init="$work/model" --set train.stitch_only=true --set train.stitch_inputs=20 --set train.stitch_epochs=1 \
+  --nproc 2 2> "$work/stitch_only.log"
+grep -q "the shape model of .*, kept as it is" "$work/stitch_only.log" && grep -q "(--nproc 2 ignored)" "$work/stitch_only.log" &&
+  ! grep -q "training the [a-z_]* shape model (" "$work/stitch_only.log" || { cat "$work/stitch_only.log"; exit 1; }
+cmp "$work/model/shape/weights.pt" "$work/stitch_only/shape/weights.pt"
+python3 - "$work/stitch_only" <<'PY'
+import json, sys
+m = json.load(open(sys.argv[1] + "/stitch/model.json"))
+assert m["sizes"]["in"] == 20 and len(m["feature_min"]) == 20 and len(m["feature_range"]) == 20, m["sizes"]
+assert m["feature_min"][18] == 0 and m["feature_range"][18] == 1, m["feature_min"]  # the relative length difference
+s = json.load(open(sys.argv[1] + "/training/summary.json"))
+assert s["shape"]["from"].endswith("/model/shape") and "epochs_run" in s["stitch"], s
+assert s["recipe"]["stitch_only"] is True and s["recipe"]["stitch_inputs"] == 20, s["recipe"]
+PY
+for bad in "train.stitch_inputs=18:must be 16 or 20" "train.seed=1:needs init"; do
+  if "$nt" train "$src/configs/train/tiny.yaml" --output "$work/bad_stitch" --set train.data="$data" \
+    --set train.stitch_only=true --set "${bad%%:*}" 2> "$work/bad_stitch.log"; then
+    echo "train accepted ${bad%%:*}"; exit 1
+  fi
+  grep -q "${bad#*:}" "$work/bad_stitch.log" || { cat "$work/bad_stitch.log"; exit 1; }
+done
 # The networks-only pipeline, read with a low presence threshold: the tiny model is
 # too short-trained to be sure of any panel, and the checks below need panels.
 python3 - "$src/configs/neuraltailor_fast.yaml" "$work/pipeline.yaml" "$work/model" <<'PY'
@@ -133,6 +158,16 @@ fi
 grep -q "the model is sure of no panel" "$work/sure/run_report.json" || { cat "$work/sure/run_report.json"; exit 1; }
 spec=$(find "$work/run" -name specification.json | head -1)
 [ -s "$spec" ] && [ -s "$(dirname "$spec")/pattern.svg" ] || { echo "the pipeline wrote no pattern"; exit 1; }
+# The 20-input stitch model sews the same panels (its folder keeps the shape model).
+sed "s|model: $work/model|model: $work/stitch_only|" "$work/run.yaml" > "$work/stitch_only_run.yaml"
+"$nt" run "$work/stitch_only_run.yaml" --input "$data/$sample" --output "$work/run20" --quiet
+spec20=$(find "$work/run20" -name specification.json | head -1)
+python3 - "$spec" "$spec20" <<'PY'
+import json, sys
+a, b = (json.load(open(f))["pattern"] for f in sys.argv[1:])
+assert sorted(a["panels"]) == sorted(b["panels"]), "the shape model changed"  # (a split edge may differ)
+assert len(b["panels"]) < 2 or b["stitches"], "a pattern of several panels without stitches"
+PY
 # A model folder that is not one is refused before any input is read.
 sed "s|model: $work/model|model: $work|" "$work/run.yaml" > "$work/bad_run.yaml"
 if "$nt" validate "$work/bad_run.yaml" 2> "$work/bad_run.log"; then echo "validate accepted a bad model folder"; exit 1; fi

@@ -105,6 +105,28 @@ TEST(ModelFile, BaselineAndStitchModelsReload) {
   }
   const torch::Tensor pairs = torch::randn({5, 16});
   EXPECT_TRUE(torch::equal(stitch->forward(pairs), s.model->forward(pairs)));
+
+  // With the edges' lengths and distance among its inputs: 20 of them.
+  StitchMlpOptions geometry;
+  geometry.in = kGeometryInputs;
+  StitchMlp wide(geometry);
+  StitchModelInfo wide_info;
+  wide_info.feature_min.assign(kGeometryInputs, 0.0);
+  wide_info.feature_range.assign(kGeometryInputs, 2.0);
+  save_model(dir.path() / "w", wide, wide_info);
+  LoadedStitchMlp w = load_stitch_mlp(dir.path() / "w");
+  EXPECT_EQ(w.model->options().in, kGeometryInputs);
+  EXPECT_EQ(w.info.feature_range, wide_info.feature_range);
+  const torch::Tensor wide_pairs = torch::randn({5, kGeometryInputs});
+  EXPECT_TRUE(torch::equal(wide->forward(wide_pairs), w.model->forward(wide_pairs)));
+  edit_description(dir.path() / "w", "\"in\": 20", "\"in\": 18");
+  try {
+    load_stitch_mlp(dir.path() / "w");
+    ADD_FAILURE() << "accepted 18 inputs";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("sizes.in: must be 16 (the edges) or 20"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(ModelFile, MismatchedSizesAreReported) {

@@ -7,6 +7,7 @@
 #include "garment/mesh_io.hpp"
 #include "garment/placement.hpp"
 #include "garment/specification.hpp"
+#include "nn/model_file.hpp"
 #include "nn/one_cycle.hpp"
 #include "nn/stitch_model.hpp"
 #include "nn/train_shape.hpp"
@@ -109,6 +110,79 @@ TEST(StitchInference, EachEdgeJoinsAtMostOneStitch) {
   EXPECT_TRUE(g.segment<3>(0).isApprox(f.segment<3>(3)));
   EXPECT_DOUBLE_EQ(g[6], 1 - f[6]);
   EXPECT_DOUBLE_EQ(g[7], -f[7]);
+}
+
+TEST(StitchInference, GeometryInputsAreTheEdgesLengthsAndHowFarApartTheyLie) {
+  // Two edges 10 cm long, 1 cm apart, walked opposite ways: 2 cm apart as
+  // sewn (end to start), 20.1 cm if read the same way round.
+  EdgeFeature a, b;
+  a << 0, 0, 0, 10, 0, 0, 0.5, 0;
+  b << 10, 0, 1, 0, 0, 1, 0.5, 0;
+  EXPECT_DOUBLE_EQ(edge_distance(a, b), 2.0);
+  EXPECT_DOUBLE_EQ(edge_distance(flipped(a), b), edge_distance(a, b));
+  EXPECT_DOUBLE_EQ(edge_distance(b, a), 2.0);
+  double raw[kGeometryInputs];
+  raw_pair_inputs(a, 10, b, 12.5, kGeometryInputs, raw);
+  EXPECT_DOUBLE_EQ(raw[3], 10);   // a's end
+  EXPECT_DOUBLE_EQ(raw[10], 1);   // b's start, z
+  EXPECT_DOUBLE_EQ(raw[16], 10);  // the lengths
+  EXPECT_DOUBLE_EQ(raw[17], 12.5);
+  EXPECT_DOUBLE_EQ(raw[18], 0.2);  // 2.5 of the longer's 12.5
+  EXPECT_DOUBLE_EQ(raw[19], 2.0);
+  EXPECT_THROW(raw_pair_inputs(a, 10, b, 12.5, 17, raw), std::invalid_argument);
+
+  // On a pattern, normalised by the model's statistics (as many as its inputs).
+  const Pattern p = with_classes(test::three_panel_pattern());
+  const std::vector<EdgePair> pairs = cross_panel_pairs(p);
+  StitchModelInfo info;
+  info.feature_min.assign(kGeometryInputs, 0.0);
+  info.feature_range.assign(kGeometryInputs, 1.0);
+  info.feature_range[16] = 50;
+  const torch::Tensor x = pair_features(p, pairs, info);
+  ASSERT_EQ(x.size(1), kGeometryInputs);
+  const Panel &pa = *p.find(pairs[3].a.panel), &pb = *p.find(pairs[3].b.panel);
+  const double la = edge_length(pa, pairs[3].a.edge), lb = edge_length(pb, pairs[3].b.edge);
+  EXPECT_NEAR(x[3][16].item<double>(), la / 50, 1e-6);
+  EXPECT_NEAR(x[3][17].item<double>(), lb, 1e-5);
+  EXPECT_NEAR(x[3][18].item<double>(), std::abs(la - lb) / std::max(la, lb), 1e-6);
+  EXPECT_NEAR(x[3][19].item<double>(),
+              edge_distance(edge_feature(pa, pairs[3].a.edge), edge_feature(pb, pairs[3].b.edge)), 1e-4);
+  // The edges' own inputs are those of a 16-input model.
+  StitchModelInfo edges_only;
+  const torch::Tensor y = pair_features(p, pairs, edges_only);
+  ASSERT_EQ(y.size(1), kEdgeInputs);
+  EXPECT_TRUE(torch::equal(x.narrow(1, 0, kEdgeInputs), y));
+}
+
+TEST(StitchTraining, TwentyInputsTakeTheirRangesFromTheTrainingPatterns) {
+  // Predictions equal to the truth: the labels are its stitches.
+  const Pattern p = with_classes(test::three_panel_pattern());
+  std::vector<StitchExample> examples(4, label_prediction(p, p, "hand_made"));
+  ASSERT_EQ(examples[0].stitched.size(), p.stitches.size());
+  StitchTrainingOptions o;
+  o.epochs = 2;
+  o.patience = 2;
+  o.progress = false;
+  o.inputs = kGeometryInputs;
+  test::ScratchDir dir;
+  train_stitch_model(o, examples, examples, dir.path());
+  const LoadedStitchMlp m = load_stitch_mlp(dir.path() / "model");
+  ASSERT_EQ(m.model->options().in, kGeometryInputs);
+  double shortest = 1e9, longest = 0, farthest = 0;
+  for (const Panel& panel : p.panels)
+    for (size_t e = 0; e < panel.edges.size(); ++e)
+      shortest = std::min(shortest, edge_length(panel, int(e))), longest = std::max(longest, edge_length(panel, int(e)));
+  for (const EdgePair& pair : cross_panel_pairs(p))
+    farthest = std::max(farthest, edge_distance(edge_feature(*p.find(pair.a.panel), pair.a.edge),
+                                                edge_feature(*p.find(pair.b.panel), pair.b.edge)));
+  ASSERT_GT(longest, shortest);
+  EXPECT_NEAR(m.info.feature_min[16], shortest, 1e-9);
+  EXPECT_NEAR(m.info.feature_range[17], longest - shortest, 1e-9);
+  EXPECT_EQ(m.info.feature_min[18], 0);
+  EXPECT_EQ(m.info.feature_range[18], 1);
+  EXPECT_NEAR(m.info.feature_range[19], farthest, 1e-9);
+  // The inference reads the saved model as it was trained: its own features.
+  EXPECT_EQ(pair_features(p, cross_panel_pairs(p), m.info).size(1), kGeometryInputs);
 }
 
 TEST(StitchInference, AStitchThatCutsAPanelOutGivesWayToTwo) {
