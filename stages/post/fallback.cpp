@@ -13,7 +13,12 @@
 // the first prediction's, the two models disagree about what garment this is,
 // and its pattern is kept if it sews. The default pipeline uses this to let
 // the model trained on parts and outfits answer for garments unlike the first
-// model's training types, and the first model everywhere else.
+// model's training types, and the first model everywhere else. With
+// `second_opinions: N`, where the first alternative reads other classes but
+// its pattern cannot be sewn, alternatives 2 to N (in the default, the same
+// model on the cloud with a little noise: its predictions vary from one
+// sample of the surface to the next) predict in turn, and the first that also
+// reads other classes than the first prediction and sews is kept.
 //
 //   - stage: post.refit
 //   - stage: post.fallback
@@ -56,6 +61,13 @@ std::string class_difference(const std::vector<std::string>& a, const std::vecto
   return text;
 }
 
+// What each alternative tried said, as one sentence.
+std::string joined(const std::vector<std::string>& tried) {
+  std::string text;
+  for (const auto& t : tried) text += (text.empty() ? "" : "; ") + t;
+  return text;
+}
+
 bool sewn(const Packet& packet) {
   const auto m = packet.metrics.find("refit.sewn");
   return m != packet.metrics.end() && m->second == 1;
@@ -79,6 +91,7 @@ void erase_refit(Map& map) {
 class Fallback : public Stage {
   std::vector<std::filesystem::path> files_;
   std::string choose_;
+  int second_opinions_ = 1;
   std::vector<Pipeline> pipelines_;
   // The stages each alternative runs (the nn stages, post.symmetry,
   // post.refit): what they said of the first prediction goes with it.
@@ -95,10 +108,21 @@ class Fallback : public Stage {
                  "whose drape lies closest to the input (Chamfer) is kept; disagreement: the first alternative "
                  "predicts every input, and where its panel classes differ from the first prediction's its pattern "
                  "is kept if it sews (otherwise as first_sewn)");
+    p.add("second_opinions", &second_opinions_, 1,
+          "disagreement: how many of the first pipelines give the second opinion. Where the first of them reads "
+          "other panel classes but its pattern cannot be sewn, the next ones (the same model on a jittered cloud, "
+          "say) predict in turn, and the first that also reads other classes than the first prediction and sews "
+          "is kept")
+        .min(1);
   }
 
   void prepare() override {
     if (files_.empty()) throw StageError("'pipelines' lists no config file to fall back on");
+    if (second_opinions_ > 1 && choose_ != "disagreement")
+      throw StageError("second_opinions is for choose: disagreement (choose is " + choose_ + ")");
+    if (size_t(second_opinions_) > files_.size())
+      throw StageError("second_opinions is " + std::to_string(second_opinions_) + " but 'pipelines' lists " +
+                       std::to_string(files_.size()));
     pipelines_.clear();
     prediction_stages_.clear();
     // The fallback files being loaded on this thread, outermost first: one that
@@ -158,30 +182,42 @@ class Fallback : public Stage {
 
   // choose: disagreement. The first alternative predicts; where it reads other
   // panel classes its pattern is fit-checked and, if it sews, replaces the
-  // first one (true). Where it reads the same classes its prediction is left
-  // in `pending`, for the fallbacks to reuse; otherwise what became of it is
-  // added to `tried`.
-  bool second_opinion(Packet& packet, std::optional<Packet>& pending, std::vector<std::string>& tried) const {
-    const std::string file = files_[0].filename().string();
-    try {
-      Packet second = predict_again(packet, 0);
-      const std::vector<std::string> first_classes = panel_classes(packet), second_classes = panel_classes(second);
-      if (second_classes == first_classes) {
-        pending = std::move(second);
-        return false;
+  // first one (true). Where it cannot be sewn, the other second opinions
+  // predict in turn, and the first of them that reads other classes than the
+  // first prediction and sews replaces it. Where the first alternative reads
+  // the same classes its prediction is left in `pending`, for the fallbacks to
+  // reuse (as are the other second opinions' that read the same classes).
+  // Each alternative asked is marked in `asked`, and what became of it that did
+  // not replace the prediction is added to `tried`.
+  bool second_opinion(Packet& packet, std::vector<std::optional<Packet>>& pending, std::vector<bool>& asked,
+                      std::vector<std::string>& tried) const {
+    const std::vector<std::string> first_classes = panel_classes(packet);
+    for (size_t i = 0; i < size_t(second_opinions_); ++i) {
+      const std::string file = files_[i].filename().string();
+      asked[i] = true;
+      try {
+        Packet second = predict_again(packet, i);
+        const std::vector<std::string> second_classes = panel_classes(second);
+        if (second_classes == first_classes) {
+          pending[i] = std::move(second);
+          if (i == 0) return false;
+          tried.push_back(file + " reads the same panel classes");
+          continue;
+        }
+        check_fit(second, i);
+        if (sewn(second)) {
+          adopt(packet, std::move(second), i,
+                file + " reads other panel classes (" + class_difference(first_classes, second_classes) + ")" +
+                    (sewn(packet) ? "" : ", the first pattern cannot be sewn") + ", and its pattern sews");
+          return true;
+        }
+        tried.push_back(file + " reads other panel classes, but its pattern cannot be sewn");
+      } catch (const std::exception& e) {
+        tried.push_back(file + " failed: " + error_text(e));
+        // A second opinion that fails on every input would otherwise go unnoticed where the first pattern sews.
+        if (sewn(packet)) packet.warnings.push_back({name(), "fallback: the second opinion, " + tried.back()});
+        if (i == 0) return false;
       }
-      check_fit(second, 0);
-      if (sewn(second)) {
-        adopt(packet, std::move(second), 0,
-              file + " reads other panel classes (" + class_difference(first_classes, second_classes) + ")" +
-                  (sewn(packet) ? "" : ", the first pattern cannot be sewn") + ", and its pattern sews");
-        return true;
-      }
-      tried.push_back(file + " reads other panel classes, but its pattern cannot be sewn");
-    } catch (const std::exception& e) {
-      tried.push_back(file + " failed: " + error_text(e));
-      // A second opinion that fails on every input would otherwise go unnoticed where the first pattern sews.
-      if (sewn(packet)) packet.warnings.push_back({name(), "fallback: the second opinion, " + tried.back()});
     }
     return false;
   }
@@ -191,13 +227,15 @@ class Fallback : public Stage {
       throw StageError("no fit check to act on: put post.refit before post.fallback");
     const bool closest = choose_ == "closest";
     std::vector<std::string> tried;
-    std::optional<Packet> pending;  // disagreement: the first alternative's prediction, where it agreed
+    // disagreement: the second opinions' predictions that read the same classes, and which were asked
+    std::vector<std::optional<Packet>> pending(pipelines_.size());
+    std::vector<bool> asked(pipelines_.size(), false);
     if (choose_ == "disagreement") {
-      if (second_opinion(packet, pending, tried)) return;
+      if (second_opinion(packet, pending, asked, tried)) return;
       if (sewn(packet)) {
         packet.metadata["fallback"] =
-            pending ? "not needed: " + files_[0].filename().string() + " reads the same panel classes"
-                    : "kept: " + tried.back();
+            pending[0] ? "not needed: " + files_[0].filename().string() + " reads the same panel classes"
+                       : "kept: " + joined(tried);
         return;
       }
     }
@@ -208,12 +246,14 @@ class Fallback : public Stage {
     std::optional<Packet> best;
     size_t best_index = 0;
     double best_cm = sewn(packet) ? chamfer_cm(packet) : std::numeric_limits<double>::infinity();
-    // An alternative the second opinion already heard out is not asked again.
-    for (size_t i = tried.empty() ? 0 : 1; i < pipelines_.size(); ++i) {
+    // An alternative the second opinion already heard out is not asked again
+    // (one that read the same classes answers from `pending`).
+    for (size_t i = 0; i < pipelines_.size(); ++i) {
+      if (asked[i] && !pending[i]) continue;
       const std::string name = files_[i].filename().string();
       std::optional<Packet> again;
       try {
-        again.emplace(i == 0 && pending ? std::move(*pending) : predict_again(packet, i));
+        again.emplace(pending[i] ? std::move(*pending[i]) : predict_again(packet, i));
         check_fit(*again, i);
       } catch (const std::exception& e) {
         tried.push_back(name + " failed: " + error_text(e));
@@ -244,10 +284,10 @@ class Fallback : public Stage {
       packet.metadata["fallback"] = "kept: the first pattern drapes closest to the input";
       return;
     }
-    std::string why;
-    for (const auto& t : tried) why += (why.empty() ? "" : "; ") + t;
+    const std::string why = joined(tried);
     packet.metadata["fallback"] = "none sews: " + why;
-    packet.warnings.push_back({name(), "fallback: no alternative pattern sews (" + why + "); the first prediction is kept"});
+    packet.warnings.push_back(
+        {name(), "fallback: no alternative pattern sews (" + why + "); the first prediction is kept"});
   }
 };
 

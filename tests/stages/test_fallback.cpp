@@ -80,11 +80,11 @@ fs::path fallback_configs() {
 }
 
 Pipeline checked(const std::string& first, const std::string& fallbacks, const fs::path& dir,
-                 const std::string& choose = "first_sewn") {
+                 const std::string& choose = "first_sewn", int second_opinions = 1) {
   return test::pipeline_of("pipeline:\n  - stage: test.predict_skirt\n    with: {" + first +
                                "}\n  - stage: post.refit\n    with: {cache: " + cache() +
-                               "}\n  - stage: post.fallback\n    with: {choose: " + choose + ", pipelines: [" +
-                               fallbacks + "]}\n",
+                               "}\n  - stage: post.fallback\n    with: {choose: " + choose + ", second_opinions: " +
+                               std::to_string(second_opinions) + ", pipelines: [" + fallbacks + "]}\n",
                            dir.string(), Data::Mesh);
 }
 Pipeline checked_skirt(bool broken, const std::string& fallbacks, const fs::path& dir) {
@@ -234,6 +234,69 @@ TEST(Fallback, DisagreementKeepsTheFirstPatternWhereTheOtherCannotBeSewnOrFails)
   EXPECT_EQ(fs::path(next.metadata.at("fallback")).filename(), "counted.yaml");
   EXPECT_EQ(next.metrics.at("refit.sewn"), 1);
   EXPECT_EQ(counted, 1);
+}
+
+TEST(Fallback, MoreSecondOpinionsAreAskedOnlyWhereTheFirstReadsOtherClassesAndCannotBeSewn) {
+  const fs::path dir = fallback_configs();
+  // The first alternative reads a tee that cannot be sewn; the second reads the
+  // skirt again (agrees: passed over); the third reads a tee that sews: kept.
+  Packet p = skirt_packet();
+  counted = 0;
+  checked("broken: false", "tee_broken.yaml, counted.yaml, tee.yaml, good.yaml", dir, "disagreement", 3).run(p);
+  EXPECT_EQ(fs::path(p.metadata.at("fallback")).filename(), "tee.yaml");
+  EXPECT_EQ(p.metadata.at("note.fallback").rfind("fallback: tee.yaml reads other panel classes (+sleeve_lb ", 0), 0u)
+      << p.metadata.at("note.fallback");
+  EXPECT_EQ(p.pattern->panels.size(), 6u);
+  EXPECT_EQ(p.metrics.at("refit.sewn"), 1);
+  EXPECT_EQ(counted, 1);
+
+  // With one second opinion (the default) the others are not asked: the skirt stays.
+  Packet one = skirt_packet();
+  counted = 0;
+  checked("broken: false", "tee_broken.yaml, counted.yaml, tee.yaml", dir, "disagreement").run(one);
+  EXPECT_EQ(one.metadata.at("fallback"),
+            "kept: tee_broken.yaml reads other panel classes, but its pattern cannot be sewn");
+  EXPECT_EQ(one.pattern->panels.size(), 4u);
+  EXPECT_EQ(counted, 0);
+
+  // Where the first alternative agrees, the others are not asked either.
+  Packet agreed = skirt_packet();
+  counted = 0;
+  checked("broken: false", "counted.yaml, tee.yaml", dir, "disagreement", 2).run(agreed);
+  EXPECT_EQ(agreed.metadata.at("fallback"), "not needed: counted.yaml reads the same panel classes");
+  EXPECT_EQ(agreed.pattern->panels.size(), 4u);
+  EXPECT_EQ(counted, 1);
+
+  // None of them sews another garment: the kept pattern says what each did.
+  Packet none = skirt_packet();
+  checked("broken: false", "tee_broken.yaml, good.yaml, tee_broken.yaml", dir, "disagreement", 3).run(none);
+  EXPECT_EQ(none.metadata.at("fallback"),
+            "kept: tee_broken.yaml reads other panel classes, but its pattern cannot be sewn; good.yaml reads the same "
+            "panel classes; tee_broken.yaml reads other panel classes, but its pattern cannot be sewn");
+  EXPECT_EQ(none.pattern->panels.size(), 4u);
+
+  // Where the first pattern cannot be sewn, a second opinion that agreed is
+  // fit-checked as a fallback from its prediction, not predicted again.
+  Packet broken = skirt_packet();
+  counted = 0;
+  checked("broken: true", "tee_broken.yaml, counted.yaml, good.yaml", dir, "disagreement", 2).run(broken);
+  EXPECT_EQ(fs::path(broken.metadata.at("fallback")).filename(), "counted.yaml");
+  EXPECT_EQ(broken.metadata.at("note.fallback"), "fallback: the first pattern could not be sewn; counted.yaml's sews");
+  EXPECT_EQ(broken.pattern->stitches.size(), 8u);
+  EXPECT_EQ(counted, 1);
+
+  // More second opinions than pipelines, or without choose: disagreement, is an error.
+  for (const auto& [choose, n] : {std::pair<std::string, int>{"disagreement", 3}, {"first_sewn", 2}}) {
+    try {
+      checked("broken: false", "tee.yaml, good.yaml", dir, choose, n);
+      ADD_FAILURE() << "second_opinions " << n << " with choose " << choose << " was accepted";
+    } catch (const std::exception& e) {
+      const std::string want = choose == "first_sewn"
+                                   ? "second_opinions is for choose: disagreement (choose is first_sewn)"
+                                   : "second_opinions is 3 but 'pipelines' lists 2";
+      EXPECT_NE(std::string(e.what()).find(want), std::string::npos) << e.what();
+    }
+  }
 }
 
 TEST(Fallback, SaysWhatIsMissing) {
