@@ -7,9 +7,9 @@
 # patterns that sews is written instead. A scan in a frame of its own (a
 # scanner's origin) is draped where its surface fits the body best. Every
 # input costs two predictions (one pass of each model's networks) and the fit
-# check (0.2 to 4 s per input on data/fresh_test); where the models disagree,
-# or the pattern cannot be sewn, up to two more fit checks and one more
-# prediction (over the examples, 1.2 to 1.3 scans/s on two threads).
+# check; where the models disagree, or the pattern cannot be sewn, more fit
+# checks and predictions (0.4 to 23.5 s per input on data/fresh_test, median
+# 0.95 s; over the examples, 1.2 to 1.3 scans/s on two threads).
 # configs/neuraltailor_fast.yaml is the networks alone (about 50 scans/s;
 # 8 % of its patterns cannot be sewn). models/neuraltailor/CARD.md gives the
 # tables of both.
@@ -54,13 +54,24 @@ pipeline:
   # component taken away and on two garments worn together) reads every input
   # too. Where it reads other panel classes than the first model, the garment is
   # likely unlike the first model's training types, and its pattern is kept if
-  # it sews. Where the fit check failed: the parts-and-outfits model, then the
-  # outfit model. Each fallback pipeline ends with its own post.refit
+  # it sews. Where it reads other classes but its pattern cannot be sewn, it
+  # reads the cloud again with 0.3 cm of noise (its panel shapes vary a little
+  # from one sample of the surface to the next), up to three times, and the
+  # first of those patterns that reads other classes than the first model and
+  # sews is kept (second_opinions: 4). Where the fit check failed: the
+  # parts-and-outfits model and its three noisy readings, then the outfit
+  # model. Each fallback pipeline ends with its own post.refit
   # (configs/fallback/), which `--set post.refit.OPTION=...` does not reach: set
   # it there too.
   - stage: post.fallback
     with:
       choose: disagreement
-      pipelines: [fallback/neuraltailor_parts_outfits.yaml, fallback/neuraltailor_outfits.yaml]
+      second_opinions: 4
+      pipelines:
+        - fallback/neuraltailor_parts_outfits.yaml
+        - fallback/neuraltailor_parts_outfits_jitter1.yaml
+        - fallback/neuraltailor_parts_outfits_jitter2.yaml
+        - fallback/neuraltailor_parts_outfits_jitter3.yaml
+        - fallback/neuraltailor_outfits.yaml
   - stage: io.write_pattern
     with: {formats: [json, svg, dxf, obj, attention, summary], source: prediction}

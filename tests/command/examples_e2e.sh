@@ -6,7 +6,7 @@
 # unseen types); batched, the patterns are the same; a scan turned to Z-up, in
 # metres and moved on every axis gives the same pattern, placed as the scan
 # was, once pcl.align is told its axes. Where CONFIG has the fit check
-# (post.refit), also: 7 of 8 patterns sew, and the turned scan's drapes as
+# (post.refit), also: all 8 patterns sew, and the turned scan's drapes as
 # close as the plain one's.
 #
 #   bash tests/command/examples_e2e.sh NEURALTAILOR WORK_DIR SOURCE_DIR [CONFIG]
@@ -32,10 +32,11 @@ print("\n".join(rows))
 share = right / len(rows)
 print(f"panel count right on {right} of {len(rows)} examples ({100 * share:.0f} %)")
 assert right >= 6, "fewer than 6 of the 8 examples have the right panel count"
-# Where the fit check ran, it sewed and draped every written pattern: 7 of 8 sew (through
-# the fallback models where the first could not), within 3 cm of the scan;
-# the hooded tee (a type training never saw) keeps a seam 0.9 cm open, as 3
-# of the 10 in the model card's test set do.
+# Where the fit check ran, it sewed and draped every written pattern: all 8 sew
+# (through the fallback models where the first could not), within 3 cm of the
+# scan. The hooded tee (a type training never saw) sews only as a noisy
+# reading of the parts-and-outfits model reads it, with a jacket's split
+# front (9 panels for 8): its right panel set keeps a seam open.
 sewn = []
 for t in sorted(os.listdir(examples)) if checked else []:
     s = json.load(open(os.path.join(out, t, t + "_scan", "summary.json")))
@@ -44,7 +45,7 @@ for t in sorted(os.listdir(examples)) if checked else []:
         sewn.append(t)
 if checked:
     print(f"{len(sewn)} of {len(rows)} patterns sew and drape within 3 cm of the scan")
-assert not checked or len(sewn) >= len(rows) - 1, sorted(set(os.listdir(examples)) - set(sewn))
+assert not checked or len(sewn) == len(rows), sorted(set(os.listdir(examples)) - set(sewn))
 PY
 # Batched through the stages (--batch 4), the patterns are the same.
 "$nt" run "$config" --input "$src/examples" --output "$work/batched" --batch 4 --quiet
