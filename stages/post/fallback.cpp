@@ -18,7 +18,9 @@
 // its pattern cannot be sewn, alternatives 2 to N (in the default, the same
 // model on the cloud with a little noise: its predictions vary from one
 // sample of the surface to the next) predict in turn, and the first that also
-// reads other classes than the first prediction and sews is kept.
+// reads other classes than the first prediction and sews is kept; where the
+// first pattern cannot be sewn, those come last, after the alternatives
+// listed after them.
 //
 //   - stage: post.refit
 //   - stage: post.fallback
@@ -26,6 +28,9 @@
 #include "pipeline/config.hpp"
 #include "pipeline/pipeline.hpp"
 #include "pipeline/registry.hpp"
+
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -112,7 +117,7 @@ class Fallback : public Stage {
           "disagreement: how many of the first pipelines give the second opinion. Where the first of them reads "
           "other panel classes but its pattern cannot be sewn, the next ones (the same model on a jittered cloud, "
           "say) predict in turn, and the first that also reads other classes than the first prediction and sews "
-          "is kept")
+          "is kept. Where the pattern cannot be sewn they are asked last, after the pipelines listed after them")
         .min(1);
   }
 
@@ -161,11 +166,26 @@ class Fallback : public Stage {
     erase_refit(again.metrics);
     erase_refit(again.metadata);
     pipelines_[i].run(again, 0, pipelines_[i].stages().size() - 1);
+    // An alternative that reads the cloud with noise (noise.gaussian) is
+    // fit-checked, and written, with the input's cloud, the one measured.
+    if (again.cloud && packet.cloud && again.cloud != packet.cloud && again.cloud->size() == packet.cloud->size())
+      again.cloud = packet.cloud;
     return again;
   }
   void check_fit(Packet& again, size_t i) const {
     const size_t last = pipelines_[i].stages().size() - 1;
     pipelines_[i].run(again, last, last + 1);
+  }
+
+  // The order the alternatives are asked in where the pattern cannot be sewn:
+  // the first, those after the second opinions, then the other second
+  // opinions (the same model again, in the default: a last resort, after
+  // another model).
+  std::vector<size_t> fallback_order() const {
+    std::vector<size_t> order{0};
+    for (size_t i = size_t(second_opinions_); i < pipelines_.size(); ++i) order.push_back(i);
+    for (size_t i = 1; i < size_t(second_opinions_); ++i) order.push_back(i);
+    return order;
   }
 
   // `chosen` replaces `packet`, keeping the warnings that were not about the prediction.
@@ -208,7 +228,8 @@ class Fallback : public Stage {
         if (sewn(second)) {
           adopt(packet, std::move(second), i,
                 file + " reads other panel classes (" + class_difference(first_classes, second_classes) + ")" +
-                    (sewn(packet) ? "" : ", the first pattern cannot be sewn") + ", and its pattern sews");
+                    (sewn(packet) ? "" : ", the first pattern cannot be sewn") + ", and its pattern sews" +
+                    (tried.empty() ? "" : " (before it: " + joined(tried) + ")"));
           return true;
         }
         tried.push_back(file + " reads other panel classes, but its pattern cannot be sewn");
@@ -216,7 +237,7 @@ class Fallback : public Stage {
         tried.push_back(file + " failed: " + error_text(e));
         // A second opinion that fails on every input would otherwise go unnoticed where the first pattern sews.
         if (sewn(packet)) packet.warnings.push_back({name(), "fallback: the second opinion, " + tried.back()});
-        if (i == 0) return false;
+        if (i == 0) return false;  // the other second opinions are asked only where the first read other classes
       }
     }
     return false;
@@ -248,7 +269,7 @@ class Fallback : public Stage {
     double best_cm = sewn(packet) ? chamfer_cm(packet) : std::numeric_limits<double>::infinity();
     // An alternative the second opinion already heard out is not asked again
     // (one that read the same classes answers from `pending`).
-    for (size_t i = 0; i < pipelines_.size(); ++i) {
+    for (const size_t i : fallback_order()) {
       if (asked[i] && !pending[i]) continue;
       const std::string name = files_[i].filename().string();
       std::optional<Packet> again;

@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
 #include <atomic>
 
 namespace fs = std::filesystem;
@@ -73,6 +76,8 @@ fs::path fallback_configs() {
   test::write_text(dir / "tee.yaml", "pipeline:\n  - stage: test.predict_skirt\n    with: {tee: true}\n" + refit);
   test::write_text(dir / "tee_broken.yaml",
                    "pipeline:\n  - stage: test.predict_skirt\n    with: {tee: true, broken: true}\n" + refit);
+  test::write_text(dir / "tee_noisy.yaml", "pipeline:\n  - stage: noise.gaussian\n    with: {sigma: 1, seed: 3}\n"
+                                           "  - stage: test.predict_skirt\n    with: {tee: true}\n" + refit);
   test::write_text(dir / "counted.yaml", "pipeline:\n  - stage: test.predict_skirt\n  - stage: test.count\n" + refit);
   test::write_text(dir / "failing.yaml", "pipeline:\n  - stage: test.predict_skirt\n    with: {tee: true, broken: true}\n"
                                          "  - stage: post.refit\n    with: {must_sew: true, cache: " + cache() + "}\n");
@@ -279,11 +284,55 @@ TEST(Fallback, MoreSecondOpinionsAreAskedOnlyWhereTheFirstReadsOtherClassesAndCa
   // fit-checked as a fallback from its prediction, not predicted again.
   Packet broken = skirt_packet();
   counted = 0;
-  checked("broken: true", "tee_broken.yaml, counted.yaml, good.yaml", dir, "disagreement", 2).run(broken);
+  checked("broken: true", "tee_broken.yaml, counted.yaml", dir, "disagreement", 2).run(broken);
   EXPECT_EQ(fs::path(broken.metadata.at("fallback")).filename(), "counted.yaml");
   EXPECT_EQ(broken.metadata.at("note.fallback"), "fallback: the first pattern could not be sewn; counted.yaml's sews");
   EXPECT_EQ(broken.pattern->stitches.size(), 8u);
   EXPECT_EQ(counted, 1);
+  // There the other second opinions come last: the pipeline after them that
+  // sews is kept before the second opinion that agreed and sews too.
+  Packet order = skirt_packet();
+  checked("broken: true", "tee_broken.yaml, good.yaml, tee.yaml", dir, "disagreement", 2).run(order);
+  EXPECT_EQ(fs::path(order.metadata.at("fallback")).filename(), "tee.yaml");
+  EXPECT_EQ(order.metadata.at("note.fallback"), "fallback: the first pattern could not be sewn; tee.yaml's sews");
+
+  // The note of a later second opinion says what the ones before it did; one
+  // that read the cloud with noise is kept with the input's cloud, not its own.
+  Packet noisy = skirt_packet();
+  noisy.cloud = std::make_shared<Cloud>();
+  for (Eigen::Index v = 0; v < noisy.mesh->vertices.rows(); ++v)
+    noisy.cloud->push_back(
+        pcl::PointXYZ(noisy.mesh->vertices(v, 0), noisy.mesh->vertices(v, 1), noisy.mesh->vertices(v, 2)));
+  const std::shared_ptr<Cloud> input_cloud = noisy.cloud;
+  checked("broken: false", "tee_broken.yaml, tee_noisy.yaml", dir, "disagreement", 2).run(noisy);
+  EXPECT_EQ(fs::path(noisy.metadata.at("fallback")).filename(), "tee_noisy.yaml");
+  const std::string& note = noisy.metadata.at("note.fallback");
+  const std::string ending =
+      ", and its pattern sews (before it: tee_broken.yaml reads other panel classes, but its pattern cannot be sewn)";
+  ASSERT_GT(note.size(), ending.size()) << note;
+  EXPECT_EQ(note.substr(note.size() - ending.size()), ending) << note;
+  EXPECT_EQ(noisy.cloud, input_cloud);
+  EXPECT_EQ(noisy.cloud->front().x, noisy.mesh->vertices(0, 0));
+
+  // Where the first pattern cannot be sewn either, a later second opinion
+  // that reads other classes and sews is kept before any fallback.
+  Packet first_broken = skirt_packet();
+  counted = 0;
+  checked("broken: true", "tee_broken.yaml, tee.yaml, counted.yaml", dir, "disagreement", 2).run(first_broken);
+  EXPECT_EQ(fs::path(first_broken.metadata.at("fallback")).filename(), "tee.yaml");
+  EXPECT_NE(first_broken.metadata.at("note.fallback").find(", the first pattern cannot be sewn, and its pattern sews"),
+            std::string::npos)
+      << first_broken.metadata.at("note.fallback");
+  EXPECT_EQ(counted, 0);
+
+  // Nothing sews: each alternative is asked once, the one after the second opinions first.
+  Packet nothing = skirt_packet();
+  counted = 0;
+  checked("broken: true", "tee_broken.yaml, broken.yaml, tee_broken.yaml", dir, "disagreement", 2).run(nothing);
+  EXPECT_EQ(nothing.metadata.at("fallback"),
+            "none sews: tee_broken.yaml reads other panel classes, but its pattern cannot be sewn; broken.yaml reads "
+            "the same panel classes; tee_broken.yaml cannot be sewn either; broken.yaml cannot be sewn either");
+  EXPECT_EQ(nothing.metrics.at("refit.sewn"), 0);
 
   // More second opinions than pipelines, or without choose: disagreement, is an error.
   for (const auto& [choose, n] : {std::pair<std::string, int>{"disagreement", 3}, {"first_sewn", 2}}) {
