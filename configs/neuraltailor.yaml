@@ -2,14 +2,16 @@
 # that sews. Every predicted pattern is sewn and draped on the body
 # (post.refit, the fit check). The parts-and-outfits model reads every scan
 # too: where it reads other panel classes, its pattern is kept if it sews
-# (post.fallback, choose: disagreement). Where the pattern cannot be sewn, the
-# two other shipped models predict it again in turn, and the first of their
-# patterns that sews is written instead. A scan in a frame of its own (a
+# (post.fallback, choose: disagreement), or else the first of its three
+# readings of the cloud with a little noise that does. Where the pattern
+# cannot be sewn, the two other shipped models (and the three noisy readings)
+# predict it again in turn, and the first of their patterns that sews is
+# written instead. A scan in a frame of its own (a
 # scanner's origin) is draped where its surface fits the body best. Every
 # input costs two predictions (one pass of each model's networks) and the fit
 # check; where the models disagree, or the pattern cannot be sewn, more fit
-# checks and predictions (0.4 to 23.5 s per input on data/fresh_test, median
-# 0.95 s; over the examples, 1.2 to 1.3 scans/s on two threads).
+# checks and predictions (0.3 to 17 s per input on data/fresh_test, median
+# 0.65 s; the eight examples in under 10 s on two threads).
 # configs/neuraltailor_fast.yaml is the networks alone (about 50 scans/s;
 # 8 % of its patterns cannot be sewn). models/neuraltailor/CARD.md gives the
 # tables of both.
@@ -59,8 +61,9 @@ pipeline:
   # from one sample of the surface to the next), up to three times, and the
   # first of those patterns that reads other classes than the first model and
   # sews is kept (second_opinions: 4). Where the fit check failed: the
-  # parts-and-outfits model and its three noisy readings, then the outfit
-  # model. Each fallback pipeline ends with its own post.refit
+  # parts-and-outfits model, the outfit model, then the three noisy readings
+  # (post.fallback asks the other second opinions last). Each fallback
+  # pipeline ends with its own post.refit
   # (configs/fallback/), which `--set post.refit.OPTION=...` does not reach: set
   # it there too.
   - stage: post.fallback
