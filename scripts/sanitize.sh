@@ -14,8 +14,9 @@
 # tests and the re-draping fit check, its stage tests and its command test
 # (Command.TheFitCheck..., 70 s there; about 11 of the 14 minutes the whole
 # suite takes here), and of post.fallback's, which drape too, the command
-# test and the stage tests of a pattern kept and of `closest` (the stage test
-# of a pattern replaced stays: it runs the replacement), and the examples
+# test and the stage tests of a pattern kept, of `closest` and of the
+# second opinions (some 27 drapes; the stage test of a pattern replaced and
+# that of a later second opinion stay: they run the replacement), and the examples
 # through the default pipeline, which fit-checks them (the same examples
 # through the networks alone, examples_e2e_fast, stay).
 set -euo pipefail
@@ -30,4 +31,4 @@ export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan_suppressions.txt:print_suppr
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 cd "$build"
-ctest --output-on-failure -j "${JOBS:-2}" -E '^(synth_smoke|train_smoke|examples_e2e$|Refit\.APattern(DrapesClose|ThatCannotBeSewn)|Refit\.AGarmentFromAScannersFrame.*|Fallback\.(APatternThatSewsIsKept|Closest).*|Command\.TheFitCheck.*|Command\.APatternThatCannotBeSewn.*)' 
+ctest --output-on-failure -j "${JOBS:-2}" -E '^(synth_smoke|train_smoke|examples_e2e$|Refit\.APattern(DrapesClose|ThatCannotBeSewn)|Refit\.AGarmentFromAScannersFrame.*|Fallback\.(APatternThatSewsIsKept|Closest|MoreSecondOpinions).*|Command\.TheFitCheck.*|Command\.APatternThatCannotBeSewn.*)' 

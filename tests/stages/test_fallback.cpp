@@ -296,24 +296,6 @@ TEST(Fallback, MoreSecondOpinionsAreAskedOnlyWhereTheFirstReadsOtherClassesAndCa
   EXPECT_EQ(fs::path(order.metadata.at("fallback")).filename(), "tee.yaml");
   EXPECT_EQ(order.metadata.at("note.fallback"), "fallback: the first pattern could not be sewn; tee.yaml's sews");
 
-  // The note of a later second opinion says what the ones before it did; one
-  // that read the cloud with noise is kept with the input's cloud, not its own.
-  Packet noisy = skirt_packet();
-  noisy.cloud = std::make_shared<Cloud>();
-  for (Eigen::Index v = 0; v < noisy.mesh->vertices.rows(); ++v)
-    noisy.cloud->push_back(
-        pcl::PointXYZ(noisy.mesh->vertices(v, 0), noisy.mesh->vertices(v, 1), noisy.mesh->vertices(v, 2)));
-  const std::shared_ptr<Cloud> input_cloud = noisy.cloud;
-  checked("broken: false", "tee_broken.yaml, tee_noisy.yaml", dir, "disagreement", 2).run(noisy);
-  EXPECT_EQ(fs::path(noisy.metadata.at("fallback")).filename(), "tee_noisy.yaml");
-  const std::string& note = noisy.metadata.at("note.fallback");
-  const std::string ending =
-      ", and its pattern sews (before it: tee_broken.yaml reads other panel classes, but its pattern cannot be sewn)";
-  ASSERT_GT(note.size(), ending.size()) << note;
-  EXPECT_EQ(note.substr(note.size() - ending.size()), ending) << note;
-  EXPECT_EQ(noisy.cloud, input_cloud);
-  EXPECT_EQ(noisy.cloud->front().x, noisy.mesh->vertices(0, 0));
-
   // Where the first pattern cannot be sewn either, a later second opinion
   // that reads other classes and sews is kept before any fallback.
   Packet first_broken = skirt_packet();
@@ -346,6 +328,29 @@ TEST(Fallback, MoreSecondOpinionsAreAskedOnlyWhereTheFirstReadsOtherClassesAndCa
       EXPECT_NE(std::string(e.what()).find(want), std::string::npos) << e.what();
     }
   }
+}
+
+// Light enough for the sanitized build (three drapes), where the test above
+// is left out: a later second opinion is kept, its note says what the ones
+// before it did, and one that read the cloud with noise is kept with the
+// input's cloud, not its own.
+TEST(Fallback, ALaterSecondOpinionIsKeptWithTheInputsCloud) {
+  const fs::path dir = fallback_configs();
+  Packet noisy = skirt_packet();
+  noisy.cloud = std::make_shared<Cloud>();
+  for (Eigen::Index v = 0; v < noisy.mesh->vertices.rows(); ++v)
+    noisy.cloud->push_back(
+        pcl::PointXYZ(noisy.mesh->vertices(v, 0), noisy.mesh->vertices(v, 1), noisy.mesh->vertices(v, 2)));
+  const std::shared_ptr<Cloud> input_cloud = noisy.cloud;
+  checked("broken: false", "tee_broken.yaml, tee_noisy.yaml", dir, "disagreement", 2).run(noisy);
+  EXPECT_EQ(fs::path(noisy.metadata.at("fallback")).filename(), "tee_noisy.yaml");
+  const std::string& note = noisy.metadata.at("note.fallback");
+  const std::string ending =
+      ", and its pattern sews (before it: tee_broken.yaml reads other panel classes, but its pattern cannot be sewn)";
+  ASSERT_GT(note.size(), ending.size()) << note;
+  EXPECT_EQ(note.substr(note.size() - ending.size()), ending) << note;
+  EXPECT_EQ(noisy.cloud, input_cloud);
+  EXPECT_EQ(noisy.cloud->front().x, noisy.mesh->vertices(0, 0));
 }
 
 TEST(Fallback, SaysWhatIsMissing) {
