@@ -47,5 +47,5 @@ set_target_properties(neuraltailor_nn PROPERTIES
 
 # Training, prediction, stitch inference and evaluation.
 target_sources(neuraltailor_nn PRIVATE
-  distributed.cpp evaluate.cpp loss_log.cpp predict.cpp shape_model.cpp stitch_model.cpp train_shape.cpp train_stitch.cpp
-  training_data.cpp)
+  distributed.cpp evaluate.cpp loss_log.cpp point_placement.cpp predict.cpp shape_model.cpp stitch_model.cpp
+  train_shape.cpp train_stitch.cpp training_data.cpp)

@@ -41,6 +41,7 @@ constexpr int64_t kMaxLayers = 16;
 constexpr int64_t kMaxPanelClasses = 256;
 constexpr int64_t kMaxEdges = 64;
 constexpr int64_t kMaxNeighbours = 128;
+constexpr double kMaxOffsetCm = 1000;  // a point segmenter's offset: a garment is smaller
 
 [[noreturn]] void fail_at(const std::string& where, const std::string& what) {
   throw std::runtime_error(where + ": " + what);
@@ -298,6 +299,30 @@ void save_model(const fs::path& folder, StitchMlp& model, const StitchModelInfo&
   write_folder(folder, *model, d);
 }
 
+void save_model(const fs::path& folder, PointSegmenter& model, const PointSegmenterInfo& info) {
+  const PointSegmenterOptions& o = model->options();
+  if (int64_t(info.classes.size()) != o.panel_classes)
+    throw std::invalid_argument("save_model: the point segmenter has " + std::to_string(o.panel_classes) +
+                                " panel classes but the class list has " + std::to_string(info.classes.size()));
+  Json offsets = Json::object();
+  for (const auto& [name, m] : info.offsets) {
+    Json row = Json::array();
+    for (int i = 0; i < int(m.rows()); ++i)
+      for (int j = 0; j < int(m.cols()); ++j) row.push_back(m(i, j));
+    offsets[name] = row;
+  }
+  Json d = {{"architecture", "point_segmenter"},
+            {"sizes",
+             {{"features", o.features},
+              {"hidden", o.hidden},
+              {"panel_classes", o.panel_classes},
+              {"garment_context", o.garment_context}}},
+            {"panel_classes", info.classes},
+            {"offsets", offsets},
+            {"training", Json::parse(info.training_json)}};
+  write_folder(folder, *model, d);
+}
+
 std::string model_architecture(const fs::path& folder) {
   return Reader(read_description(folder), (folder / kDescription).string() + ":").get<std::string>("architecture");
 }
@@ -385,6 +410,41 @@ LoadedStitchMlp load_stitch_mlp(const fs::path& folder) {
     }
   }
   LoadedStitchMlp out{StitchMlp(o), info};
+  read_weights(folder, *out.model);
+  return out;
+}
+
+LoadedPointSegmenter load_point_segmenter(const fs::path& folder) {
+  const Json j = expect_architecture(folder, "point_segmenter");
+  const Reader r(j, (folder / kDescription).string() + ":");
+  PointSegmenterOptions o;
+  o.features = r.at("sizes").integer("features", 1, kMaxWidth);
+  o.hidden = r.at("sizes").integer("hidden", 1, kMaxWidth);
+  o.panel_classes = r.at("sizes").integer("panel_classes", 1, kMaxPanelClasses);
+  o.garment_context = r.at("sizes").get<bool>("garment_context");
+  PointSegmenterInfo info;
+  info.classes = r.get<std::vector<std::string>>("panel_classes");
+  if (int64_t(info.classes.size()) != o.panel_classes)
+    fail_at(r.at("panel_classes").where(), std::to_string(info.classes.size()) + " names for sizes.panel_classes " +
+                                               std::to_string(o.panel_classes));
+  const Reader offsets = r.at("offsets");
+  if (!offsets.json().is_object())
+    fail_at(offsets.where(), "expected an object of panel class: the 18 numbers of its offset matrix");
+  for (const auto& item : offsets.json().items()) {
+    const std::string at = offsets.where() + "." + item.key();
+    if (std::find(info.classes.begin(), info.classes.end(), item.key()) == info.classes.end())
+      fail_at(at, "not one of panel_classes");
+    OffsetMatrix m;
+    const std::vector<double> d = offsets.numbers(item.key(), std::size_t(m.size()));
+    for (std::size_t i = 0; i < d.size(); ++i) {
+      if (!(std::abs(d[i]) <= kMaxOffsetCm))
+        fail_at(at + "[" + std::to_string(i) + "]", "must lie within " + std::to_string(int(kMaxOffsetCm)));
+      m(int(i) / int(m.cols()), int(i) % int(m.cols())) = d[i];
+    }
+    info.offsets[item.key()] = m;
+  }
+  info.training_json = r.at("training").json().dump();
+  LoadedPointSegmenter out{PointSegmenter(o), info};
   read_weights(folder, *out.model);
   return out;
 }

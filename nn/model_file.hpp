@@ -13,6 +13,8 @@
 #include "nn/options.hpp"
 #include "nn/standardization.hpp"
 
+#include <Eigen/Core>
+
 #include <filesystem>
 #include <map>
 #include <set>
@@ -64,11 +66,25 @@ struct StitchModelInfo {
   std::string training_json = "{}";
 };
 
+// A point segmenter (nn/point_placement.hpp) beside a shape model: the panel
+// class names of its logits (the shape model's, in order), and per class where
+// its panels sit from the points it holds: the offset, cm, in the panel's own
+// frame, is M [width, height, sx, sy, sz, 1], of the panel's 2D bounding box
+// and the spread (standard deviation per axis) of the class's points
+// (model.json "offsets": M's 18 numbers row by row).
+using OffsetMatrix = Eigen::Matrix<double, 3, 6>;
+struct PointSegmenterInfo {
+  std::vector<std::string> classes;
+  std::map<std::string, OffsetMatrix> offsets;
+  std::string training_json = "{}";
+};
+
 // Writes (atomically, file by file) the folder, creating it. Throws nt::FileError.
 // The model's panel count must equal info.classes.size().
 void save_model(const std::filesystem::path& folder, NeuralTailor& model, const ShapeModelInfo& info);
 void save_model(const std::filesystem::path& folder, LstmBaseline& model, const ShapeModelInfo& info);
 void save_model(const std::filesystem::path& folder, StitchMlp& model, const StitchModelInfo& info);
+void save_model(const std::filesystem::path& folder, PointSegmenter& model, const PointSegmenterInfo& info);
 
 // "neuraltailor", "lstm_baseline" or "stitch_mlp"; throws nt::FileError /
 // std::runtime_error (naming the file and key) for a missing or malformed model.json.
@@ -86,10 +102,15 @@ struct LoadedStitchMlp {
   StitchMlp model{nullptr};
   StitchModelInfo info;
 };
+struct LoadedPointSegmenter {
+  PointSegmenter model{nullptr};
+  PointSegmenterInfo info;
+};
 
 // Each throws when the folder holds another architecture, naming both.
 LoadedNeuralTailor load_neuraltailor(const std::filesystem::path& folder);
 LoadedLstmBaseline load_lstm_baseline(const std::filesystem::path& folder);
 LoadedStitchMlp load_stitch_mlp(const std::filesystem::path& folder);
+LoadedPointSegmenter load_point_segmenter(const std::filesystem::path& folder);
 
 }  // namespace nt::nn

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "nn/models.hpp"
 
+#include <stdexcept>
+
 namespace nt::nn {
 namespace {
 
@@ -90,6 +92,23 @@ torch::Tensor LstmBaselineImpl::presence(const torch::Tensor& codes) { return de
 
 ShapePrediction LstmBaselineImpl::forward(const torch::Tensor& points, const torch::Tensor& decoded) {
   return decode_codes(encode(points), decoded);
+}
+
+PointSegmenterImpl::PointSegmenterImpl(const PointSegmenterOptions& options) : options_(options) {
+  if (options.features < 1 || options.hidden < 1 || options.panel_classes < 1)
+    throw std::invalid_argument("PointSegmenter: features, hidden and panel_classes must be positive");
+  const int64_t in = options.garment_context ? 2 * options.features : options.features;
+  first_ = register_module("first", torch::nn::Linear(in, options.hidden));
+  second_ = register_module("second", torch::nn::Linear(options.hidden, options.hidden));
+  out_ = register_module("out", torch::nn::Linear(options.hidden, options.panel_classes));
+}
+
+torch::Tensor PointSegmenterImpl::forward(const torch::Tensor& features) {
+  torch::Tensor in = features;
+  if (options_.garment_context)
+    in = torch::cat({features, std::get<0>(features.max(1, /*keepdim=*/true)).expand_as(features)}, -1);
+  const torch::Tensor x = torch::relu(first_(in));
+  return out_(torch::relu(second_(x)));
 }
 
 }  // namespace nt::nn

@@ -52,6 +52,8 @@ class NeuralTailorImpl : public torch::nn::Module {
   std::pair<torch::Tensor, torch::Tensor> encode(const torch::Tensor& points);
   ShapePrediction decode_codes(const torch::Tensor& codes, const torch::Tensor& decoded = {});
   torch::Tensor presence(const torch::Tensor& codes);  // presence logits [B, P] alone
+  // The encoder's per-point features [B, N, encoder.out_features()], before pooling.
+  torch::Tensor point_features(const torch::Tensor& points) { return encoder_(points); }
   const NeuralTailorOptions& options() const { return options_; }
 
  private:
@@ -71,6 +73,7 @@ class LstmBaselineImpl : public torch::nn::Module {
   torch::Tensor encode(const torch::Tensor& points);                                        // panel codes [B, P, code]
   ShapePrediction decode_codes(const torch::Tensor& codes, const torch::Tensor& decoded = {});
   torch::Tensor presence(const torch::Tensor& codes);
+  torch::Tensor point_features(const torch::Tensor& points) { return encoder_(points); }  // as NeuralTailor's
   const LstmBaselineOptions& options() const { return options_; }
 
  private:
@@ -81,5 +84,30 @@ class LstmBaselineImpl : public torch::nn::Module {
   PanelDecoder decoder_{nullptr};
 };
 TORCH_MODULE(LstmBaseline);
+
+// Which panel class each point lies on, from a shape model's per-point
+// features (kept frozen): each point's features (and, with garment_context,
+// their maximum over the cloud: what garment it is part of) -> two ReLU
+// layers -> one logit per panel class (nn/point_placement.hpp). Without the
+// garment's context, a point is read by its neighbourhood alone, which
+// carries over to garment types the shape model was not trained on.
+struct PointSegmenterOptions {
+  int64_t features = 0;  // the shape model's encoder.out_features()
+  int64_t hidden = 64;
+  int64_t panel_classes = 0;
+  bool garment_context = false;
+};
+
+class PointSegmenterImpl : public torch::nn::Module {
+ public:
+  explicit PointSegmenterImpl(const PointSegmenterOptions& options);
+  torch::Tensor forward(const torch::Tensor& features);  // [B, N, features] -> logits [B, N, panel_classes]
+  const PointSegmenterOptions& options() const { return options_; }
+
+ private:
+  PointSegmenterOptions options_;
+  torch::nn::Linear first_{nullptr}, second_{nullptr}, out_{nullptr};
+};
+TORCH_MODULE(PointSegmenter);
 
 }  // namespace nt::nn

@@ -47,6 +47,14 @@ torch::Tensor ShapeModel::presence(const torch::Tensor& codes) const {
   return neuraltailor_ ? neuraltailor_.ptr()->presence(codes) : baseline_.ptr()->presence(codes);
 }
 
+torch::Tensor ShapeModel::point_features(const torch::Tensor& points) const {
+  return neuraltailor_ ? neuraltailor_.ptr()->point_features(points) : baseline_.ptr()->point_features(points);
+}
+
+int64_t ShapeModel::point_feature_size() const {
+  return neuraltailor_ ? neuraltailor_->options().encoder.out_features() : baseline_->options().encoder.out_features();
+}
+
 torch::nn::Module& ShapeModel::module() {
   if (neuraltailor_) return *neuraltailor_;
   if (baseline_) return *baseline_;

@@ -30,6 +30,8 @@ class ShapeModel {
   std::pair<torch::Tensor, torch::Tensor> encode(const torch::Tensor& points) const;
   ShapePrediction decode(const torch::Tensor& codes, const torch::Tensor& decoded = {}) const;
   torch::Tensor presence(const torch::Tensor& codes) const;  // presence logits [B, P], without decoding
+  torch::Tensor point_features(const torch::Tensor& points) const;  // the encoder's, [B, N, features]
+  int64_t point_feature_size() const;
   torch::nn::Module& module();
   std::string architecture() const { return neuraltailor_ ? "neuraltailor" : "lstm_baseline"; }
   int64_t edge_features() const;

@@ -330,12 +330,15 @@ torch::Tensor fixed_points(const TrainingSample& sample, int points) {
 }
 
 torch::Tensor batch_points(const std::vector<TrainingSample>& samples, const std::vector<int>& indices,
-                           const Standardization& stats, const PointDraw& draw) {
-  std::vector<torch::Tensor> clouds;
+                           const Standardization& stats, const PointDraw& draw, torch::Tensor* slots) {
+  std::vector<torch::Tensor> clouds, drawn_slots;
   for (int i : indices) {
     const TrainingSample& s = samples[size_t(i)];
+    if (slots && !s.point_slots.defined())
+      throw std::invalid_argument(s.id + ": no point classes (load the samples with DataOptions::point_slots)");
     if (!draw.rng) {
       clouds.push_back(fixed_points(s, draw.points));
+      if (slots) drawn_slots.push_back(s.point_slots.narrow(0, 0, draw.points));
       continue;
     }
     const int64_t n = s.points.size(0);
@@ -348,7 +351,9 @@ torch::Tensor batch_points(const std::vector<TrainingSample>& samples, const std
       std::swap(order[size_t(k)], order[size_t(pick(*draw.rng))]);
     }
     order.resize(size_t(take));
-    torch::Tensor cloud = s.points.index_select(0, torch::tensor(order, torch::kInt64));
+    const torch::Tensor chosen = torch::tensor(order, torch::kInt64);
+    torch::Tensor cloud = s.points.index_select(0, chosen);
+    if (slots) drawn_slots.push_back(s.point_slots.index_select(0, chosen));
     if (draw.jitter_cm > 0) {
       std::normal_distribution<float> noise(0.f, float(draw.jitter_cm));
       float* p = cloud.data_ptr<float>();
@@ -356,6 +361,7 @@ torch::Tensor batch_points(const std::vector<TrainingSample>& samples, const std
     }
     clouds.push_back(cloud);
   }
+  if (slots) *slots = torch::stack(drawn_slots);
   return stats.standardize_points(torch::stack(clouds));
 }
 

@@ -112,9 +112,11 @@ struct PointDraw {
   std::mt19937_64* rng = nullptr;  // null: the first `points` of the cloud, no jitter (validation, evaluation)
 };
 
-// Standardized points of the chosen samples, [B, points, 3].
+// Standardized points of the chosen samples, [B, points, 3]. With `slots`
+// (samples loaded with DataOptions::point_slots): the class slot each drawn
+// point lies on, [B, points] int64.
 torch::Tensor batch_points(const std::vector<TrainingSample>& samples, const std::vector<int>& indices,
-                           const Standardization& stats, const PointDraw& draw);
+                           const Standardization& stats, const PointDraw& draw, torch::Tensor* slots = nullptr);
 // The first `points` of a sample's cloud (cm, centred): what evaluation feeds the model.
 torch::Tensor fixed_points(const TrainingSample& sample, int points);
 

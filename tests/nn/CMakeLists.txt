@@ -7,6 +7,7 @@ add_executable(test_nn
   test_training.cpp
   test_outfits.cpp
   test_parts.cpp
+  test_point_placement.cpp
 )
 target_link_libraries(test_nn PRIVATE neuraltailor_nn GTest::gtest_main)
 target_compile_definitions(test_nn PRIVATE NT_TEST_DATA_DIR="${NT_TEST_DATA_DIR}")
