@@ -11,6 +11,7 @@
 #include "garment/specification.hpp"
 #include "nn/distributed.hpp"
 #include "nn/evaluate.hpp"
+#include "nn/point_placement.hpp"
 #include "nn/predict.hpp"
 #include "nn/threads.hpp"
 #include "nn/train_shape.hpp"
@@ -798,6 +799,47 @@ int seams_command(const std::string& model_dir, const std::string& dataset) {
   std::fprintf(stderr, "%zu kinds of seam of %zu sets of panel classes from %zu garments of %s written to %s\n",
                stitch.info.seams.size(), stitch.info.garment_seams.size(), patterns.size(), dataset.c_str(),
                (folder / "model.json").c_str());
+  return 0;
+}
+
+int segment_command(const std::string& model_dir, const std::string& dataset, int threads) {
+  nn::configure_threads(threads);
+  const fs::path folder(model_dir);
+  nn::ShapeModelInfo info;
+  nn::ShapeModel shape = nn::ShapeModel::load(folder / "shape", &info);
+  shape.module().eval();
+  nn::DataOptions data;
+  data.root = dataset;
+  data.points = nn::training_points(info);
+  data.classes = info.classes;
+  data.point_slots = true;
+  const DatasetSplit split = nn::read_dataset_split(dataset);
+  if (split.train.empty() || split.validation.empty())
+    throw std::runtime_error(dataset + "/split.json: the point segmenter needs training and validation garments (" +
+                             std::to_string(split.train.size()) + " and " + std::to_string(split.validation.size()) +
+                             ")");
+  const std::vector<nn::TrainingSample> training = nn::load_samples(data, split.train);
+  const std::vector<nn::TrainingSample> validation = nn::load_samples(data, split.validation);
+  std::fprintf(stderr, "training the point segmenter of %s on %zu garments (%zu for validation), %d points each\n",
+               model_dir.c_str(), training.size(), validation.size(), data.points);
+  const nn::TrainedSegmenter trained =
+      nn::train_point_segmenter(shape, info, training, validation, data.points, nn::SegmenterTraining{},
+                                [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
+  nn::PointSegmenter model = trained.model;
+  nlohmann::ordered_json recipe = nlohmann::ordered_json::parse(trained.info.training_json);
+  for (const auto& [name, ids] : {std::pair{"test", split.test}, std::pair{"unseen", split.unseen}}) {
+    if (ids.empty()) continue;
+    const double accuracy =
+        nn::segmentation_accuracy(shape, info, model, nn::load_samples(data, ids), data.points);
+    std::fprintf(stderr, "accuracy on the %s garments: %.2f %%\n", name, 100 * accuracy);
+    recipe[std::string(name) + "_accuracy"] = accuracy;
+  }
+  nn::PointSegmenterInfo written = trained.info;
+  written.training_json = recipe.dump();
+  nn::save_model(folder / "segmentation", model, written);
+  std::fprintf(stderr, "point segmenter (validation accuracy %.2f %%, offsets of %zu panel classes) written to %s\n",
+               100 * trained.validation_accuracy, trained.info.offsets.size(),
+               (folder / "segmentation").c_str());
   return 0;
 }
 

@@ -43,6 +43,9 @@ int compare_command(const std::string& predicted, const std::string& truth);
 // garments sew together only as they do.
 // `train` records them from its own training garments.
 int seams_command(const std::string& model_dir, const std::string& dataset);
+// Trains MODEL_DIR's point segmenter on DATASET and writes it to
+// MODEL_DIR/segmentation (nn/point_placement.hpp).
+int segment_command(const std::string& model_dir, const std::string& dataset, int threads);
 
 // `neuraltailor sweep CONFIG --input DATASET --output DIR`: the tables at each
 // noise level of the config's `sweep:` block, as CSV, Markdown and a plot.

@@ -85,6 +85,12 @@ usage:
       edge, edge count on both sides) of DATASET's seen-type garments: two
       panels of shapes those garments sew together are then stitched only as
       there. `train` records them from its own training garments.
+  neuraltailor segment MODEL_DIR --input DATASET [--threads N]
+      Train MODEL_DIR's point segmenter (MODEL_DIR/segmentation): which
+      panel class each point lies on, from the shape model's point features
+      (kept as they are), on DATASET's training garments, the epoch with the
+      best validation accuracy kept; and, fitted on the validation garments,
+      where each class's panels sit from its points, for nn.place_by_points.
   neuraltailor sweep CONFIG --input DATASET --output DIR
       Table 1 and 2 at each noise level of the config's `sweep:` block
       (configs/robustness_sweep.yaml), through its pipeline: sweep.csv,
@@ -202,6 +208,9 @@ struct Commands {
     c = add("seams");
     one(c, "MODEL_DIR", a.positional[0]);
     input(c);
+    c = add("segment");
+    one(c, "MODEL_DIR", a.positional[0]);
+    input(c), threads(c);
     c = add("sweep");
     one(c, "CONFIG", a.positional[0]);
     input(c), output(c, true), threads(c);
@@ -366,6 +375,7 @@ int main(int argc, char** argv) {
     }
     if (command == "compare") return nt::compare_command(a.positional[0], a.positional[1]);
     if (command == "seams") return nt::seams_command(a.positional[0], a.input);
+    if (command == "segment") return nt::segment_command(a.positional[0], a.input, a.threads);
     if (command == "sweep") return nt::sweep_command(a.positional[0], a.input, a.output, a.threads);
 #endif
 #ifdef NT_WITH_SYNTH

@@ -52,13 +52,20 @@ for bad in "train.stitch_inputs=18:must be 16 or 20" "train.seed=1:needs init"; 
   fi
   grep -q "${bad#*:}" "$work/bad_stitch.log" || { cat "$work/bad_stitch.log"; exit 1; }
 done
+# The point segmenter needs validation garments, which the tiny set has none of.
+if "$nt" segment "$work/model" --input "$data" 2> "$work/segment.log"; then echo "segment ran without validation garments"; exit 1; fi
+grep -q "split.json: the point segmenter needs training and validation garments (12 and 0)" "$work/segment.log" \
+  || { cat "$work/segment.log"; exit 1; }
+[ ! -e "$work/model/segmentation" ] || { echo "segment left a segmentation folder"; exit 1; }
 # The networks-only pipeline, read with a low presence threshold: the tiny model is
 # too short-trained to be sure of any panel, and the checks below need panels.
 python3 - "$src/configs/neuraltailor_fast.yaml" "$work/pipeline.yaml" "$work/model" <<'PY'
-import sys
+import re, sys
 t = open(sys.argv[1]).read().replace("points: 500", "points: 256").replace("model: ../models/neuraltailor", "model: " + sys.argv[3])
 t = t.replace("stage: nn.decode_panels\n    with: {", "stage: nn.decode_panels\n    with: {presence_threshold: 0.02, ")
-assert "presence_threshold: 0.02" in t and "../models" not in t, t
+# The tiny model has no point segmenter (segment needs validation garments).
+t = re.sub(r"  - stage: nn.place_by_points\n    with: \{[^}]*\}\n", "", t)
+assert "presence_threshold: 0.02" in t and "../models" not in t and "place_by_points" not in t, t
 open(sys.argv[2], "w").write(t)
 PY
 "$nt" eval "$work/model" --input "$data" --output "$work/eval" --config "$work/pipeline.yaml" > "$work/eval.md"
