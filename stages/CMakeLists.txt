@@ -25,6 +25,7 @@ if(TARGET neuraltailor_synth)
 endif()
 set_target_properties(neuraltailor_stages PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${NT_ABI_VERSION})
 if(TARGET neuraltailor_nn)
-  target_sources(neuraltailor_stages PRIVATE nn/model_option.cpp nn/encode.cpp nn/decode_panels.cpp nn/classify_stitches.cpp)
+  target_sources(neuraltailor_stages PRIVATE nn/model_option.cpp nn/encode.cpp nn/decode_panels.cpp nn/classify_stitches.cpp
+    nn/place_by_points.cpp)
   target_link_libraries(neuraltailor_stages PRIVATE neuraltailor_nn)
 endif()

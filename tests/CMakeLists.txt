@@ -63,6 +63,11 @@ if(TARGET neuraltailor_synth)
               LIBS neuraltailor_synth)
 endif()
 
+if(TARGET neuraltailor_nn)
+  # The nn stages that need no shipped model.
+  nt_add_test(test_nn_stages PCL SOURCES stages/test_place_by_points.cpp LIBS neuraltailor_nn)
+endif()
+
 nt_add_test(test_command SOURCES command/test_command.cpp)
 add_dependencies(test_command neuraltailor neuraltailor_stage_crop_box)
 

@@ -24,6 +24,19 @@ const LoadedModels& loaded_models(const std::filesystem::path& folder) {
       m->stitch_info = s.info;
       m->stitch->eval();
     }
+    if (std::filesystem::is_directory(folder / "segmentation")) {
+      nn::LoadedPointSegmenter s = nn::load_point_segmenter(folder / "segmentation");
+      std::vector<std::string> names;
+      for (int p = 0; p < m->shape_info.classes.size(); ++p) names.push_back(m->shape_info.classes.name(p));
+      if (s.info.classes != names || s.model->options().features != m->shape.point_feature_size())
+        throw std::runtime_error((folder / "segmentation").string() +
+                                 ": the point segmenter was trained for another shape model (its panel classes or "
+                                 "point features differ from shape/'s); train it again with `neuraltailor segment " +
+                                 folder.string() + " --input DATASET`");
+      m->segmenter = s.model;
+      m->segmenter_info = s.info;
+      m->segmenter->eval();
+    }
     return m;
   });
 }

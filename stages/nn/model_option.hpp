@@ -20,6 +20,8 @@ struct LoadedModels {
   nn::ShapeModelInfo shape_info;
   nn::StitchMlp stitch{nullptr};  // null when the folder has no stitch model
   nn::StitchModelInfo stitch_info;
+  nn::PointSegmenter segmenter{nullptr};  // null when the folder has no segmentation/ (`neuraltailor segment`)
+  nn::PointSegmenterInfo segmenter_info;
 };
 
 // Throws naming the folder and what is missing or wrong in it.
