@@ -827,6 +827,7 @@ int segment_command(const std::string& model_dir, const std::string& dataset, in
                                 [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
   nn::PointSegmenter model = trained.model;
   nlohmann::ordered_json recipe = nlohmann::ordered_json::parse(trained.info.training_json);
+  recipe["data"] = dataset;
   for (const auto& [name, ids] : {std::pair{"test", split.test}, std::pair{"unseen", split.unseen}}) {
     if (ids.empty()) continue;
     const double accuracy =
