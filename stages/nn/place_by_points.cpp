@@ -22,12 +22,12 @@ class PlaceByPoints : public Stage {
     model_.declare(p);
     p.add("weight", &weight_, 0.5,
           "How far each panel moves from the network's translation towards where its class's points put it "
-          "(0: the network's alone, 1: the points' alone)")
+          "(0: the network's alone, and no segmenter needed; 1: the points' alone)")
         .range(0, 1);
   }
   void prepare() override {
     const LoadedModels& m = model_.get();
-    if (!m.segmenter)
+    if (weight_ > 0 && !m.segmenter)
       throw StageError((model_.folder / "segmentation").string() +
                        ": missing; nn.place_by_points needs the model's point segmenter (make it with "
                        "`neuraltailor segment " +
@@ -37,6 +37,7 @@ class PlaceByPoints : public Stage {
   Data provides() const override { return Data::Panels; }
 
   void run(Packet& packet) const override {
+    if (weight_ == 0) return;
     std::vector<Packet*> one{&packet};
     place(one);
   }
@@ -44,6 +45,7 @@ class PlaceByPoints : public Stage {
   // Clouds of the same size go through the networks as one batch; everything
   // is computed before any pattern changes.
   void run(std::vector<Packet>& batch) const override {
+    if (weight_ == 0) return;
     std::map<size_t, std::vector<Packet*>> by_size;
     for (auto& p : batch) by_size[p.cloud ? p.cloud->size() : 0].push_back(&p);
     if (by_size.count(0)) return Stage::run(batch);  // one by one: the packets without a cloud fail alone

@@ -91,7 +91,7 @@ TEST(PlaceByPoints, APanelMovesByTheWeightTowardsWhereItsClassPointsPutIt) {
   EXPECT_EQ(none.pattern->panels[0].translation, before.panels[0].translation);
 }
 
-TEST(PlaceByPoints, AModelWithoutASegmenterIsAClearError) {
+TEST(PlaceByPoints, AModelWithoutASegmenterIsAClearErrorUnlessTheWeightIsZero) {
   const fs::path model = model_folder("place_by_points_plain", false);
   try {
     test::pipeline_of(stage(model, 0.5), ".", Data::Cloud | Data::Panels);
@@ -101,6 +101,12 @@ TEST(PlaceByPoints, AModelWithoutASegmenterIsAClearError) {
     EXPECT_NE(what.find((model / "segmentation").string() + ": missing"), std::string::npos) << what;
     EXPECT_NE(what.find("neuraltailor segment " + model.string()), std::string::npos) << what;
   }
+  // At weight 0 the stage keeps the network's translations and needs no segmenter.
+  Packet packet = packet_with_points();
+  const Pattern before = *packet.pattern;
+  test::pipeline_of(stage(model, 0.0), ".", Data::Cloud | Data::Panels).run(packet);
+  for (size_t i = 0; i < before.panels.size(); ++i)
+    EXPECT_EQ(packet.pattern->panels[i].translation, before.panels[i].translation);
 }
 
 TEST(PlaceByPoints, ASegmenterOfAnotherShapeModelIsRefused) {
