@@ -42,6 +42,11 @@ pipeline:
   # first padding row.
   - stage: nn.decode_panels
     with: {model: ../models/neuraltailor}
+  # Each panel moves 0.6 of the way from the network's translation to where
+  # the points of its class put it (the model's point segmenter; the weight
+  # was chosen on data/fresh_tuning: models/neuraltailor/CARD.md).
+  - stage: nn.place_by_points
+    with: {model: ../models/neuraltailor, weight: 0.6}
   # The stitch threshold is the model's own, tuned on validation patterns.
   - stage: nn.classify_stitches
     with: {model: ../models/neuraltailor}

@@ -26,6 +26,8 @@ pipeline:
   # first padding row.
   - stage: nn.decode_panels
     with: {model: ../models/neuraltailor_parts_outfits}
+  - stage: nn.place_by_points
+    with: {model: ../models/neuraltailor_parts_outfits, weight: 0.6}
   # The stitch threshold is the model's own, tuned on validation patterns.
   - stage: nn.classify_stitches
     with: {model: ../models/neuraltailor_parts_outfits}

@@ -6,6 +6,8 @@ pipeline:
     with: {model: ../../models/neuraltailor_outfits}
   - stage: nn.decode_panels
     with: {model: ../../models/neuraltailor_outfits}
+  - stage: nn.place_by_points
+    with: {model: ../../models/neuraltailor_outfits, weight: 0.6}
   - stage: nn.classify_stitches
     with: {model: ../../models/neuraltailor_outfits}
   - stage: post.symmetry
