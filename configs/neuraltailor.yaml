@@ -10,8 +10,8 @@
 # scanner's origin) is draped where its surface fits the body best. Every
 # input costs two predictions (one pass of each model's networks) and the fit
 # check; where the models disagree, or the pattern cannot be sewn, more fit
-# checks and predictions (0.3 to 17 s per input on data/fresh_test, median
-# 0.65 s; the eight examples in under 10 s on two threads).
+# checks and predictions (0.25 to 17 s per input on data/fresh_test, median
+# 0.61 s; the eight examples in 3.5 s on two threads).
 # configs/neuraltailor_fast.yaml is the networks alone (about 50 scans/s;
 # 8 % of its patterns cannot be sewn). models/neuraltailor/CARD.md gives the
 # tables of both.
