@@ -188,7 +188,7 @@ TEST(PointPlacement, TheSegmenterLearnsWhichClassEachPointLiesOn) {
   torch::manual_seed(3);
   const PanelClasses classes = PanelClasses::defaults();
   ShapeModelInfo info;
-  ShapeModel shape(NeuralTailor(test::small_neuraltailor()));
+  ShapeModel shape{NeuralTailor(test::small_neuraltailor())};
   shape.module().eval();
   std::vector<TrainingSample> samples;
   for (int g = 0; g < 12; ++g) {
