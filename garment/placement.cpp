@@ -78,14 +78,20 @@ Eigen::Vector3d to_world(const Panel& panel, const Eigen::Vector2d& point) {
   return panel_rotation(panel) * Eigen::Vector3d(point.x(), point.y(), 0) + panel.translation;
 }
 
-Eigen::Vector2d universal_anchor(const Panel& panel) {
-  if (panel.vertices.empty())
-    throw std::invalid_argument("universal_anchor: panel '" + panel.name + "' has no vertices");
+std::pair<Eigen::Vector2d, Eigen::Vector2d> panel_box(const Panel& panel) {
+  if (panel.vertices.empty()) throw std::invalid_argument("panel '" + panel.name + "' has no vertices");
   Eigen::Vector2d low = panel.vertices.front(), high = low;
   for (const Eigen::Vector2d& v : panel.vertices) {
     low = low.cwiseMin(v);
     high = high.cwiseMax(v);
   }
+  return {low, high};
+}
+
+Eigen::Vector2d universal_anchor(const Panel& panel) {
+  if (panel.vertices.empty())
+    throw std::invalid_argument("universal_anchor: panel '" + panel.name + "' has no vertices");
+  const auto [low, high] = panel_box(panel);
   const Eigen::Vector2d centre = 0.5 * (low + high);
   const Eigen::Vector2d midpoints[4] = {
       {centre.x(), low.y()}, {high.x(), centre.y()}, {centre.x(), high.y()}, {low.x(), centre.y()}};

@@ -14,6 +14,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <utility>
+
 namespace nt {
 
 // R = Rz(z) * Ry(y) * Rx(x), angles in degrees.
@@ -35,6 +37,10 @@ Eigen::Quaterniond quaternion_from_xyzw(const Eigen::Vector4d& xyzw);
 Eigen::Matrix3d panel_rotation(const Panel& panel);
 // World position (cm) of a panel-space point.
 Eigen::Vector3d to_world(const Panel& panel, const Eigen::Vector2d& point);
+
+// The corners (low, high) of the panel's vertices' 2D bounding box. Throws
+// std::invalid_argument for a panel without vertices.
+std::pair<Eigen::Vector2d, Eigen::Vector2d> panel_box(const Panel& panel);
 
 // The panel-space point the universal translation is measured at: of the four
 // side midpoints of the vertices' 2D bounding box (bottom, right, top, left),

@@ -16,20 +16,9 @@ namespace nt::nn {
 
 namespace {
 
-// The corners of the panel's vertices' 2D bounding box.
-std::pair<Eigen::Vector2d, Eigen::Vector2d> box_of(const Panel& panel) {
-  if (panel.vertices.empty()) throw std::invalid_argument("panel '" + panel.name + "' has no vertices");
-  Eigen::Vector2d low = panel.vertices.front(), high = low;
-  for (const Eigen::Vector2d& v : panel.vertices) {
-    low = low.cwiseMin(v);
-    high = high.cwiseMax(v);
-  }
-  return {low, high};
-}
-
 // The middle of the box, at z = 0.
 Eigen::Vector3d box_middle(const Panel& panel) {
-  const auto [low, high] = box_of(panel);
+  const auto [low, high] = panel_box(panel);
   const Eigen::Vector2d m = 0.5 * (low + high);
   return {m.x(), m.y(), 0.0};
 }
@@ -93,7 +82,7 @@ Eigen::Vector3d placement_offset(const Panel& panel, const Eigen::Vector3d& cent
 }
 
 OffsetTerms offset_terms(const Panel& panel, const Eigen::Vector3d& spread) {
-  const auto [low, high] = box_of(panel);
+  const auto [low, high] = panel_box(panel);
   OffsetTerms x;
   x << high.x() - low.x(), high.y() - low.y(), spread.x(), spread.y(), spread.z(), 1.0;
   return x;

@@ -4,8 +4,6 @@
 #include "scan/scan_io.hpp"
 #include "stages/nn/model_option.hpp"
 
-#include <map>
-
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -26,10 +24,9 @@ class Encode : public Stage {
   // Clouds of the same size go through the network as one batch. Everything is
   // computed before any packet changes, so a failure leaves the batch as it was.
   void run(std::vector<Packet>& batch) const override {
-    std::map<size_t, std::vector<Packet*>> by_size;
-    for (auto& p : batch) by_size[p.cloud ? p.cloud->size() : 0].push_back(&p);
-    if (by_size.count(0)) return Stage::run(batch);  // one by one: the packets without a cloud fail alone
-    for (auto& [size, group] : by_size) encode(group);
+    const auto groups = by_cloud_size(batch);
+    if (groups.empty()) return Stage::run(batch);  // one by one: the packets without a cloud fail alone
+    for (const auto& [size, group] : groups) encode(group);
   }
 
   void encode(const std::vector<Packet*>& group) const {

@@ -6,6 +6,9 @@
 
 #include "garment/process_cache.hpp"
 
+#include <pcl/point_cloud.h>
+#include <pcl/point_types.h>
+
 namespace nt {
 
 const LoadedModels& loaded_models(const std::filesystem::path& folder) {
@@ -39,6 +42,15 @@ const LoadedModels& loaded_models(const std::filesystem::path& folder) {
     }
     return m;
   });
+}
+
+std::map<size_t, std::vector<Packet*>> by_cloud_size(std::vector<Packet>& batch) {
+  std::map<size_t, std::vector<Packet*>> groups;
+  for (auto& p : batch) {
+    if (!p.cloud || p.cloud->empty()) return {};
+    groups[p.cloud->size()].push_back(&p);
+  }
+  return groups;
 }
 
 const LoadedModels& ModelOption::get() const {

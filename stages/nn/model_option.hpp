@@ -11,7 +11,9 @@
 #include <c10/util/Exception.h>
 
 #include <filesystem>
+#include <map>
 #include <memory>
+#include <vector>
 
 namespace nt {
 
@@ -36,6 +38,11 @@ struct ModelOption {
   }
   const LoadedModels& get() const;  // the pipeline names the stage in messages
 };
+
+// The batch's packets by cloud size, for clouds of one size to go through a
+// network as one batch; empty when some packet has no points (the stage then
+// runs them one by one, so that those fail alone).
+std::map<size_t, std::vector<Packet*>> by_cloud_size(std::vector<Packet>& batch);
 
 // Runs f; LibTorch's errors come out as a StageError with their message only
 // (their what() carries a C++ backtrace of some 30 frames, of no use to a user).

@@ -4,8 +4,6 @@
 #include "scan/scan_io.hpp"
 #include "stages/nn/model_option.hpp"
 
-#include <map>
-
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
@@ -46,10 +44,9 @@ class PlaceByPoints : public Stage {
   // is computed before any pattern changes.
   void run(std::vector<Packet>& batch) const override {
     if (weight_ == 0) return;
-    std::map<size_t, std::vector<Packet*>> by_size;
-    for (auto& p : batch) by_size[p.cloud ? p.cloud->size() : 0].push_back(&p);
-    if (by_size.count(0)) return Stage::run(batch);  // one by one: the packets without a cloud fail alone
-    for (auto& [size, group] : by_size) place(group);
+    const auto groups = by_cloud_size(batch);
+    if (groups.empty()) return Stage::run(batch);  // one by one: the packets without a cloud fail alone
+    for (const auto& [size, group] : groups) place(group);
   }
 
   void place(const std::vector<Packet*>& group) const {

@@ -12,10 +12,22 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 
 namespace nt::test {
+
+// Replaces `from` (which must be there) by `to` in a saved model's model.json.
+inline void edit_description(const std::filesystem::path& folder, const std::string& from, const std::string& to) {
+  const std::filesystem::path file = folder / "model.json";
+  std::ifstream in(file);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  in.close();
+  ASSERT_NE(text.find(from), std::string::npos) << from;
+  text.replace(text.find(from), from.size(), to);
+  std::ofstream(file) << text;
+}
 
 // Tests run on 2 torch threads, BLAS single-threaded, like the benchmarks.
 inline void use_two_threads() {

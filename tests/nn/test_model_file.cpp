@@ -4,21 +4,9 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
 
 namespace nt::nn {
 namespace {
-
-// Replaces `from` (which must be there) by `to` in a saved model's model.json.
-void edit_description(const std::filesystem::path& folder, const std::string& from, const std::string& to) {
-  const std::filesystem::path file = folder / "model.json";
-  std::ifstream in(file);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  in.close();
-  ASSERT_NE(text.find(from), std::string::npos) << from;
-  text.replace(text.find(from), from.size(), to);
-  std::ofstream(file) << text;
-}
 
 TEST(ModelFile, NeuralTailorReloadsToIdenticalOutputs) {
   torch::manual_seed(11);
@@ -84,7 +72,7 @@ TEST(ModelFile, BaselineAndStitchModelsReload) {
   EXPECT_EQ(s.info.seams.begin()->class_a, "sleeve_lf");
   EXPECT_EQ(s.info.seams.rbegin()->edges_b, 6);
   // A malformed entry is refused naming the file and the entry.
-  edit_description(dir.path() / "s", "\"top_back\",", "\"top_back\", \"x\",");
+  test::edit_description(dir.path() / "s", "\"top_back\",", "\"top_back\", \"x\",");
   try {
     load_stitch_mlp(dir.path() / "s");
     ADD_FAILURE() << "accepted";
@@ -94,7 +82,7 @@ TEST(ModelFile, BaselineAndStitchModelsReload) {
         << e.what();
   }
   save_model(dir.path() / "s2", stitch, info);
-  edit_description(dir.path() / "s2", "\"classes\": [", "\"classes\": [7, ");
+  test::edit_description(dir.path() / "s2", "\"classes\": [", "\"classes\": [7, ");
   try {
     load_stitch_mlp(dir.path() / "s2");
     ADD_FAILURE() << "accepted";
@@ -119,7 +107,7 @@ TEST(ModelFile, BaselineAndStitchModelsReload) {
   EXPECT_EQ(w.info.feature_range, wide_info.feature_range);
   const torch::Tensor wide_pairs = torch::randn({5, kGeometryInputs});
   EXPECT_TRUE(torch::equal(wide->forward(wide_pairs), w.model->forward(wide_pairs)));
-  edit_description(dir.path() / "w", "\"in\": 20", "\"in\": 18");
+  test::edit_description(dir.path() / "w", "\"in\": 20", "\"in\": 18");
   try {
     load_stitch_mlp(dir.path() / "w");
     ADD_FAILURE() << "accepted 18 inputs";
@@ -134,7 +122,7 @@ TEST(ModelFile, MismatchedSizesAreReported) {
   NeuralTailor model(test::small_neuraltailor());
   save_model(dir.path() / "m", model, {});
   // Edit the description: the weights no longer fit.
-  edit_description(dir.path() / "m", "\"features\": 12", "\"features\": 13");
+  test::edit_description(dir.path() / "m", "\"features\": 12", "\"features\": 13");
   EXPECT_THROW(load_neuraltailor(dir.path() / "m"), std::runtime_error);
   EXPECT_THROW(load_neuraltailor(dir.path() / "missing"), std::exception);
 }
@@ -151,7 +139,7 @@ TEST(ModelFile, SizesAndStatisticsOutOfRangeAreRefusedNamingTheKey) {
   auto refusal = [&](const std::string& from, const std::string& to) {
     test::ScratchDir copy;
     std::filesystem::copy(dir.path() / "m", copy.path() / "m");
-    edit_description(copy.path() / "m", from, to);
+    test::edit_description(copy.path() / "m", from, to);
     try {
       load_neuraltailor(copy.path() / "m");
     } catch (const std::runtime_error& e) {
@@ -185,7 +173,7 @@ TEST(ModelFile, AModelOfTheEarlierRepresentationIsRefusedWithAClearError) {
   NeuralTailor model(test::small_neuraltailor());
   save_model(dir.path() / "m", model, {});
   const std::filesystem::path file = dir.path() / "m" / "model.json";
-  edit_description(dir.path() / "m", "\"representation\": 2,", "");
+  test::edit_description(dir.path() / "m", "\"representation\": 2,", "");
   try {
     load_neuraltailor(dir.path() / "m");
     ADD_FAILURE() << "an old model was loaded";

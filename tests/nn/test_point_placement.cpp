@@ -7,7 +7,6 @@
 
 #include <gtest/gtest.h>
 
-#include <fstream>
 
 namespace nt::nn {
 namespace {
@@ -159,13 +158,7 @@ TEST(PointPlacement, TheSegmenterReloadsToIdenticalOutputsAndBadOffsetsAreNamed)
 
   auto error_after = [&](const std::string& from, const std::string& to) {
     save_model(dir.path() / "s", model, info);
-    const std::filesystem::path file = dir.path() / "s" / "model.json";
-    std::ifstream in(file);
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    in.close();
-    EXPECT_NE(text.find(from), std::string::npos) << from;
-    text.replace(text.find(from), from.size(), to);
-    std::ofstream(file) << text;
+    test::edit_description(dir.path() / "s", from, to);
     try {
       load_point_segmenter(dir.path() / "s");
     } catch (const std::exception& e) {
