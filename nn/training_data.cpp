@@ -224,7 +224,17 @@ std::vector<TrainingSample> outfit_samples(const std::vector<TrainingSample>& sa
     std::vector<int64_t> order(static_cast<size_t>(dense));
     for (int64_t i = 0; i < dense; ++i) order[size_t(i)] = i;
     std::shuffle(order.begin(), order.end(), rng);
-    o.points = both.index_select(0, torch::tensor(order, torch::kInt64)).contiguous();
+    const torch::Tensor shuffled = torch::tensor(order, torch::kInt64);
+    o.points = both.index_select(0, shuffled).contiguous();
+    if (a.point_slots.defined() && b.point_slots.defined()) {  // where each point lies, for the point segmenter
+      o.point_slots =
+          torch::cat({a.point_slots.narrow(0, 0, from_a), b.point_slots.narrow(0, 0, dense - from_a)}, 0)
+              .index_select(0, shuffled)
+              .contiguous();
+      o.slot_area = a.slot_area + b.slot_area;
+      o.slot_moment = a.slot_moment + b.slot_moment;
+      o.area = a.area + b.area;
+    }
     out.push_back(std::move(o));
   }
   return out;

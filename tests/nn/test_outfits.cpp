@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <tuple>
 
 namespace nt::nn {
 namespace {
@@ -118,6 +119,40 @@ TEST(Outfits, PairAPartWithAGarment) {
     for (const char* c : {"top_front", "wb_front", "pant_front_left"}) EXPECT_EQ(counts[*classes.index_of(c)], 4) << c;
     EXPECT_EQ((o.tensors.edge_counts > 0).sum().item<int64_t>(), 3);
   }
+}
+
+TEST(Outfits, KeepWhereEachPointLies) {
+  // Garments loaded with their points' classes (for the point segmenter):
+  // each outfit point keeps the class of the garment it came from, and the
+  // outfit's areas per class are both garments'.
+  const PanelClasses classes = PanelClasses::defaults();
+  const int front = *classes.index_of("top_front"), leg = *classes.index_of("pant_front_left");
+  std::vector<TrainingSample> set;
+  set.push_back(garment("tee", {rectangle("top_front", 40, 60, {0, 120, 10})}, 120, 150, 0));
+  set.push_back(garment("pants", {rectangle("pant_front_left", 30, 90, {10, 50, 10})}, 10, 100, 4));
+  for (auto& [s, slot, area] : {std::tuple{&set[0], front, 2400.0}, std::tuple{&set[1], leg, 2700.0}}) {
+    s->point_slots = torch::full({s->points.size(0)}, int64_t(slot), torch::kInt64);
+    s->slot_area = torch::zeros({classes.size()}, torch::kFloat64);
+    s->slot_area[slot] = area;
+    s->slot_moment = torch::zeros({classes.size(), 3}, torch::kFloat64);
+    s->area = area;
+  }
+  const std::vector<TrainingSample> outfits = outfit_samples(set, 3, DataOptions{}, 2);
+  ASSERT_EQ(outfits.size(), 3u);
+  for (const TrainingSample& o : outfits) {
+    ASSERT_TRUE(o.point_slots.defined());
+    ASSERT_EQ(o.point_slots.size(0), o.points.size(0));
+    const torch::Tensor from_pants = (o.points.select(1, 0) + float(o.centroid.x())) > 2;
+    EXPECT_GT(from_pants.sum().item<int64_t>(), 100);
+    EXPECT_TRUE(o.point_slots.masked_select(from_pants).eq(leg).all().item<bool>());
+    EXPECT_TRUE(o.point_slots.masked_select(~from_pants).eq(front).all().item<bool>());
+    EXPECT_DOUBLE_EQ(o.slot_area[front].item<double>(), 2400.0);
+    EXPECT_DOUBLE_EQ(o.slot_area[leg].item<double>(), 2700.0);
+    EXPECT_DOUBLE_EQ(o.area, 5100.0);
+  }
+  // Without them (the shape model's training), none.
+  set[1].point_slots = torch::Tensor();
+  EXPECT_FALSE(outfit_samples(set, 1, DataOptions{}, 2).front().point_slots.defined());
 }
 
 TEST(Outfits, NoneWhenNoTwoTypesCanBeWornTogether) {
