@@ -802,7 +802,8 @@ int seams_command(const std::string& model_dir, const std::string& dataset) {
   return 0;
 }
 
-int segment_command(const std::string& model_dir, const std::string& dataset, int threads) {
+int segment_command(const std::string& model_dir, const std::string& dataset, int threads, double parts,
+                    double outfits) {
   nn::configure_threads(threads);
   const fs::path folder(model_dir);
   nn::ShapeModelInfo info;
@@ -818,16 +819,37 @@ int segment_command(const std::string& model_dir, const std::string& dataset, in
     throw std::runtime_error(dataset + "/split.json: the point segmenter needs training and validation garments (" +
                              std::to_string(split.train.size()) + " and " + std::to_string(split.validation.size()) +
                              ")");
-  const std::vector<nn::TrainingSample> training = nn::load_samples(data, split.train);
+  std::vector<nn::TrainingSample> training = nn::load_samples(data, split.train);
   const std::vector<nn::TrainingSample> validation = nn::load_samples(data, split.validation);
-  std::fprintf(stderr, "training the point segmenter of %s on %zu garments (%zu for validation), %d points each\n",
-               model_dir.c_str(), training.size(), validation.size(), data.points);
+  const size_t garments = training.size();
+  // Parts and outfits made as the shape models' training makes them (fixed
+  // seeds), so that the segmenter also sees components apart and together,
+  // as unseen garment types have them (models/neuraltailor/CARD.md).
+  std::vector<nn::TrainingSample> extra;
+  if (parts > 0) {
+    std::vector<nn::PatternTensors> tensors;
+    for (const auto& s : training) tensors.push_back(s.tensors);
+    extra = nn::part_samples(training, int(std::lround(parts * double(garments))), nn::fit_presence_groups(tensors),
+                             data, 11);
+  }
+  if (outfits > 0) {
+    std::vector<nn::TrainingSample> o =
+        nn::outfit_samples(training, int(std::lround(outfits * double(garments))), data, 7);
+    extra.insert(extra.end(), std::make_move_iterator(o.begin()), std::make_move_iterator(o.end()));
+  }
+  training.insert(training.end(), std::make_move_iterator(extra.begin()), std::make_move_iterator(extra.end()));
+  std::fprintf(stderr,
+               "training the point segmenter of %s on %zu garments and %zu parts and outfits (%zu garments for "
+               "validation), %d points each\n",
+               model_dir.c_str(), garments, training.size() - garments, validation.size(), data.points);
   const nn::TrainedSegmenter trained =
       nn::train_point_segmenter(shape, info, training, validation, data.points, nn::SegmenterTraining{},
                                 [](const std::string& line) { std::fprintf(stderr, "%s\n", line.c_str()); });
   nn::PointSegmenter model = trained.model;
   nlohmann::ordered_json recipe = nlohmann::ordered_json::parse(trained.info.training_json);
   recipe["data"] = dataset;
+  recipe["parts"] = parts;
+  recipe["outfits"] = outfits;
   for (const auto& [name, ids] : {std::pair{"test", split.test}, std::pair{"unseen", split.unseen}}) {
     if (ids.empty()) continue;
     const double accuracy =

@@ -45,7 +45,10 @@ int compare_command(const std::string& predicted, const std::string& truth);
 int seams_command(const std::string& model_dir, const std::string& dataset);
 // Trains MODEL_DIR's point segmenter on DATASET and writes it to
 // MODEL_DIR/segmentation (nn/point_placement.hpp).
-int segment_command(const std::string& model_dir, const std::string& dataset, int threads);
+// parts, outfits: how many of each (nn/training_data.hpp) the segmenter also
+// learns from, as shares of the training garments.
+int segment_command(const std::string& model_dir, const std::string& dataset, int threads, double parts = 0.3,
+                    double outfits = 0.15);
 
 // `neuraltailor sweep CONFIG --input DATASET --output DIR`: the tables at each
 // noise level of the config's `sweep:` block, as CSV, Markdown and a plot.

@@ -85,12 +85,15 @@ usage:
       edge, edge count on both sides) of DATASET's seen-type garments: two
       panels of shapes those garments sew together are then stitched only as
       there. `train` records them from its own training garments.
-  neuraltailor segment MODEL_DIR --input DATASET [--threads N]
+  neuraltailor segment MODEL_DIR --input DATASET [--threads N] [--parts F] [--outfits F]
       Train MODEL_DIR's point segmenter (MODEL_DIR/segmentation): which
       panel class each point lies on, from the shape model's point features
-      (kept as they are), on DATASET's training garments, the epoch with the
-      best validation accuracy kept; and, fitted on the validation garments,
-      where each class's panels sit from its points, for nn.place_by_points.
+      (kept as they are), on DATASET's training garments, with F times as
+      many parts (a garment with a component taken away; default 0.3) and
+      outfits (two garments worn together; default 0.15) made from them, the
+      epoch with the best validation accuracy kept; and, fitted on the
+      validation garments, where each class's panels sit from its points,
+      for nn.place_by_points.
   neuraltailor sweep CONFIG --input DATASET --output DIR
       Table 1 and 2 at each noise level of the config's `sweep:` block
       (configs/robustness_sweep.yaml), through its pipeline: sweep.csv,
@@ -130,7 +133,7 @@ struct Args {
   std::vector<std::string> overrides;
   std::string input, output, shard, mesh = "sim", config = "configs/neuraltailor.yaml";
   int threads = 1, per_type = -1, size = 320, batch = 1, nproc = 1;
-  double noise = 0;
+  double noise = 0, parts = 0.3, outfits = 0.15;
   bool overwrite = false, verbose = false, quiet = false, validation = false, drape = false;
 };
 
@@ -211,6 +214,8 @@ struct Commands {
     c = add("segment");
     one(c, "MODEL_DIR", a.positional[0]);
     input(c), threads(c);
+    c->add_option("--parts", a.parts)->check(CLI::Range(0.0, 10.0));
+    c->add_option("--outfits", a.outfits)->check(CLI::Range(0.0, 10.0));
     c = add("sweep");
     one(c, "CONFIG", a.positional[0]);
     input(c), output(c, true), threads(c);
@@ -375,7 +380,7 @@ int main(int argc, char** argv) {
     }
     if (command == "compare") return nt::compare_command(a.positional[0], a.positional[1]);
     if (command == "seams") return nt::seams_command(a.positional[0], a.input);
-    if (command == "segment") return nt::segment_command(a.positional[0], a.input, a.threads);
+    if (command == "segment") return nt::segment_command(a.positional[0], a.input, a.threads, a.parts, a.outfits);
     if (command == "sweep") return nt::sweep_command(a.positional[0], a.input, a.output, a.threads);
 #endif
 #ifdef NT_WITH_SYNTH
