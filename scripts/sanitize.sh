@@ -16,7 +16,10 @@
 # suite takes here), and of post.fallback's, which drape too, the command
 # test and the stage tests of a pattern kept, of `closest` and of the
 # second opinions (some 27 drapes; the stage test of a pattern replaced and
-# that of a later second opinion stay: they run the replacement), and the examples
+# that of a later second opinion stay: they run the replacement), the
+# command test of a tee over trousers through the default pipeline
+# (Command.TheOutfitModelReadsATeeOverTrousers: 590 s there, 14 s here, its
+# fallbacks drape several times), and the examples
 # through the default pipeline, which fit-checks them (the same examples
 # through the networks alone, examples_e2e_fast, stay).
 set -euo pipefail
@@ -31,4 +34,4 @@ export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan_suppressions.txt:print_suppr
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 cd "$build"
-ctest --output-on-failure -j "${JOBS:-2}" -E '^(synth_smoke|train_smoke|examples_e2e$|Refit\.APattern(DrapesClose|ThatCannotBeSewn)|Refit\.AGarmentFromAScannersFrame.*|Fallback\.(APatternThatSewsIsKept|Closest|MoreSecondOpinions).*|Command\.TheFitCheck.*|Command\.APatternThatCannotBeSewn.*)' 
+ctest --output-on-failure -j "${JOBS:-2}" -E '^(synth_smoke|train_smoke|examples_e2e$|Refit\.APattern(DrapesClose|ThatCannotBeSewn)|Refit\.AGarmentFromAScannersFrame.*|Fallback\.(APatternThatSewsIsKept|Closest|MoreSecondOpinions).*|Command\.TheFitCheck.*|Command\.TheOutfitModelReadsATeeOverTrousers|Command\.APatternThatCannotBeSewn.*)' 
