@@ -6,6 +6,7 @@
 #include "garment/placement.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <map>
 #include <set>
 
@@ -176,6 +177,37 @@ Panel mirrored(const Panel& panel, std::vector<int>* edge_map) {
   std::vector<int> map = normalize_edge_loop(m);
   if (edge_map) *edge_map = std::move(map);
   return m;
+}
+
+std::string settle_front_halves(Pattern& pattern, double split_ratio) {
+  if (split_ratio <= 0) return "";
+  auto find = [&](const std::string& cls) {
+    return std::find_if(pattern.panels.begin(), pattern.panels.end(),
+                        [&](const Panel& p) { return class_of(p) == cls && usable(p); });
+  };
+  auto width = [](const Panel& p) {
+    double lo = p.vertices.front().x(), hi = lo;
+    for (const auto& v : p.vertices) lo = std::min(lo, v.x()), hi = std::max(hi, v.x());
+    return hi - lo;
+  };
+  const auto front = find("top_front"), back = find("top_back");
+  if (front == pattern.panels.end() || back == pattern.panels.end() || width(*back) <= 0) return "";
+  const double ratio = width(*front) / width(*back);
+  char why[96];
+  const auto left = find("top_front_left");
+  if (ratio < split_ratio && left == pattern.panels.end()) {
+    Panel half = mirrored(*front);
+    half.name = half.panel_class = "top_front_left";
+    pattern.panels.insert(front + 1, std::move(half));
+    std::snprintf(why, sizeof why, "top_front_left added (the front %.2f of the back's width)", ratio);
+    return why;
+  }
+  if (ratio >= split_ratio && left != pattern.panels.end()) {
+    pattern.panels.erase(left);
+    std::snprintf(why, sizeof why, "top_front_left dropped (the front %.2f of the back's width)", ratio);
+    return why;
+  }
+  return "";
 }
 
 SymmetryReport symmetrize(Pattern& pattern, const SymmetryOptions& o) {

@@ -3,6 +3,7 @@
 
 #include "garment/errors.hpp"
 #include "garment/placement.hpp"
+#include "garment/symmetry.hpp"
 #include "nn/standardization.hpp"
 
 #include <algorithm>
@@ -222,6 +223,7 @@ PredictedPattern pattern_from_prediction(const GarmentOutput& output, const Stan
     if (open) out.open_loops.push_back(name);
     out.pattern.panels.push_back(std::move(panel));
   }
+  out.front_halves = settle_front_halves(out.pattern, reading.front_split_ratio);
   return out;
 }
 

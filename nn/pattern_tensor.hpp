@@ -71,6 +71,10 @@ struct PredictionReading {
   int min_edges = 3;                  // a present panel has at least this many edges
   double closure_tolerance_cm = 3.0;  // a loop ending farther from its start gets a closing edge
   double straight_tolerance = 0.02;   // |cy| below this: a straight edge (the control point is on the line)
+  // A front narrower than this share of the back's width is a half, one as
+  // wide or wider is whole (settle_front_halves, garment/symmetry.hpp); 0: off.
+  // The midpoint between a half (0.5) and a whole front (1).
+  double front_split_ratio = 0.75;
 };
 
 struct PredictedPattern {
@@ -78,6 +82,8 @@ struct PredictedPattern {
   // Panels whose loop did not close (a straight edge was added to close it);
   // the paper counts their edge count as wrong.
   std::vector<std::string> open_loops;
+  // What settle_front_halves did ("" where nothing).
+  std::string front_halves;
 };
 
 // Which of one garment's slots hold a panel: a group's slots where the mean

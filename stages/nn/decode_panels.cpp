@@ -26,6 +26,11 @@ class DecodePanels : public Stage {
     p.add("straight_tolerance", &reading_.straight_tolerance, defaults.straight_tolerance,
           "An edge whose control point lies within this (relative to the edge length) of the line is straight")
         .min(0);
+    p.add("front_split_ratio", &reading_.front_split_ratio, defaults.front_split_ratio,
+          "A front (top_front) narrower than this share of the back's width is one of two halves: its mirror image "
+          "is added as top_front_left where that is missing; one as wide or wider is whole, and a top_front_left is "
+          "dropped (0: the presence logits alone decide)")
+        .range(0, 1);
   }
   void prepare() override { model_.get(); }
   Needs needs() const override { return Data::Codes; }
@@ -82,6 +87,8 @@ class DecodePanels : public Stage {
                              threshold + "); is this a garment of a type it was trained on?");
           }
           validate(predicted.pattern, "the predicted pattern");
+          if (!predicted.front_halves.empty())
+            packet.warnings.push_back({name(), "front halves: " + predicted.front_halves});
           for (const auto& panel : predicted.open_loops)
             packet.warnings.push_back({name(), "panel " + panel + " did not close; an edge was added"});
           packet.open_loops = predicted.open_loops;

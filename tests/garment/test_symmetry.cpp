@@ -266,5 +266,61 @@ TEST(Symmetry, AStitchFoundOnOneSideIsAddedOnTheOther) {
   EXPECT_EQ(off.stitches.size(), 1u);
 }
 
+// A jacket's front half read without its other half gets it as its mirror
+// image; two front halves each as wide as the back are one front; a whole
+// front and a pair of halves stay as they are.
+TEST(Symmetry, FrontHalvesAreSettledByTheFrontsWidth) {
+  auto garment = [](double front_width, bool left) {
+    Pattern p;
+    Panel front = loop("top_front", {{0, 0}, {front_width, 0}, {front_width, 50}, {0, 50}});
+    front.translation = {-front_width - 1, 100, 12};
+    front.rotation_deg = {0, 10, 0};
+    p.panels.push_back(loop("top_back", {{0, 0}, {44, 0}, {44, 52}, {0, 52}}));
+    p.panels.push_back(front);
+    p.panels.push_back(loop("sleeve_lf", {{0, 0}, {30, 2}, {28, 20}, {3, 16}}));
+    if (left) {
+      Panel l = mirrored(front);
+      l.name = l.panel_class = "top_front_left";
+      p.panels.push_back(l);
+    }
+    return p;
+  };
+  auto names = [](const Pattern& p) {
+    std::vector<std::string> out;
+    for (const Panel& q : p.panels) out.push_back(q.name);
+    return out;
+  };
+
+  Pattern half = garment(22, false);
+  EXPECT_EQ(settle_front_halves(half, 0.75), "top_front_left added (the front 0.50 of the back's width)");
+  ASSERT_EQ(names(half), (std::vector<std::string>{"top_back", "top_front", "top_front_left", "sleeve_lf"}));
+  const Panel& added = half.panels[2];
+  EXPECT_EQ(added.panel_class, "top_front_left");
+  // The mirror image in x = 0: every 3D corner of the front mirrored is one of the added half's.
+  for (const auto& v : world(half.panels[1])) {
+    const Eigen::Vector3d m(-v.x(), v.y(), v.z());
+    double nearest = 1e9;
+    for (const auto& w : world(added)) nearest = std::min(nearest, (w - m).norm());
+    EXPECT_LT(nearest, 1e-9) << v.transpose();
+  }
+
+  Pattern doubled = garment(40, true);
+  EXPECT_EQ(settle_front_halves(doubled, 0.75), "top_front_left dropped (the front 0.91 of the back's width)");
+  EXPECT_EQ(names(doubled), (std::vector<std::string>{"top_back", "top_front", "sleeve_lf"}));
+
+  Pattern jacket = garment(22, true), tee = garment(44, false);
+  EXPECT_EQ(settle_front_halves(jacket, 0.75), "");
+  EXPECT_EQ(jacket.panels.size(), 4u);
+  EXPECT_EQ(settle_front_halves(tee, 0.75), "");
+  EXPECT_EQ(tee.panels.size(), 3u);
+  // Off, or without a back to measure against: nothing changes.
+  Pattern off = garment(22, false);
+  EXPECT_EQ(settle_front_halves(off, 0), "");
+  EXPECT_EQ(off.panels.size(), 3u);
+  off.panels.erase(off.panels.begin());
+  EXPECT_EQ(settle_front_halves(off, 0.75), "");
+  EXPECT_EQ(off.panels.size(), 2u);
+}
+
 }  // namespace
 }  // namespace nt
