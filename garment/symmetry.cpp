@@ -179,35 +179,44 @@ Panel mirrored(const Panel& panel, std::vector<int>* edge_map) {
   return m;
 }
 
-std::string settle_front_halves(Pattern& pattern, double split_ratio) {
-  if (split_ratio <= 0) return "";
+std::string FrontHalves::describe() const {
+  if (change == Change::none) return "";
+  char text[96];
+  std::snprintf(text, sizeof text, "top_front_left %s (the front %.2f of the back's width)",
+                change == Change::added ? "added" : "dropped", ratio);
+  return text;
+}
+
+FrontHalves settle_front_halves(Pattern& pattern, double split_ratio) {
+  FrontHalves out;
+  if (split_ratio <= 0) return out;
   auto find = [&](const std::string& cls) {
     return std::find_if(pattern.panels.begin(), pattern.panels.end(),
-                        [&](const Panel& p) { return class_of(p) == cls && usable(p); });
+                        [&](const Panel& p) { return class_of(p) == cls; });
   };
   auto width = [](const Panel& p) {
-    double lo = p.vertices.front().x(), hi = lo;
-    for (const auto& v : p.vertices) lo = std::min(lo, v.x()), hi = std::max(hi, v.x());
-    return hi - lo;
+    const auto [lo, hi] = panel_box(p);
+    return hi.x() - lo.x();
   };
-  const auto front = find("top_front"), back = find("top_back");
-  if (front == pattern.panels.end() || back == pattern.panels.end() || width(*back) <= 0) return "";
-  const double ratio = width(*front) / width(*back);
-  char why[96];
-  const auto left = find("top_front_left");
-  if (ratio < split_ratio && left == pattern.panels.end()) {
+  const auto front = find("top_front"), back = find("top_back"), left = find("top_front_left");
+  if (front == pattern.panels.end() || back == pattern.panels.end() || !usable(*front) || !usable(*back) ||
+      width(*back) <= 0)
+    return out;
+  out.ratio = width(*front) / width(*back);
+  auto& order = pattern.panel_order;
+  if (out.ratio < split_ratio && left == pattern.panels.end()) {
     Panel half = mirrored(*front);
     half.name = half.panel_class = "top_front_left";
+    const auto listed = std::find(order.begin(), order.end(), front->name);
+    if (listed != order.end()) order.insert(listed + 1, half.name);
     pattern.panels.insert(front + 1, std::move(half));
-    std::snprintf(why, sizeof why, "top_front_left added (the front %.2f of the back's width)", ratio);
-    return why;
-  }
-  if (ratio >= split_ratio && left != pattern.panels.end()) {
+    out.change = FrontHalves::Change::added;
+  } else if (out.ratio >= split_ratio && left != pattern.panels.end()) {
+    order.erase(std::remove(order.begin(), order.end(), left->name), order.end());
     pattern.panels.erase(left);
-    std::snprintf(why, sizeof why, "top_front_left dropped (the front %.2f of the back's width)", ratio);
-    return why;
+    out.change = FrontHalves::Change::dropped;
   }
-  return "";
+  return out;
 }
 
 SymmetryReport symmetrize(Pattern& pattern, const SymmetryOptions& o) {

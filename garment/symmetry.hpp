@@ -49,18 +49,25 @@ std::optional<EdgeRef> mirror_edge(const Pattern& pattern, const EdgeRef& edge, 
 
 // A garment's front is one panel (a tee's top_front) or two halves (a
 // jacket's top_front and its mirror image top_front_left), and a network
-// decides the two halves' presence apart from their shapes: on garment types
-// it was not trained on, it keeps a half without its other half, or two
-// halves each as wide as the back. Settled by the width of top_front (its
-// panel-space x extent) over that of top_back: below `split_ratio` the front
-// is a half, and a missing top_front_left is added as its mirror image
-// (placed mirrored in x = 0, right after it); at `split_ratio` or above it is
-// whole, and a top_front_left is dropped. Without both a top_front and a
-// top_back, or with split_ratio <= 0, nothing changes. Call it before the
-// stitches are found (a dropped panel's stitches are not removed). Returns
-// what was done ("top_front_left added" / "top_front_left dropped", with the
-// ratio), or "".
-std::string settle_front_halves(Pattern& pattern, double split_ratio);
+// decides the presence of top_front_left apart from the shape it gives
+// top_front: on garment types it was not trained on, it keeps a front half
+// without its other half, or two halves each as wide as the back. Settled
+// by the width of top_front (its panel-space x extent) over that of
+// top_back: below `split_ratio` the front is a half, and a missing
+// top_front_left is added as its mirror image (placed mirrored in x = 0,
+// right after it); at `split_ratio` or above it is whole, and a
+// top_front_left is dropped. Without a usable top_front and top_back, or
+// with split_ratio <= 0, nothing changes. For patterns as a read-out makes
+// them, of the panel classes above: call it before the stitches are found
+// (a dropped panel's stitches stay); `panel_order`, where set, follows.
+struct FrontHalves {
+  enum class Change { none, added, dropped };
+  Change change = Change::none;
+  double ratio = 0;  // top_front's width over top_back's (0: not measured)
+  // "top_front_left added (the front 0.52 of the back's width)", or "" where nothing changed.
+  std::string describe() const;
+};
+FrontHalves settle_front_halves(Pattern& pattern, double split_ratio);
 
 // Panel classes are read from Panel::panel_class (the name when it is empty).
 // Panels and existing stitches keep their names, order and indices; vertex

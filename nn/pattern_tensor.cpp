@@ -223,7 +223,17 @@ PredictedPattern pattern_from_prediction(const GarmentOutput& output, const Stan
     if (open) out.open_loops.push_back(name);
     out.pattern.panels.push_back(std::move(panel));
   }
-  out.front_halves = settle_front_halves(out.pattern, reading.front_split_ratio);
+  // The front halves, where the classes have them; a half added as the
+  // mirror image of an open front is open too, a dropped one no longer is.
+  if (classes.index_of("top_front_left")) {
+    const FrontHalves halves = settle_front_halves(out.pattern, reading.front_split_ratio);
+    auto& open = out.open_loops;
+    const bool front_open = std::find(open.begin(), open.end(), "top_front") != open.end();
+    if (halves.change == FrontHalves::Change::added && front_open) open.push_back("top_front_left");
+    if (halves.change == FrontHalves::Change::dropped)
+      open.erase(std::remove(open.begin(), open.end(), "top_front_left"), open.end());
+    out.front_halves = halves.describe();
+  }
   return out;
 }
 

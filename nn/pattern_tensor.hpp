@@ -82,7 +82,7 @@ struct PredictedPattern {
   // Panels whose loop did not close (a straight edge was added to close it);
   // the paper counts their edge count as wrong.
   std::vector<std::string> open_loops;
-  // What settle_front_halves did ("" where nothing).
+  // What settle_front_halves did (FrontHalves::describe; "" where nothing).
   std::string front_halves;
 };
 
@@ -94,7 +94,9 @@ std::vector<bool> present_slots(const torch::Tensor& presence_logits, const Pres
 // Panels from one garment's output: a panel exists where its group's presence
 // says so; its edges are the rows up to the first padding row (at least
 // min_edges); a loop that ends within the closure tolerance has its last edge
-// end at the start vertex.
+// end at the start vertex. Then the front halves are settled by
+// `reading.front_split_ratio` (settle_front_halves, garment/symmetry.hpp).
+// Training reads its predictions the same way (the stitch model's inputs).
 PredictedPattern pattern_from_prediction(const GarmentOutput& output, const Standardization& stats,
                                          const PanelClasses& classes, const PresenceGroups& groups,
                                          const PredictionReading& reading = {});

@@ -292,7 +292,9 @@ TEST(Symmetry, FrontHalvesAreSettledByTheFrontsWidth) {
   };
 
   Pattern half = garment(22, false);
-  EXPECT_EQ(settle_front_halves(half, 0.75), "top_front_left added (the front 0.50 of the back's width)");
+  const FrontHalves h = settle_front_halves(half, 0.75);
+  EXPECT_EQ(h.change, FrontHalves::Change::added);
+  EXPECT_EQ(h.describe(), "top_front_left added (the front 0.50 of the back's width)");
   ASSERT_EQ(names(half), (std::vector<std::string>{"top_back", "top_front", "top_front_left", "sleeve_lf"}));
   const Panel& added = half.panels[2];
   EXPECT_EQ(added.panel_class, "top_front_left");
@@ -305,20 +307,33 @@ TEST(Symmetry, FrontHalvesAreSettledByTheFrontsWidth) {
   }
 
   Pattern doubled = garment(40, true);
-  EXPECT_EQ(settle_front_halves(doubled, 0.75), "top_front_left dropped (the front 0.91 of the back's width)");
+  doubled.panel_order = {"top_back", "top_front", "sleeve_lf", "top_front_left"};
+  EXPECT_EQ(settle_front_halves(doubled, 0.75).describe(), "top_front_left dropped (the front 0.91 of the back's width)");
   EXPECT_EQ(names(doubled), (std::vector<std::string>{"top_back", "top_front", "sleeve_lf"}));
+  EXPECT_EQ(doubled.panel_order, (std::vector<std::string>{"top_back", "top_front", "sleeve_lf"}));
+  // The front is kept as it was.
+  EXPECT_EQ(doubled.panels[1].vertices, garment(40, true).panels[1].vertices);
+
+  // Exactly at the ratio the front is whole; an unusable left half counts as
+  // there (it is dropped, not doubled).
+  Pattern at = garment(33, false);
+  EXPECT_EQ(settle_front_halves(at, 0.75).change, FrontHalves::Change::none);
+  Pattern broken = garment(22, true);
+  broken.panels.back().edges.resize(2);
+  EXPECT_EQ(settle_front_halves(broken, 0.75).change, FrontHalves::Change::none);
+  EXPECT_EQ(broken.panels.size(), 4u);
 
   Pattern jacket = garment(22, true), tee = garment(44, false);
-  EXPECT_EQ(settle_front_halves(jacket, 0.75), "");
+  EXPECT_EQ(settle_front_halves(jacket, 0.75).change, FrontHalves::Change::none);
   EXPECT_EQ(jacket.panels.size(), 4u);
-  EXPECT_EQ(settle_front_halves(tee, 0.75), "");
+  EXPECT_EQ(settle_front_halves(tee, 0.75).describe(), "");
   EXPECT_EQ(tee.panels.size(), 3u);
   // Off, or without a back to measure against: nothing changes.
   Pattern off = garment(22, false);
-  EXPECT_EQ(settle_front_halves(off, 0), "");
+  EXPECT_EQ(settle_front_halves(off, 0).change, FrontHalves::Change::none);
   EXPECT_EQ(off.panels.size(), 3u);
   off.panels.erase(off.panels.begin());
-  EXPECT_EQ(settle_front_halves(off, 0.75), "");
+  EXPECT_EQ(settle_front_halves(off, 0.75).change, FrontHalves::Change::none);
   EXPECT_EQ(off.panels.size(), 2u);
 }
 

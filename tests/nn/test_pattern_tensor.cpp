@@ -168,6 +168,29 @@ TEST(PredictionReading, StraightEdgesStayStraightUnderSmallCurvatureNoise) {
   }
 }
 
+// A front half as narrow as half the back, read without its other half,
+// gets it as its mirror image, open where the front is; off, it does not.
+TEST(PredictionReading, AFrontHalfGetsItsOtherHalf) {
+  const PanelClasses classes = PanelClasses::defaults();
+  Pattern truth = test::three_panel_pattern();
+  for (auto& v : truth.find("top_front")->vertices) v.x() *= 0.4;  // 17.6 cm against the back's 38
+  PatternTensors t = pattern_to_tensors(truth, classes);
+  const Standardization s = fit_standardization({t});
+  t.edges[*classes.index_of("top_front")][1][1] -= 5.0;  // the front's loop opens by 5 cm
+  const PredictedPattern p = pattern_from_prediction(output_of(t, s), s, classes, {});
+  EXPECT_EQ(p.front_halves, "top_front_left added (the front 0.46 of the back's width)");
+  const Panel* half = p.pattern.find("top_front_left");
+  ASSERT_NE(half, nullptr);
+  EXPECT_EQ(half->edges.size(), p.pattern.find("top_front")->edges.size());
+  EXPECT_EQ(p.open_loops, (std::vector<std::string>{"top_front", "top_front_left"}));
+  PredictionReading off;
+  off.front_split_ratio = 0;
+  const PredictedPattern q = pattern_from_prediction(output_of(t, s), s, classes, {}, off);
+  EXPECT_EQ(q.pattern.find("top_front_left"), nullptr);
+  EXPECT_EQ(q.front_halves, "");
+  EXPECT_EQ(q.open_loops, std::vector<std::string>{"top_front"});
+}
+
 TEST(PredictionReading, EdgesEndAtTheFirstPaddingRowAndLoopsClose) {
   const PanelClasses classes = PanelClasses::defaults();
   const Pattern truth = test::three_panel_pattern();
