@@ -227,11 +227,7 @@ int train_command(const std::string& config, const std::string& output, const st
   // (added after the outfits, which pair single garments and, with
   // outfit_parts, parts drawn for them alone).
   nn::PresenceGroups groups;
-  if (train_data.point_slots) {
-    std::vector<nn::PatternTensors> tensors;
-    for (const auto& s : train) tensors.push_back(s.tensors);
-    groups = nn::fit_presence_groups(tensors);
-  }
+  if (train_data.point_slots) groups = nn::fit_presence_groups(train);
   std::vector<nn::TrainingSample> parts;
   if (c.parts > 0) {
     const int count = int(std::lround(c.parts * double(train.size())));
@@ -826,12 +822,9 @@ int segment_command(const std::string& model_dir, const std::string& dataset, in
   // seeds), so that the segmenter also sees components apart and together,
   // as unseen garment types have them (models/neuraltailor/CARD.md).
   std::vector<nn::TrainingSample> extra;
-  if (parts > 0) {
-    std::vector<nn::PatternTensors> tensors;
-    for (const auto& s : training) tensors.push_back(s.tensors);
-    extra = nn::part_samples(training, int(std::lround(parts * double(garments))), nn::fit_presence_groups(tensors),
+  if (parts > 0)
+    extra = nn::part_samples(training, int(std::lround(parts * double(garments))), nn::fit_presence_groups(training),
                              data, 11);
-  }
   if (outfits > 0) {
     std::vector<nn::TrainingSample> o =
         nn::outfit_samples(training, int(std::lround(outfits * double(garments))), data, 7);

@@ -240,6 +240,13 @@ std::vector<TrainingSample> outfit_samples(const std::vector<TrainingSample>& sa
   return out;
 }
 
+PresenceGroups fit_presence_groups(const std::vector<TrainingSample>& samples) {
+  std::vector<PatternTensors> tensors;
+  tensors.reserve(samples.size());
+  for (const auto& s : samples) tensors.push_back(s.tensors);
+  return fit_presence_groups(tensors);
+}
+
 std::vector<TrainingSample> part_samples(const std::vector<TrainingSample>& samples, int count,
                                          const PresenceGroups& groups, const DataOptions& options,
                                          std::uint64_t seed, double min_kept) {

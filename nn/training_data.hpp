@@ -81,6 +81,9 @@ DatasetSplit read_dataset_split(const std::filesystem::path& root);  // <root>/s
 std::vector<TrainingSample> outfit_samples(const std::vector<TrainingSample>& samples, int count,
                                            const DataOptions& options, std::uint64_t seed, double above_cm = 10);
 
+// fit_presence_groups (nn/pattern_tensor.hpp) over the samples' patterns.
+PresenceGroups fit_presence_groups(const std::vector<TrainingSample>& samples);
+
 // Parts: training garments with one of their components taken away (its
 // points and its panels, and the seams to them), so that the model learns that
 // a component is there when its points are, not because the rest of the
