@@ -1,7 +1,8 @@
 # The default NeuralTailor pipeline: a garment scan in, a sewing pattern out
 # that sews. Every predicted pattern is sewn and draped on the body
 # (post.refit, the fit check). The parts-and-outfits model reads every scan
-# too: where it reads other panel classes, its pattern is kept if it sews
+# too: where it reads other panel classes (whether the front is one panel or
+# two halves aside), its pattern is kept if it sews
 # (post.fallback, choose: disagreement), or else the first of its three
 # readings of the cloud with a little noise that does. Where the pattern
 # cannot be sewn, the two other shipped models (and the three noisy readings)
@@ -75,6 +76,11 @@ pipeline:
     with:
       choose: disagreement
       second_opinions: 4
+      # Whether the front is one panel or two halves is settled by the
+      # read-out from the front's width (nn.decode_panels front_split_ratio),
+      # in both models: a reading that differs only there is no disagreement
+      # about the garment, and the first model's stands.
+      settled_classes: [top_front_left]
       pipelines:
         - fallback/neuraltailor_parts_outfits.yaml
         - fallback/neuraltailor_parts_outfits_jitter1.yaml

@@ -20,7 +20,9 @@
 // sample of the surface to the next) predict in turn, and the first that also
 // reads other classes than the first prediction and sews is kept; where the
 // first pattern cannot be sewn, those come last, after the alternatives
-// listed after them.
+// listed after them. Classes the read-out settles from the panels' shapes
+// (`settled_classes`: a front in two halves or one) do not count as
+// disagreement.
 //
 //   - stage: post.refit
 //   - stage: post.fallback
@@ -97,6 +99,7 @@ class Fallback : public Stage {
   std::vector<std::filesystem::path> files_;
   std::string choose_;
   int second_opinions_ = 1;
+  std::vector<std::string> settled_;
   std::vector<Pipeline> pipelines_;
   // The stages each alternative runs (the nn stages, post.symmetry,
   // post.refit): what they said of the first prediction goes with it.
@@ -119,6 +122,28 @@ class Fallback : public Stage {
           "say) predict in turn, and the first that also reads other classes than the first prediction and sews "
           "is kept. Where the pattern cannot be sewn they are asked last, after the pipelines listed after them")
         .min(1);
+    p.add("settled_classes", &settled_, {},
+          "disagreement: panel classes whose presence the read-out settles from the panels' shapes (top_front_left, "
+          "by nn.decode_panels front_split_ratio): two predictions that differ only in these read the same garment, "
+          "and the first one stands");
+  }
+
+  // The panel classes of a prediction that say which garment it reads: those not in settled_classes.
+  std::vector<std::string> garment_classes(const Packet& packet) const {
+    std::vector<std::string> classes = panel_classes(packet);
+    classes.erase(std::remove_if(classes.begin(), classes.end(),
+                                 [&](const std::string& c) {
+                                   return std::find(settled_.begin(), settled_.end(), c) != settled_.end();
+                                 }),
+                  classes.end());
+    return classes;
+  }
+
+  // How a second opinion that reads the same garment's classes is described.
+  static std::string same_classes(const Packet& first, const Packet& second) {
+    const std::string difference = class_difference(panel_classes(first), panel_classes(second));
+    return difference.empty() ? "reads the same panel classes"
+                              : "reads the same panel classes but for " + difference + ", which the read-out settles";
   }
 
   void prepare() override {
@@ -205,7 +230,7 @@ class Fallback : public Stage {
   // first one (true). Where it cannot be sewn, the other second opinions
   // predict in turn, and the first of them that reads other classes than the
   // first prediction and sews replaces it. Where the first alternative reads
-  // the same classes its prediction is left in `pending`, for the fallbacks to
+  // the same classes (settled_classes aside) its prediction is left in `pending`, for the fallbacks to
   // reuse (as are the other second opinions' that read the same classes).
   // Each alternative asked is marked in `asked`, and what became of it that did
   // not replace the prediction is added to `tried`.
@@ -218,10 +243,10 @@ class Fallback : public Stage {
       try {
         Packet second = predict_again(packet, i);
         const std::vector<std::string> second_classes = panel_classes(second);
-        if (second_classes == first_classes) {
+        if (garment_classes(second) == garment_classes(packet)) {
           pending[i] = std::move(second);
           if (i == 0) return false;
-          tried.push_back(file + " reads the same panel classes");
+          tried.push_back(file + " " + same_classes(packet, *pending[i]));
           continue;
         }
         check_fit(second, i);
@@ -255,7 +280,7 @@ class Fallback : public Stage {
       if (second_opinion(packet, pending, asked, tried)) return;
       if (sewn(packet)) {
         packet.metadata["fallback"] =
-            pending[0] ? "not needed: " + files_[0].filename().string() + " reads the same panel classes"
+            pending[0] ? "not needed: " + files_[0].filename().string() + " " + same_classes(packet, *pending[0])
                        : "kept: " + joined(tried);
         return;
       }

@@ -10,6 +10,7 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
+#include <algorithm>
 #include <atomic>
 
 namespace fs = std::filesystem;
@@ -33,13 +34,24 @@ void predict_skirt(Packet& p, bool broken, bool tee) {
 class PredictSkirt : public Stage {
   bool broken_ = false;
   bool tee_ = false;
+  std::vector<std::string> drop_;
   void declare(Params& p) override {
     p.add("broken", &broken_, false, "Add a stitch that cannot close");
     p.add("tee", &tee_, false, "Predict the tee example's pattern instead");
+    p.add("drop", &drop_, {}, "Panels left out, with their stitches");
   }
   Data provides() const override { return Data::Panels | Data::Stitches; }
   void run(Packet& packet) const override {
     predict_skirt(packet, broken_, tee_);
+    for (const std::string& panel : drop_) {
+      auto& panels = packet.pattern->panels;
+      panels.erase(std::remove_if(panels.begin(), panels.end(), [&](const Panel& q) { return q.name == panel; }),
+                   panels.end());
+      auto& stitches = packet.pattern->stitches;
+      stitches.erase(std::remove_if(stitches.begin(), stitches.end(),
+                                    [&](const Stitch& t) { return t.a.panel == panel || t.b.panel == panel; }),
+                     stitches.end());
+    }
     packet.warnings.push_back({name(), "panel skirt_front did not close; an edge was added"});  // as nn.decode_panels says
   }
 };
@@ -78,6 +90,8 @@ fs::path fallback_configs() {
                    "pipeline:\n  - stage: test.predict_skirt\n    with: {tee: true, broken: true}\n" + refit);
   test::write_text(dir / "tee_noisy.yaml", "pipeline:\n  - stage: noise.gaussian\n    with: {sigma: 1, seed: 3}\n"
                                            "  - stage: test.predict_skirt\n    with: {tee: true}\n" + refit);
+  test::write_text(dir / "no_sides.yaml",
+                   "pipeline:\n  - stage: test.predict_skirt\n    with: {drop: [skirt_left, skirt_right]}\n" + refit);
   test::write_text(dir / "counted.yaml", "pipeline:\n  - stage: test.predict_skirt\n  - stage: test.count\n" + refit);
   test::write_text(dir / "failing.yaml", "pipeline:\n  - stage: test.predict_skirt\n    with: {tee: true, broken: true}\n"
                                          "  - stage: post.refit\n    with: {must_sew: true, cache: " + cache() + "}\n");
@@ -85,11 +99,11 @@ fs::path fallback_configs() {
 }
 
 Pipeline checked(const std::string& first, const std::string& fallbacks, const fs::path& dir,
-                 const std::string& choose = "first_sewn", int second_opinions = 1) {
+                 const std::string& choose = "first_sewn", int second_opinions = 1, const std::string& more = "") {
   return test::pipeline_of("pipeline:\n  - stage: test.predict_skirt\n    with: {" + first +
                                "}\n  - stage: post.refit\n    with: {cache: " + cache() +
                                "}\n  - stage: post.fallback\n    with: {choose: " + choose + ", second_opinions: " +
-                               std::to_string(second_opinions) + ", pipelines: [" + fallbacks + "]}\n",
+                               std::to_string(second_opinions) + ", pipelines: [" + fallbacks + "]" + more + "}\n",
                            dir.string(), Data::Mesh);
 }
 Pipeline checked_skirt(bool broken, const std::string& fallbacks, const fs::path& dir) {
@@ -208,6 +222,30 @@ TEST(Fallback, DisagreementKeepsTheAlternativeThatReadsOtherClassesWhereItSews) 
   EXPECT_EQ(broken.pattern->stitches.size(), 8u);
   EXPECT_EQ(broken.metrics.at("refit.sewn"), 1);
   EXPECT_EQ(counted, 1);
+}
+
+TEST(Fallback, ClassesTheReadOutSettlesAreNoDisagreement) {
+  const fs::path dir = fallback_configs();
+  // The alternative reads the skirt without its side panels. As a
+  // disagreement, it is fit-checked and kept if it sews; where the side
+  // panels are classes the read-out settles, the two read the same garment
+  // and the first pattern, with all four panels, stands.
+  Packet settled = skirt_packet();
+  checked("broken: false", "no_sides.yaml", dir, "disagreement", 1, ", settled_classes: [skirt_left, skirt_right]")
+      .run(settled);
+  EXPECT_EQ(settled.metadata.at("fallback"),
+            "not needed: no_sides.yaml reads the same panel classes but for -skirt_left -skirt_right, which the "
+            "read-out settles");
+  EXPECT_EQ(settled.pattern->panels.size(), 4u);
+  EXPECT_LT(settled.metrics.at("refit.chamfer_cm"), 1.5);
+
+  // One settled class of two is not enough: skirt_right still differs.
+  Packet one = skirt_packet();
+  checked("broken: false", "no_sides.yaml", dir, "disagreement", 1, ", settled_classes: [skirt_left]").run(one);
+  EXPECT_EQ(one.metadata.at("fallback").rfind("not needed", 0), std::string::npos) << one.metadata.at("fallback");
+  Packet plain = skirt_packet();
+  checked("broken: false", "no_sides.yaml", dir, "disagreement").run(plain);
+  EXPECT_EQ(plain.metadata.at("fallback"), one.metadata.at("fallback"));
 }
 
 TEST(Fallback, DisagreementKeepsTheFirstPatternWhereTheOtherCannotBeSewnOrFails) {
