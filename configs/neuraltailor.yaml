@@ -79,7 +79,9 @@ pipeline:
       # Whether the front is one panel or two halves is settled by the
       # read-out from the front's width (nn.decode_panels front_split_ratio),
       # in both models: a reading that differs only there is no disagreement
-      # about the garment, and the first model's stands.
+      # about the garment, and the first model's stands where it sews. With
+      # front_split_ratio 0 (in this file and in configs/fallback/), leave
+      # this out: the presence logits then decide the halves.
       settled_classes: [top_front_left]
       pipelines:
         - fallback/neuraltailor_parts_outfits.yaml

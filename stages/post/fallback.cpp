@@ -57,6 +57,16 @@ std::vector<std::string> panel_classes(const Packet& packet) {
   return classes;
 }
 
+// The sorted `classes` less those in `dropped`.
+std::vector<std::string> without(std::vector<std::string> classes, const std::vector<std::string>& dropped) {
+  classes.erase(std::remove_if(classes.begin(), classes.end(),
+                               [&](const std::string& c) {
+                                 return std::find(dropped.begin(), dropped.end(), c) != dropped.end();
+                               }),
+                classes.end());
+  return classes;
+}
+
 // What `b` has that `a` has not, as "+x +y", then what it lacks, as "-z" (sorted lists).
 std::string class_difference(const std::vector<std::string>& a, const std::vector<std::string>& b) {
   std::vector<std::string> added, missing;
@@ -114,8 +124,8 @@ class Fallback : public Stage {
                  "first_sewn: only where the pattern cannot be sewn, the first alternative whose pattern sews; "
                  "closest: every alternative runs, and of the patterns that sew (the first one included) the one "
                  "whose drape lies closest to the input (Chamfer) is kept; disagreement: the first alternative "
-                 "predicts every input, and where its panel classes differ from the first prediction's its pattern "
-                 "is kept if it sews (otherwise as first_sewn)");
+                 "predicts every input, and where its panel classes differ from the first prediction's "
+                 "(settled_classes aside) its pattern is kept if it sews (otherwise as first_sewn)");
     p.add("second_opinions", &second_opinions_, 1,
           "disagreement: how many of the first pipelines give the second opinion. Where the first of them reads "
           "other panel classes but its pattern cannot be sewn, the next ones (the same model on a jittered cloud, "
@@ -124,23 +134,13 @@ class Fallback : public Stage {
         .min(1);
     p.add("settled_classes", &settled_, {},
           "disagreement: panel classes whose presence the read-out settles from the panels' shapes (top_front_left, "
-          "by nn.decode_panels front_split_ratio): two predictions that differ only in these read the same garment, "
-          "and the first one stands");
+          "by nn.decode_panels front_split_ratio, in every model asked): a second opinion that differs from the "
+          "first prediction only in these reads the same classes, so the first prediction stands where it sews, "
+          "and where it cannot be sewn that second opinion is the first fallback, as with first_sewn");
   }
 
-  // The panel classes of a prediction that say which garment it reads: those not in settled_classes.
-  std::vector<std::string> garment_classes(const Packet& packet) const {
-    std::vector<std::string> classes = panel_classes(packet);
-    classes.erase(std::remove_if(classes.begin(), classes.end(),
-                                 [&](const std::string& c) {
-                                   return std::find(settled_.begin(), settled_.end(), c) != settled_.end();
-                                 }),
-                  classes.end());
-    return classes;
-  }
-
-  // How a second opinion that reads the same garment's classes is described.
-  static std::string same_classes(const Packet& first, const Packet& second) {
+  // How a second opinion that reads the same classes (settled_classes aside) is described.
+  static std::string same_classes_note(const Packet& first, const Packet& second) {
     const std::string difference = class_difference(panel_classes(first), panel_classes(second));
     return difference.empty() ? "reads the same panel classes"
                               : "reads the same panel classes but for " + difference + ", which the read-out settles";
@@ -150,6 +150,8 @@ class Fallback : public Stage {
     if (files_.empty()) throw StageError("'pipelines' lists no config file to fall back on");
     if (second_opinions_ > 1 && choose_ != "disagreement")
       throw StageError("second_opinions is for choose: disagreement (choose is " + choose_ + ")");
+    if (!settled_.empty() && choose_ != "disagreement")
+      throw StageError("settled_classes is for choose: disagreement (choose is " + choose_ + ")");
     if (size_t(second_opinions_) > files_.size())
       throw StageError("second_opinions is " + std::to_string(second_opinions_) + " but 'pipelines' lists " +
                        std::to_string(files_.size()));
@@ -225,28 +227,30 @@ class Fallback : public Stage {
     packet = std::move(chosen);
   }
 
-  // choose: disagreement. The first alternative predicts; where it reads other
-  // panel classes its pattern is fit-checked and, if it sews, replaces the
-  // first one (true). Where it cannot be sewn, the other second opinions
-  // predict in turn, and the first of them that reads other classes than the
-  // first prediction and sews replaces it. Where the first alternative reads
-  // the same classes (settled_classes aside) its prediction is left in `pending`, for the fallbacks to
-  // reuse (as are the other second opinions' that read the same classes).
-  // Each alternative asked is marked in `asked`, and what became of it that did
-  // not replace the prediction is added to `tried`.
+  // choose: disagreement. Here "the same classes" are those of the first
+  // prediction, settled_classes aside. The first alternative predicts; where
+  // it reads other panel classes its pattern is fit-checked and, if it sews,
+  // replaces the first one (true). Where it cannot be sewn, the other second
+  // opinions predict in turn, and the first of them that reads other classes
+  // than the first prediction and sews replaces it. Where the first
+  // alternative reads the same classes its prediction is left in `pending`,
+  // for the fallbacks to reuse (as are the other second opinions' that read
+  // the same classes). Each alternative asked is marked in `asked`, and what
+  // became of it that did not replace the prediction is added to `tried`.
   bool second_opinion(Packet& packet, std::vector<std::optional<Packet>>& pending, std::vector<bool>& asked,
                       std::vector<std::string>& tried) const {
     const std::vector<std::string> first_classes = panel_classes(packet);
+    const std::vector<std::string> first_garment = without(first_classes, settled_);
     for (size_t i = 0; i < size_t(second_opinions_); ++i) {
       const std::string file = files_[i].filename().string();
       asked[i] = true;
       try {
         Packet second = predict_again(packet, i);
         const std::vector<std::string> second_classes = panel_classes(second);
-        if (garment_classes(second) == garment_classes(packet)) {
+        if (without(second_classes, settled_) == first_garment) {
           pending[i] = std::move(second);
           if (i == 0) return false;
-          tried.push_back(file + " " + same_classes(packet, *pending[i]));
+          tried.push_back(file + " " + same_classes_note(packet, *pending[i]));
           continue;
         }
         check_fit(second, i);
@@ -273,14 +277,15 @@ class Fallback : public Stage {
       throw StageError("no fit check to act on: put post.refit before post.fallback");
     const bool closest = choose_ == "closest";
     std::vector<std::string> tried;
-    // disagreement: the second opinions' predictions that read the same classes, and which were asked
+    // disagreement: the second opinions' predictions that read the same classes (settled_classes aside), and
+    // which were asked
     std::vector<std::optional<Packet>> pending(pipelines_.size());
     std::vector<bool> asked(pipelines_.size(), false);
     if (choose_ == "disagreement") {
       if (second_opinion(packet, pending, asked, tried)) return;
       if (sewn(packet)) {
         packet.metadata["fallback"] =
-            pending[0] ? "not needed: " + files_[0].filename().string() + " " + same_classes(packet, *pending[0])
+            pending[0] ? "not needed: " + files_[0].filename().string() + " " + same_classes_note(packet, *pending[0])
                        : "kept: " + joined(tried);
         return;
       }

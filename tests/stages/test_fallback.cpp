@@ -10,7 +10,6 @@
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 
-#include <algorithm>
 #include <atomic>
 
 namespace fs = std::filesystem;
@@ -34,24 +33,16 @@ void predict_skirt(Packet& p, bool broken, bool tee) {
 class PredictSkirt : public Stage {
   bool broken_ = false;
   bool tee_ = false;
-  std::vector<std::string> drop_;
+  std::vector<std::string> relabel_;
   void declare(Params& p) override {
     p.add("broken", &broken_, false, "Add a stitch that cannot close");
     p.add("tee", &tee_, false, "Predict the tee example's pattern instead");
-    p.add("drop", &drop_, {}, "Panels left out, with their stitches");
+    p.add("relabel", &relabel_, {}, "[panel, class]: that panel read as of that class (its shape and seams kept)");
   }
   Data provides() const override { return Data::Panels | Data::Stitches; }
   void run(Packet& packet) const override {
     predict_skirt(packet, broken_, tee_);
-    for (const std::string& panel : drop_) {
-      auto& panels = packet.pattern->panels;
-      panels.erase(std::remove_if(panels.begin(), panels.end(), [&](const Panel& q) { return q.name == panel; }),
-                   panels.end());
-      auto& stitches = packet.pattern->stitches;
-      stitches.erase(std::remove_if(stitches.begin(), stitches.end(),
-                                    [&](const Stitch& t) { return t.a.panel == panel || t.b.panel == panel; }),
-                     stitches.end());
-    }
+    if (relabel_.size() == 2) packet.pattern->find(relabel_[0])->panel_class = relabel_[1];
     packet.warnings.push_back({name(), "panel skirt_front did not close; an edge was added"});  // as nn.decode_panels says
   }
 };
@@ -90,8 +81,8 @@ fs::path fallback_configs() {
                    "pipeline:\n  - stage: test.predict_skirt\n    with: {tee: true, broken: true}\n" + refit);
   test::write_text(dir / "tee_noisy.yaml", "pipeline:\n  - stage: noise.gaussian\n    with: {sigma: 1, seed: 3}\n"
                                            "  - stage: test.predict_skirt\n    with: {tee: true}\n" + refit);
-  test::write_text(dir / "no_sides.yaml",
-                   "pipeline:\n  - stage: test.predict_skirt\n    with: {drop: [skirt_left, skirt_right]}\n" + refit);
+  test::write_text(dir / "relabelled.yaml",
+                   "pipeline:\n  - stage: test.predict_skirt\n    with: {relabel: [skirt_left, top_front_left]}\n" + refit);
   test::write_text(dir / "counted.yaml", "pipeline:\n  - stage: test.predict_skirt\n  - stage: test.count\n" + refit);
   test::write_text(dir / "failing.yaml", "pipeline:\n  - stage: test.predict_skirt\n    with: {tee: true, broken: true}\n"
                                          "  - stage: post.refit\n    with: {must_sew: true, cache: " + cache() + "}\n");
@@ -99,11 +90,11 @@ fs::path fallback_configs() {
 }
 
 Pipeline checked(const std::string& first, const std::string& fallbacks, const fs::path& dir,
-                 const std::string& choose = "first_sewn", int second_opinions = 1, const std::string& more = "") {
+                 const std::string& choose = "first_sewn", int second_opinions = 1, const std::string& extra_options = "") {
   return test::pipeline_of("pipeline:\n  - stage: test.predict_skirt\n    with: {" + first +
                                "}\n  - stage: post.refit\n    with: {cache: " + cache() +
                                "}\n  - stage: post.fallback\n    with: {choose: " + choose + ", second_opinions: " +
-                               std::to_string(second_opinions) + ", pipelines: [" + fallbacks + "]" + more + "}\n",
+                               std::to_string(second_opinions) + ", pipelines: [" + fallbacks + "]" + extra_options + "}\n",
                            dir.string(), Data::Mesh);
 }
 Pipeline checked_skirt(bool broken, const std::string& fallbacks, const fs::path& dir) {
@@ -226,26 +217,50 @@ TEST(Fallback, DisagreementKeepsTheAlternativeThatReadsOtherClassesWhereItSews) 
 
 TEST(Fallback, ClassesTheReadOutSettlesAreNoDisagreement) {
   const fs::path dir = fallback_configs();
-  // The alternative reads the skirt without its side panels. As a
-  // disagreement, it is fit-checked and kept if it sews; where the side
-  // panels are classes the read-out settles, the two read the same garment
-  // and the first pattern, with all four panels, stands.
+  // The alternative reads the skirt's left panel as a top_front_left: the
+  // same shapes and seams, so its pattern sews too. As a disagreement it is
+  // kept...
+  Packet plain = skirt_packet();
+  checked("broken: false", "relabelled.yaml", dir, "disagreement").run(plain);
+  EXPECT_EQ(fs::path(plain.metadata.at("fallback")).filename(), "relabelled.yaml");
+  EXPECT_EQ(plain.metadata.at("note.fallback"),
+            "fallback: relabelled.yaml reads other panel classes (+top_front_left -skirt_left), and its pattern sews");
+  EXPECT_EQ(plain.pattern->find("skirt_left")->panel_class, "top_front_left");
+
+  // ...unless every class it differs in is settled: then it reads the same
+  // classes, and the first prediction stands.
   Packet settled = skirt_packet();
-  checked("broken: false", "no_sides.yaml", dir, "disagreement", 1, ", settled_classes: [skirt_left, skirt_right]")
+  checked("broken: false", "relabelled.yaml", dir, "disagreement", 1,
+          ", settled_classes: [top_front_left, skirt_left]")
       .run(settled);
   EXPECT_EQ(settled.metadata.at("fallback"),
-            "not needed: no_sides.yaml reads the same panel classes but for -skirt_left -skirt_right, which the "
+            "not needed: relabelled.yaml reads the same panel classes but for +top_front_left -skirt_left, which the "
             "read-out settles");
-  EXPECT_EQ(settled.pattern->panels.size(), 4u);
-  EXPECT_LT(settled.metrics.at("refit.chamfer_cm"), 1.5);
+  EXPECT_NE(settled.pattern->find("skirt_left")->panel_class, "top_front_left");
+  EXPECT_EQ(settled.metadata.count("note.fallback"), 0u);
 
-  // One settled class of two is not enough: skirt_right still differs.
+  // One settled class of the two is not enough.
   Packet one = skirt_packet();
-  checked("broken: false", "no_sides.yaml", dir, "disagreement", 1, ", settled_classes: [skirt_left]").run(one);
-  EXPECT_EQ(one.metadata.at("fallback").rfind("not needed", 0), std::string::npos) << one.metadata.at("fallback");
-  Packet plain = skirt_packet();
-  checked("broken: false", "no_sides.yaml", dir, "disagreement").run(plain);
-  EXPECT_EQ(plain.metadata.at("fallback"), one.metadata.at("fallback"));
+  checked("broken: false", "relabelled.yaml", dir, "disagreement", 1, ", settled_classes: [top_front_left]").run(one);
+  EXPECT_EQ(one.metadata.at("note.fallback"), plain.metadata.at("note.fallback"));
+
+  // Where the first pattern cannot be sewn, the alternative that reads the
+  // same classes is the first fallback, as with first_sewn.
+  Packet broken = skirt_packet();
+  checked("broken: true", "relabelled.yaml", dir, "disagreement", 1, ", settled_classes: [top_front_left, skirt_left]")
+      .run(broken);
+  EXPECT_EQ(broken.metadata.at("note.fallback"), "fallback: the first pattern could not be sewn; relabelled.yaml's sews");
+  EXPECT_EQ(broken.metrics.at("refit.sewn"), 1);
+
+  // Without choose: disagreement the option has nothing to act on: an error.
+  try {
+    checked("broken: false", "relabelled.yaml", dir, "first_sewn", 1, ", settled_classes: [top_front_left]");
+    FAIL() << "settled_classes without disagreement was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("settled_classes is for choose: disagreement (choose is first_sewn)"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Fallback, DisagreementKeepsTheFirstPatternWhereTheOtherCannotBeSewnOrFails) {
