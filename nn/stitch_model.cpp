@@ -128,8 +128,26 @@ std::map<std::vector<std::string>, std::set<SeamKind>> garment_seam_kinds(const 
   return out;
 }
 
-std::vector<Stitch> predict_stitches(const StitchMlp& model, const StitchModelInfo& info, const Pattern& pattern,
-                                     double threshold, std::vector<ScoredPair>* scores) {
+StitchModelInfo seams_of_parts(const StitchModelInfo& info, const Pattern& pattern) {
+  const std::vector<std::string> classes = class_set(pattern);
+  if (info.garment_seams.count(classes)) return info;
+  std::set<SeamKind> parts;  // the seams of training garments made of the pattern's classes only
+  for (const auto& [garment, kinds] : info.garment_seams)
+    if (std::includes(classes.begin(), classes.end(), garment.begin(), garment.end()))
+      parts.insert(kinds.begin(), kinds.end());
+  std::set<std::pair<std::string, std::string>> sewn;  // the class pairs those garments sew
+  for (const SeamKind& k : parts) sewn.insert({k.class_a, k.class_b});
+  StitchModelInfo out = info;
+  for (auto it = out.seams.begin(); it != out.seams.end();)
+    it = sewn.count({it->class_a, it->class_b}) && !parts.count(*it) ? out.seams.erase(it) : std::next(it);
+  return out;
+}
+
+namespace {
+
+// predict_stitches by the kinds of seam of `info` as they are.
+std::vector<Stitch> stitches_by(const StitchMlp& model, const StitchModelInfo& info, const Pattern& pattern,
+                                double threshold, std::vector<ScoredPair>* scores) {
   const std::vector<EdgePair> pairs = cross_panel_pairs(pattern);
   if (pairs.empty()) return {};
   torch::NoGradGuard no_grad;
@@ -140,6 +158,13 @@ std::vector<Stitch> predict_stitches(const StitchMlp& model, const StitchModelIn
   for (size_t k = 0; k < pairs.size(); ++k) scored.push_back({pairs[k], acc[long(k)]});
   if (scores) *scores = scored;
   return select_stitches(pattern, info, std::move(scored), threshold);
+}
+
+}  // namespace
+
+std::vector<Stitch> predict_stitches(const StitchMlp& model, const StitchModelInfo& info, const Pattern& pattern,
+                                     double threshold, std::vector<ScoredPair>* scores) {
+  return stitches_by(model, seams_of_parts(info, pattern), pattern, threshold, scores);
 }
 
 namespace {
@@ -257,27 +282,38 @@ namespace {
 
 // The classes of the pattern that training garments sew to the panel's class
 // with one edge more (none where training garments have the pattern's
-// classes). Those its own shape is never sewn to where there are such;
-// otherwise all, and `shape_known` (a tee's back has the 8 edges of a
+// classes). Those its own shape is never sewn to where there are such.
+// Otherwise, where training garments sew the shape of one edge fewer to
+// classes of the pattern they never sew its own shape to, the panel is
+// `split_already`, its partners the classes they sew its own shape to (a
+// jumpsuit's back read with its waist in two halves, as a sleeveless
+// jumpsuit's is, beside sleeves, which only a tee's back of one edge fewer
+// has). Otherwise all, and `shape_known` (a tee's back has the 8 edges of a
 // sleeveless jumpsuit's back, whose edges 0 and 1 are its waist).
 struct SplitQuestion {
   std::set<std::string> partners;
   bool shape_known = false;
+  bool split_already = false;
 };
 
 SplitQuestion split_question(const Pattern& pattern, const Panel& panel, const SeamRules& rules) {
-  SplitQuestion unknown, known;
+  SplitQuestion unknown, known, already;
   known.shape_known = true;
+  already.split_already = true;
   if (rules.same_garments) return unknown;
   const std::string c = class_of(panel);
   const int n = static_cast<int>(panel.edges.size());
+  bool fewer = false;  // some class is sewn to the shape of one edge fewer, never to this one
   for (const Panel& other : pattern.panels) {
     const std::string d = class_of(other);
     const SeamRules::Shape o{d, static_cast<int>(other.edges.size())};
-    if (d == c || !rules.sews({c, n + 1}, o)) continue;
-    (rules.sews({c, n}, o) ? known : unknown).partners.insert(d);
+    if (d == c) continue;
+    if (rules.sews({c, n + 1}, o)) (rules.sews({c, n}, o) ? known : unknown).partners.insert(d);
+    if (rules.sews({c, n}, o)) already.partners.insert(d);
+    fewer |= rules.sews({c, n - 1}, o) && !rules.sews({c, n}, o);
   }
-  return unknown.partners.empty() ? known : unknown;
+  if (!unknown.partners.empty()) return unknown;
+  return fewer && !already.partners.empty() ? already : known;
 }
 
 // The kinds of seam for a panel of class c whose edge `split` of n is split:
@@ -289,11 +325,21 @@ SplitQuestion split_question(const Pattern& pattern, const Panel& panel, const S
 StitchModelInfo carried_over(const StitchModelInfo& info, const std::set<std::string>& partners, const std::string& c,
                              int n, int split) {
   StitchModelInfo out = info;
+  // Training garments with partner classes have their n-edge shape split
+  // already (a sleeveless jumpsuit's back of 8 edges, its waist in two): the
+  // seams only they make are not the n-edge shape's to carry over.
+  std::set<SeamKind> split_already, whole;
+  for (const auto& [garment, kinds] : info.garment_seams) {
+    const bool partnered = std::any_of(garment.begin(), garment.end(),
+                                       [&](const std::string& d) { return partners.count(d) > 0; });
+    (partnered ? split_already : whole).insert(kinds.begin(), kinds.end());
+  }
   std::set<SeamRules::Shape> carried;  // the shapes whose seams with the n-edge shape are carried over
   std::vector<SeamKind> added;
   for (const SeamKind& k : info.seams) {
     const bool on_a = k.class_a == c && k.edges_a == n, on_b = k.class_b == c && k.edges_b == n;
     if (on_a == on_b) continue;  // not this shape, or this shape on both sides
+    if (split_already.count(k) && !whole.count(k)) continue;
     const SeamRules::Shape other =
         on_a ? SeamRules::Shape{k.class_b, k.edges_b} : SeamRules::Shape{k.class_a, k.edges_a};
     if (partners.count(other.first)) continue;
@@ -323,15 +369,17 @@ double probability_of(const std::vector<ScoredPair>& scores, const Stitch& st) {
 
 std::vector<Stitch> predict_stitches_splitting(const StitchMlp& model, const StitchModelInfo& info, Pattern& pattern,
                                                double threshold, std::vector<EdgeRef>* splits) {
+  const StitchModelInfo parts = seams_of_parts(info, pattern);  // a split changes no panel's class
   std::vector<ScoredPair> scores;
-  std::vector<Stitch> stitches = predict_stitches(model, info, pattern, threshold, &scores);
-  const SeamRules rules(pattern, info);  // a split changes no panel's class
-  StitchModelInfo current = info;        // with the kinds the splits so far carry over
+  std::vector<Stitch> stitches = stitches_by(model, parts, pattern, threshold, &scores);
+  const SeamRules rules(pattern, parts);
+  StitchModelInfo current = parts;          // with the kinds the splits so far carry over
   std::set<SeamRules::Shape> split_shapes;  // one panel of a shape is split: the kinds carried are the shape's
   for (size_t i = 0; i < pattern.panels.size(); ++i) {
     const SplitQuestion question = split_question(pattern, pattern.panels[i], rules);
     const std::string panel = pattern.panels[i].name, c = class_of(pattern.panels[i]);
-    const int n = static_cast<int>(pattern.panels[i].edges.size());
+    // The shape the panel has before its split.
+    const int n = static_cast<int>(pattern.panels[i].edges.size()) - (question.split_already ? 1 : 0);
     if (question.partners.empty() || split_shapes.count({c, n})) continue;
     // The stitches of the halves (edges `first` and `first + 1`) to panels of
     // those classes: their probabilities summed, how many are sewn as a
@@ -365,20 +413,22 @@ std::vector<Stitch> predict_stitches_splitting(const StitchMlp& model, const Sti
     std::vector<ScoredPair> chosen_scores;
     StitchModelInfo chosen_info;
     for (int e = 0; e < n; ++e) {
-      if (edge_length(pattern.panels[i], e) < 1e-6) continue;  // no middle to split at
       Pattern candidate = pattern;
-      split_edge(candidate.panels[i], e);
+      if (!question.split_already) {
+        if (edge_length(pattern.panels[i], e) < 1e-6) continue;  // no middle to split at
+        split_edge(candidate.panels[i], e);
+      }
       // First with every class in question held to the n + 1 shape's seams;
       // then only those the halves are sewn to, the rest as the n-edge shape.
       StitchModelInfo carried = carried_over(current, question.partners, c, n, e);
       std::vector<ScoredPair> candidate_scores;
-      std::vector<Stitch> found = predict_stitches(model, carried, candidate, threshold, &candidate_scores);
+      std::vector<Stitch> found = stitches_by(model, carried, candidate, threshold, &candidate_scores);
       HalfSeams halves = half_seams(candidate, found, candidate_scores, e);
       std::set<std::string> half_classes;
       for (const std::string& name : halves.to) half_classes.insert(class_of(*candidate.find(name)));
       if (halves.known_seams == 2 && half_classes != question.partners) {
         carried = carried_over(current, half_classes, c, n, e);
-        found = predict_stitches(model, carried, candidate, threshold, &candidate_scores);
+        found = stitches_by(model, carried, candidate, threshold, &candidate_scores);
         halves = half_seams(candidate, found, candidate_scores, e);
       }
       if (halves.known_seams != 2 || halves.probability <= best) continue;
@@ -397,7 +447,7 @@ std::vector<Stitch> predict_stitches_splitting(const StitchMlp& model, const Sti
       chosen_info = std::move(carried);
     }
     if (chosen < 0) continue;
-    if (splits) splits->push_back({panel, chosen});
+    if (splits && !question.split_already) splits->push_back({panel, chosen});
     split_shapes.insert({c, n});
     pattern = std::move(chosen_pattern);
     stitches = std::move(chosen_stitches);

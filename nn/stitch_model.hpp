@@ -65,12 +65,23 @@ std::vector<std::string> class_set(const Pattern& pattern);
 // of seam the patterns with that set make.
 std::map<std::vector<std::string>, std::set<SeamKind>> garment_seam_kinds(const std::vector<Pattern>& patterns);
 
+// The kinds of seam for a pattern whose panel classes no training garment has
+// (info unchanged where one has them): two classes that training garments made
+// of the pattern's classes only sew together are sewn as those garments sew
+// them, the other kinds of seam between those two classes dropped (a
+// jumpsuit's sleeves sewn to its back as a tee's are, not as a jacket's, whose
+// back has as many edges and its armhole at another); other pairs of classes
+// keep all their kinds (a waistband jumpsuit's bodice and waistband, which
+// only a dress sews together).
+StitchModelInfo seams_of_parts(const StitchModelInfo& info, const Pattern& pattern);
+
 // The stitches of `pattern` by the model; `scores` (optional) receives every
-// pair's probability. Where info.seams lists how two panel shapes (class and
-// edge count) are sewn together, those two are sewn in no other way (where
-// info.garment_seams has the pattern's class set, that list instead); two
-// panels of classes it never sews together are not sewn; and two of classes
-// it sews together, in shapes it never shows together, are left to the model.
+// pair's probability. Where info.seams (of seams_of_parts) lists how two panel
+// shapes (class and edge count) are sewn together, those two are sewn in no
+// other way (where info.garment_seams has the pattern's class set, that list
+// instead); two panels of classes it never sews together are not sewn; and
+// two of classes it sews together, in shapes it never shows together, are
+// left to the model.
 // A garment is one piece: panels the pairs above the threshold leave apart
 // are joined by the most probable free pairs below it (allowed ones first).
 // The model is only read (put it in eval mode first), so threads may share it.
@@ -94,7 +105,15 @@ std::vector<Stitch> predict_stitches(const StitchMlp& model, const StitchModelIn
 // of other garments' seams of the n + 1 shape, whose extra edge lies
 // elsewhere). One panel of a shape is split at most. `pattern` is changed
 // where an edge is split and gets the stitches returned; `splits` (optional)
-// receives the edges split, numbered as before.
+// receives the edges split, numbered as before. A panel read with the n + 1
+// edges of its split shape beside classes that training garments sew only
+// to its n-edge shape (a jumpsuit's back, its waist already in two halves,
+// beside sleeves, which a tee's back has) is not split again: it is sewn as
+// if its halves were split there, the halves chosen in the same way. Seams
+// that only garments with the partner classes make are not the n-edge
+// shape's to carry over (their n-edge shape is split already: a sleeveless
+// jumpsuit's back). The kinds of seam are those of seams_of_parts for the
+// pattern before any split.
 std::vector<Stitch> predict_stitches_splitting(const StitchMlp& model, const StitchModelInfo& info, Pattern& pattern,
                                                double threshold, std::vector<EdgeRef>* splits = nullptr);
 

@@ -171,7 +171,8 @@ TEST(StitchTraining, TwentyInputsTakeTheirRangesFromTheTrainingPatterns) {
   double shortest = 1e9, longest = 0, farthest = 0;
   for (const Panel& panel : p.panels)
     for (size_t e = 0; e < panel.edges.size(); ++e)
-      shortest = std::min(shortest, edge_length(panel, int(e))), longest = std::max(longest, edge_length(panel, int(e)));
+      shortest = std::min(shortest, edge_length(panel, int(e))),
+      longest = std::max(longest, edge_length(panel, int(e)));
   for (const EdgePair& pair : cross_panel_pairs(p))
     farthest = std::max(farthest, edge_distance(edge_feature(*p.find(pair.a.panel), pair.a.edge),
                                                 edge_feature(*p.find(pair.b.panel), pair.b.edge)));
@@ -274,11 +275,64 @@ TEST(StitchInference, APatternWithTheClassesOfTrainingGarmentsIsSewnAsThoseAre) 
   std::set<SeamKind> got;
   for (const auto& s : predict_stitches(model, info, p, 0.5)) got.insert(seam_kind(p, s.a, s.b));
   EXPECT_EQ(got, kinds);
-  // Garments of another class set do not decide for this one.
-  info.garment_seams = {{{"sleeve_lf", "top_front"}, kinds}};
+  // Garments of another class set, with a class this pattern lacks, do not
+  // decide for it.
+  info.garment_seams = {{{"collar", "sleeve_lf", "top_front"}, kinds}};
   const auto free = predict_stitches(model, info, p, 0.5);
   EXPECT_EQ(free.size(), 5u);
   EXPECT_NE(free.size(), kinds.size());
+}
+
+TEST(StitchInference, ClassesThatGarmentsOfThePatternsClassesSewAreSewnAsThoseDo) {
+  StitchMlp model = constant_stitch_model(3.0);  // every pair equally likely: the kinds decide
+  // Training garments: a tee (its sleeve at the front's edge 1), a jacket
+  // (the same shapes, the sleeve at edge 0, with a left front) and a front
+  // with a collar at its edge 2 beside a left front.
+  auto garment = [](std::vector<Panel> panels, std::vector<Stitch> stitches) {
+    Pattern g;
+    g.panels = std::move(panels);
+    g.stitches = std::move(stitches);
+    return with_classes(g);
+  };
+  const Panel front = test::rectangle("top_front", 40, 30, {-20, 100, 0});
+  const Panel sleeve = test::rectangle("sleeve_lf", 20, 10, {20, 120, 0});
+  const Panel left = test::rectangle("top_front_left", 20, 30, {20, 100, 0});
+  const Panel collar = test::rectangle("collar", 20, 5, {-10, 130, 0});
+  const Pattern tee = garment({front, sleeve}, {{{"top_front", 1}, {"sleeve_lf", 0}}});
+  const Pattern jacket =
+      garment({front, sleeve, left}, {{{"top_front", 0}, {"sleeve_lf", 0}}, {{"top_front", 3}, {"top_front_left", 1}}});
+  const Pattern collared =
+      garment({front, left, collar}, {{{"top_front", 2}, {"collar", 0}}, {{"top_front", 3}, {"top_front_left", 1}}});
+  StitchModelInfo info;
+  info.seams = seam_kinds({tee, jacket, collared});
+  info.garment_seams = garment_seam_kinds({tee, jacket, collared});
+  ASSERT_EQ(info.seams.size(), 4u);
+
+  // A front with a sleeve and a collar, classes no training garment has: the
+  // sleeve goes where the tee, made of its classes, has it, not first in
+  // order where the jacket has it; the collar, which no garment of these
+  // classes sews, by all the kinds.
+  const Pattern p = garment({front, sleeve, collar}, {});
+  const StitchModelInfo parts = seams_of_parts(info, p);
+  std::set<SeamKind> expected = seam_kinds({tee, collared});
+  EXPECT_EQ(parts.seams, expected);
+  const std::set<SeamKind> sewn = {seam_kind(tee, tee.stitches[0].a, tee.stitches[0].b),
+                                   seam_kind(collared, collared.stitches[0].a, collared.stitches[0].b)};
+  for (const bool splitting : {false, true}) {
+    Pattern q = p;
+    const auto stitches =
+        splitting ? predict_stitches_splitting(model, info, q, 0.5) : predict_stitches(model, info, q, 0.5);
+    std::set<SeamKind> got;
+    for (const auto& s : stitches) got.insert(seam_kind(q, s.a, s.b));
+    EXPECT_EQ(got, sewn) << (splitting ? "splitting" : "plain");
+    EXPECT_EQ(stitches.size(), 2u);
+  }
+  // The jacket's own classes are sewn as the jacket is; the kinds are the model's.
+  const Pattern j = garment({front, sleeve, left}, {});
+  EXPECT_EQ(seams_of_parts(info, j).seams, info.seams);
+  std::set<SeamKind> got;
+  for (const auto& s : predict_stitches(model, info, j, 0.5)) got.insert(seam_kind(j, s.a, s.b));
+  EXPECT_EQ(got, seam_kinds({jacket}));
 }
 
 // A top over two trouser halves: the top's bottom in two halves (edges 0 and
@@ -382,6 +436,81 @@ TEST(StitchInference, ASplitPanelKeepsTheSeamsOfItsShapeWithOtherClasses) {
   got.clear();
   for (const auto& s : predict_stitches_splitting(model, info, again, 0.5)) got.insert(seam_kind(again, s.a, s.b));
   EXPECT_EQ(got, expected);
+}
+
+TEST(StitchInference, APanelReadWithItsEdgeSplitIsSewnAsItsShapeBeforeTheSplit) {
+  StitchMlp model = constant_stitch_model(3.0);
+  // Training garments: the top over trousers (its bottom in two halves) and
+  // a tee, a top of 4 edges with a sleeve at its left side (edge 2).
+  Pattern tee;
+  tee.panels.push_back(test::rectangle("top_front", 40, 30, {-20, 100, 0}));
+  tee.panels.push_back(test::rectangle("sleeve_lf", 20, 10, {20, 120, 0}));
+  tee.stitches = {{{"top_front", 2}, {"sleeve_lf", 0}}};
+  tee = with_classes(tee);
+  StitchModelInfo info;
+  info.seams = seam_kinds({top_over_trousers(true), tee});
+  info.garment_seams = garment_seam_kinds({top_over_trousers(true), tee});
+
+  // A top read with its bottom in two halves, beside trousers and a sleeve:
+  // it is the tee's top split at edge 0, so the sleeve goes at edge 3; no
+  // training garment sews a 5-edge top to a sleeve, and without that the
+  // first free edge in order (2) would take it.
+  Pattern p = top_over_trousers(true);
+  p.stitches.clear();
+  p.panels.push_back(tee.panels[1]);
+  const Pattern before = p;
+  std::vector<EdgeRef> splits;
+  const auto stitches = predict_stitches_splitting(model, info, p, 0.5, &splits);
+  EXPECT_TRUE(splits.empty());  // nothing more is split
+  EXPECT_EQ(p.panels, before.panels);
+  std::set<SeamKind> got;
+  for (const auto& s : stitches) got.insert(seam_kind(p, s.a, s.b));
+  std::set<SeamKind> expected = seam_kinds({top_over_trousers(true)});
+  expected.insert(SeamKind{"sleeve_lf", 0, 4, "top_front", 3, 5});
+  EXPECT_EQ(got, expected);
+  std::set<SeamKind> plain;
+  for (const auto& s : predict_stitches(model, info, before, 0.5)) plain.insert(seam_kind(before, s.a, s.b));
+  EXPECT_TRUE(plain.count(SeamKind{"sleeve_lf", 0, 4, "top_front", 2, 5}));
+}
+
+TEST(StitchInference, SeamsOnlyGarmentsWithThePartnersMakeAreNotCarriedOver) {
+  StitchMlp model = constant_stitch_model(3.0);
+  // Training garments: the top over trousers; a tee with a collar, its
+  // sleeve at the top's edge 3; and a garment with trousers whose 4-edge top
+  // (split already, as far as the rule knows) has its sleeve at edge 2.
+  auto garment = [](std::vector<Panel> panels, std::vector<Stitch> stitches) {
+    Pattern g;
+    g.panels = std::move(panels);
+    g.stitches = std::move(stitches);
+    return with_classes(g);
+  };
+  const Panel top = test::rectangle("top_front", 40, 30, {-20, 100, 0});
+  const Panel sleeve = test::rectangle("sleeve_lf", 20, 10, {20, 120, 0});
+  const Panel collar = test::rectangle("collar", 20, 5, {-10, 130, 0});
+  const Pattern trousers = top_over_trousers(false);
+  const Panel& right = *trousers.find("pant_front_right");
+  const Panel& left = *trousers.find("pant_front_left");
+  const Pattern tee =
+      garment({top, sleeve, collar}, {{{"top_front", 3}, {"sleeve_lf", 0}}, {{"top_front", 1}, {"collar", 0}}});
+  const Pattern other =
+      garment({top, sleeve, collar, right, left}, {{{"top_front", 2}, {"sleeve_lf", 0}},
+                                                   {{"top_front", 1}, {"collar", 0}},
+                                                   {{"pant_front_right", 1}, {"pant_front_left", 3}}});
+  StitchModelInfo info;
+  info.seams = seam_kinds({top_over_trousers(true), tee, other});
+  info.garment_seams = garment_seam_kinds({top_over_trousers(true), tee, other});
+
+  // A top of 4 edges beside trousers and a sleeve is split at its bottom;
+  // its sleeve goes where the tee's goes, one edge on (4), not where the
+  // garment with trousers has it (which would be 3, the first in order).
+  Pattern p = garment({top, right, left, sleeve}, {});
+  std::vector<EdgeRef> splits;
+  std::set<SeamKind> got;
+  for (const auto& s : predict_stitches_splitting(model, info, p, 0.5, &splits)) got.insert(seam_kind(p, s.a, s.b));
+  ASSERT_EQ(splits.size(), 1u);
+  EXPECT_EQ(splits[0], (EdgeRef{"top_front", 0}));
+  EXPECT_TRUE(got.count(SeamKind{"sleeve_lf", 0, 4, "top_front", 4, 5}));
+  EXPECT_FALSE(got.count(SeamKind{"sleeve_lf", 0, 4, "top_front", 3, 5}));
 }
 
 TEST(StitchInference, PanelsLeftApartAreJoinedIntoOnePiece) {
