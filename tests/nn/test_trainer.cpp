@@ -68,6 +68,20 @@ Pattern with_classes(Pattern p) {
   return p;
 }
 
+// A pattern of these panels and stitches, each panel's class its name.
+Pattern garment(std::vector<Panel> panels, std::vector<Stitch> stitches) {
+  Pattern g;
+  g.panels = std::move(panels);
+  g.stitches = std::move(stitches);
+  return with_classes(g);
+}
+
+const Panel kTop = test::rectangle("top_front", 40, 30, {-20, 100, 0});
+const Panel kSleeve = test::rectangle("sleeve_lf", 20, 10, {20, 120, 0});
+
+// A top of 4 edges with a sleeve sewn to its edge `edge` by the sleeve's edge 0.
+Pattern tee_sewn_at(int edge) { return garment({kTop, kSleeve}, {{{"top_front", edge}, {"sleeve_lf", 0}}}); }
+
 TEST(StitchLabels, CarriedOverByClassAndEdgeIndex) {
   const Pattern truth = with_classes(test::three_panel_pattern());
   Pattern predicted = truth;
@@ -288,17 +302,10 @@ TEST(StitchInference, ClassesThatGarmentsOfThePatternsClassesSewAreSewnAsThoseDo
   // Training garments: a tee (its sleeve at the front's edge 1), a jacket
   // (the same shapes, the sleeve at edge 0, with a left front) and a front
   // with a collar at its edge 2 beside a left front.
-  auto garment = [](std::vector<Panel> panels, std::vector<Stitch> stitches) {
-    Pattern g;
-    g.panels = std::move(panels);
-    g.stitches = std::move(stitches);
-    return with_classes(g);
-  };
-  const Panel front = test::rectangle("top_front", 40, 30, {-20, 100, 0});
-  const Panel sleeve = test::rectangle("sleeve_lf", 20, 10, {20, 120, 0});
+  const Panel &front = kTop, &sleeve = kSleeve;
   const Panel left = test::rectangle("top_front_left", 20, 30, {20, 100, 0});
   const Panel collar = test::rectangle("collar", 20, 5, {-10, 130, 0});
-  const Pattern tee = garment({front, sleeve}, {{{"top_front", 1}, {"sleeve_lf", 0}}});
+  const Pattern tee = tee_sewn_at(1);
   const Pattern jacket =
       garment({front, sleeve, left}, {{{"top_front", 0}, {"sleeve_lf", 0}}, {{"top_front", 3}, {"top_front_left", 1}}});
   const Pattern collared =
@@ -400,11 +407,7 @@ TEST(StitchInference, ASplitPanelKeepsTheSeamsOfItsShapeWithOtherClasses) {
   StitchMlp model = constant_stitch_model(3.0);
   // Training garments: the top over trousers, and a top of 4 edges with a
   // sleeve sewn to its right side (edge 1) by the sleeve's edge 0.
-  Pattern tee;
-  tee.panels.push_back(test::rectangle("top_front", 40, 30, {-20, 100, 0}));
-  tee.panels.push_back(test::rectangle("sleeve_lf", 20, 10, {20, 120, 0}));
-  tee.stitches = {{{"top_front", 1}, {"sleeve_lf", 0}}};
-  tee = with_classes(tee);
+  const Pattern tee = tee_sewn_at(1);
   StitchModelInfo info;
   info.seams = seam_kinds({top_over_trousers(true), tee});
   ASSERT_EQ(info.seams.size(), 3u);
@@ -442,11 +445,7 @@ TEST(StitchInference, APanelReadWithItsEdgeSplitIsSewnAsItsShapeBeforeTheSplit) 
   StitchMlp model = constant_stitch_model(3.0);
   // Training garments: the top over trousers (its bottom in two halves) and
   // a tee, a top of 4 edges with a sleeve at its left side (edge 2).
-  Pattern tee;
-  tee.panels.push_back(test::rectangle("top_front", 40, 30, {-20, 100, 0}));
-  tee.panels.push_back(test::rectangle("sleeve_lf", 20, 10, {20, 120, 0}));
-  tee.stitches = {{{"top_front", 2}, {"sleeve_lf", 0}}};
-  tee = with_classes(tee);
+  const Pattern tee = tee_sewn_at(2);
   StitchModelInfo info;
   info.seams = seam_kinds({top_over_trousers(true), tee});
   info.garment_seams = garment_seam_kinds({top_over_trousers(true), tee});
@@ -478,14 +477,7 @@ TEST(StitchInference, SeamsOnlyGarmentsWithThePartnersMakeAreNotCarriedOver) {
   // Training garments: the top over trousers; a tee with a collar, its
   // sleeve at the top's edge 3; and a garment with trousers whose 4-edge top
   // (split already, as far as the rule knows) has its sleeve at edge 2.
-  auto garment = [](std::vector<Panel> panels, std::vector<Stitch> stitches) {
-    Pattern g;
-    g.panels = std::move(panels);
-    g.stitches = std::move(stitches);
-    return with_classes(g);
-  };
-  const Panel top = test::rectangle("top_front", 40, 30, {-20, 100, 0});
-  const Panel sleeve = test::rectangle("sleeve_lf", 20, 10, {20, 120, 0});
+  const Panel &top = kTop, &sleeve = kSleeve;
   const Panel collar = test::rectangle("collar", 20, 5, {-10, 130, 0});
   const Pattern trousers = top_over_trousers(false);
   const Panel& right = *trousers.find("pant_front_right");
