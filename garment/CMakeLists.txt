@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The garment domain library: patterns, placement math, panel classes,
 # specification.json read/write, SVG drawing, the pieces of the cutting table.
-# Eigen and nlohmann-json only.
+# Eigen, nlohmann-json and (header-only, privately) Boost.Geometry.
 add_library(neuraltailor_garment SHARED
   alignment.cpp
   chart.cpp
@@ -30,9 +30,10 @@ target_include_directories(neuraltailor_garment PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/neuraltailor>
 )
+find_package(Boost 1.74 REQUIRED)
 target_link_libraries(neuraltailor_garment
   PUBLIC Eigen3::Eigen
-  PRIVATE nlohmann_json::nlohmann_json
+  PRIVATE nlohmann_json::nlohmann_json Boost::headers
 )
 set_target_properties(neuraltailor_garment PROPERTIES
   OUTPUT_NAME neuraltailor_garment

@@ -1,6 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "garment/geometry.hpp"
 
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/ring.hpp>
+
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -27,7 +32,8 @@ const Edge& checked_edge(const Panel& panel, int edge) {
 struct Bezier {
   Eigen::Vector2d s, c, e;
   Eigen::Vector2d at(double t) const { return (1 - t) * (1 - t) * s + 2 * (1 - t) * t * c + t * t * e; }
-  double speed(double t) const { return (2 * (1 - t) * (c - s) + 2 * t * (e - c)).norm(); }
+  Eigen::Vector2d tangent(double t) const { return 2 * (1 - t) * (c - s) + 2 * t * (e - c); }
+  double speed(double t) const { return tangent(t).norm(); }
 };
 
 Bezier bezier_of(const Panel& panel, int edge) {
@@ -92,6 +98,8 @@ std::vector<Eigen::Vector2d> sample_edge(const Panel& panel, int edge, int n) {
   return points;
 }
 
+Eigen::Vector2d edge_tangent(const Panel& panel, int edge, double t) { return bezier_of(panel, edge).tangent(t); }
+
 double edge_length(const Panel& panel, int edge) {
   const Bezier b = bezier_of(panel, edge);
   if (!panel.edges[edge].curved) return (b.e - b.s).norm();
@@ -114,6 +122,19 @@ double signed_area(const Panel& panel) {
   return 0.5 * twice_area;
 }
 
+bool outline_crosses_itself(const Panel& panel, int samples_per_edge) {
+  namespace bg = boost::geometry;
+  using Point = bg::model::d2::point_xy<double>;
+  bg::model::ring<Point, true, true> ring;  // clockwise, closed: orientation does not matter to the test
+  for (int e = 0; e < static_cast<int>(panel.edges.size()); ++e) {
+    const std::vector<Eigen::Vector2d> samples = sample_edge(panel, e, std::max(samples_per_edge, 2));
+    for (size_t k = 0; k + 1 < samples.size(); ++k) ring.push_back({samples[k].x(), samples[k].y()});
+  }
+  if (ring.size() < 3) return true;
+  ring.push_back(ring.front());
+  return bg::intersects(ring);
+}
+
 void split_edge(Panel& panel, int edge) {
   const Bezier b = bezier_of(panel, edge);
   const Edge old = panel.edges[size_t(edge)];
@@ -133,6 +154,39 @@ void split_edge(Panel& panel, int edge) {
   }
   panel.edges[size_t(edge)] = first;
   panel.edges.insert(panel.edges.begin() + edge + 1, second);
+}
+
+void merge_edges(Panel& panel, int edge) {
+  const int n = static_cast<int>(panel.edges.size());
+  checked_edge(panel, edge);
+  if (n < 4)
+    throw std::invalid_argument("panel '" + panel.name + "': " + std::to_string(n) +
+                                " edges, too few to merge two (a panel keeps at least 3)");
+  const int next = (edge + 1) % n;
+  const Edge& first = checked_edge(panel, edge);
+  const Edge& second = checked_edge(panel, next);
+  if (first.end != second.start)
+    throw std::invalid_argument("panel '" + panel.name + "': edges " + std::to_string(edge) + " and " +
+                                std::to_string(next) + " do not meet at a vertex");
+  const Eigen::Vector2d s = panel.vertices[first.start], v = panel.vertices[first.end], t = panel.vertices[second.end];
+  const double chord = (t - s).norm();
+  if (chord < 1e-9)
+    throw std::invalid_argument("panel '" + panel.name + "': edges " + std::to_string(edge) + " and " +
+                                std::to_string(next) + " start and end at one point; merged they would close on it");
+  Edge merged{first.start, second.end, false, Eigen::Vector2d::Zero()};
+  const bool in_line = std::abs(cross(t - s, v - s)) <= 1e-9 * chord * chord;
+  if (first.curved || second.curved || !in_line) {
+    merged.curved = true;  // B(0.5) = (s + 2c + t) / 4 = v
+    merged.curvature = relative_curvature(s, t, 2 * v - 0.5 * (s + t));
+  }
+  const int removed = first.end;
+  panel.edges[size_t(std::min(edge, next))] = merged;
+  panel.edges.erase(panel.edges.begin() + std::max(edge, next));
+  panel.vertices.erase(panel.vertices.begin() + removed);
+  for (Edge& e : panel.edges) {
+    if (e.start > removed) --e.start;
+    if (e.end > removed) --e.end;
+  }
 }
 
 }  // namespace nt

@@ -29,6 +29,9 @@ Eigen::Vector2d control_point(const Panel& panel, int edge);
 // Point at parameter t in [0, 1] along the edge (a straight edge is linear in t).
 Eigen::Vector2d edge_point(const Panel& panel, int edge, double t);
 
+// The edge's derivative d/dt at parameter t in [0, 1] (its direction of travel there).
+Eigen::Vector2d edge_tangent(const Panel& panel, int edge, double t);
+
 // n >= 2 points at evenly spaced parameters t = i / (n - 1), both endpoints included.
 std::vector<Eigen::Vector2d> sample_edge(const Panel& panel, int edge, int n);
 
@@ -39,11 +42,25 @@ double edge_length(const Panel& panel, int edge);
 // loop runs counter-clockwise. Assumes a closed loop.
 double signed_area(const Panel& panel);
 
+// Whether the panel's outline, each edge sampled at `samples_per_edge` points
+// (curves as polylines), crosses or touches itself (Boost.Geometry's
+// self-intersection test): such a panel cannot be cut or meshed.
+bool outline_crosses_itself(const Panel& panel, int samples_per_edge = 8);
+
 // Splits the edge in two at its middle parameter (t = 0.5; a curve by de
 // Casteljau, so the two halves trace the same curve): a new vertex after the
 // edge's start in the vertex list, the second half after the first in the
 // edge list. Later edges' indices grow by one; stitches that name the panel's
 // edges are the caller's to renumber.
 void split_edge(Panel& panel, int edge);
+
+// The reverse: joins the edge and the next one in the loop (edge n - 1 and
+// edge 0 for the last) into one edge through the vertex between them, which
+// is removed. The joined edge runs from the first's start to the second's
+// end, straight where both are straight and in line, otherwise the quadratic
+// Bezier that passes through the removed vertex at its middle (t = 0.5). It
+// takes the first's index (0 for the last edge and edge 0); later edges'
+// indices fall by one. Needs at least 4 edges and the two ends apart.
+void merge_edges(Panel& panel, int edge);
 
 }  // namespace nt

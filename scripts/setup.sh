@@ -11,7 +11,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build ccache pkg-config git python3
   libtorch-dev libgloo-dev libopenblas0-pthread
-  libpcl-dev libflann-dev libeigen3-dev
+  libpcl-dev libflann-dev libeigen3-dev libboost-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libassimp-dev assimp-testmodels libcgal-dev libembree-dev libpng-dev
   libdxflib-dev libcairo2-dev

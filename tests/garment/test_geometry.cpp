@@ -4,6 +4,7 @@
 #include "test_support.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace nt {
 namespace {
@@ -159,6 +160,83 @@ TEST(Geometry, SplitEdgeKeepsTheOutlineAndRenumbersTheLoop) {
     EXPECT_EQ(shuffled.edges[e].end, loop[e].second) << e;
   }
   EXPECT_NEAR(signed_area(shuffled), 100.0, 1e-12);
+}
+
+TEST(Geometry, MergeEdgesUndoesASplitAndJoinsACornerByACurveThroughIt) {
+  // A split straight edge merged back is the edge it was: straight, the loop
+  // and the area as before.
+  const Panel square = test::rectangle("square", 10, 10);
+  Panel split = square;
+  split_edge(split, 1);
+  merge_edges(split, 1);
+  ASSERT_EQ(split.edges.size(), 4u);
+  ASSERT_EQ(split.vertices.size(), 4u);
+  for (int e = 0; e < 4; ++e) {
+    EXPECT_EQ(split.edges[e].start, e);
+    EXPECT_EQ(split.edges[e].end, (e + 1) % 4);
+    EXPECT_FALSE(split.edges[e].curved) << e;
+    EXPECT_TRUE((split.vertices[e] - square.vertices[e]).norm() < 1e-12) << e;
+  }
+  EXPECT_NEAR(signed_area(split), 100.0, 1e-12);
+
+  // Two edges at a corner, the last and edge 0: the joined edge is edge 0,
+  // from the last edge's start to edge 0's end, a curve through the removed
+  // corner (0, 0) at its middle; the other edges keep their indices.
+  Panel pentagon;
+  pentagon.name = "pentagon";
+  pentagon.vertices = {{0, 0}, {10, 0}, {10, 10}, {5, 15}, {0, 10}};
+  for (int e = 0; e < 5; ++e) pentagon.edges.push_back({e, (e + 1) % 5, false, {}});
+  Panel joined = pentagon;
+  merge_edges(joined, 4);
+  ASSERT_EQ(joined.edges.size(), 4u);
+  ASSERT_EQ(joined.vertices.size(), 4u);
+  EXPECT_TRUE(joined.edges[0].curved);
+  EXPECT_TRUE((joined.vertices[joined.edges[0].start] - Eigen::Vector2d(0, 10)).norm() < 1e-12);
+  EXPECT_TRUE((joined.vertices[joined.edges[0].end] - Eigen::Vector2d(10, 0)).norm() < 1e-12);
+  EXPECT_TRUE(edge_point(joined, 0, 0.5).norm() < 1e-12);
+  for (int e = 1; e < 4; ++e) {  // edges 1, 2, 3 of the pentagon, unchanged
+    EXPECT_TRUE((joined.vertices[joined.edges[e].start] - pentagon.vertices[e]).norm() < 1e-12) << e;
+    EXPECT_TRUE((joined.vertices[joined.edges[e].end] - pentagon.vertices[e + 1]).norm() < 1e-12) << e;
+  }
+  // Its control point is (-5, -5), twice the corner less the chord's middle:
+  // the pentagon cut along the chord (0, 10) - (10, 0) is 75, the curve's
+  // segment 2/3 of the triangle (0, 10), (-5, -5), (10, 0) of area 100.
+  EXPECT_TRUE((control_point(joined, 0) - Eigen::Vector2d(-5, -5)).norm() < 1e-12);
+  EXPECT_NEAR(signed_area(joined), 75.0 + 200.0 / 3.0, 1e-9);
+
+  // A triangle cannot lose an edge; nor can edges that start and end at one point.
+  Panel triangle = test::rectangle("triangle", 10, 10);
+  merge_edges(triangle, 0);
+  EXPECT_THROW(merge_edges(triangle, 0), std::invalid_argument);
+  Panel folded;
+  folded.name = "folded";
+  folded.vertices = {{0, 0}, {5, 5}, {0, 0}, {0, 10}};  // edges 0 and 1 go out to (5, 5) and back
+  for (int e = 0; e < 4; ++e) folded.edges.push_back({e, (e + 1) % 4, false, {}});
+  EXPECT_THROW(merge_edges(folded, 0), std::invalid_argument);
+  Panel other = pentagon;
+  EXPECT_THROW(merge_edges(other, 7), std::out_of_range);
+}
+
+TEST(Geometry, AnOutlineThatCrossesItselfIsFoundCurvesIncluded) {
+  Panel square = test::rectangle("square", 10, 10);
+  EXPECT_FALSE(outline_crosses_itself(square));
+  // The bottom (0, 0) -> (10, 0) curved: its control point (5, 10 cy), its
+  // middle half as high. Bulging out, below the square, it crosses nothing;
+  // bulging up to 12 cm it cuts through the top.
+  Panel bulge = square;
+  bulge.edges[0].curved = true;
+  bulge.edges[0].curvature = {0.5, -0.4};
+  EXPECT_FALSE(outline_crosses_itself(bulge));
+  Panel through = square;
+  through.edges[0].curved = true;
+  through.edges[0].curvature = {0.5, 2.4};
+  EXPECT_TRUE(outline_crosses_itself(through));
+  // A bow tie: the loop's vertices in the wrong order.
+  Panel bow;
+  bow.name = "bow";
+  bow.vertices = {{0, 0}, {10, 10}, {10, 0}, {0, 10}};
+  for (int e = 0; e < 4; ++e) bow.edges.push_back({e, (e + 1) % 4, false, {}});
+  EXPECT_TRUE(outline_crosses_itself(bow));
 }
 
 }  // namespace
