@@ -5,6 +5,7 @@
 #include "garment/placement.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <map>
 #include <set>
@@ -181,6 +182,8 @@ struct SeamRules {
   bool same_garments = false;  // some training garments have the pattern's panel classes
   std::set<std::pair<Shape, Shape>> shapes;
   std::set<std::pair<std::string, std::string>> classes;
+  std::set<std::pair<Shape, std::string>> shape_classes;                  // a shape sewn to a class, in any shape
+  std::set<std::tuple<std::string, int, int, std::string>> edge_classes;  // class, edge, edge count; class
 
   SeamRules(const Pattern& pattern, const StitchModelInfo& info) {
     const auto same = info.garment_seams.find(class_set(pattern));
@@ -189,6 +192,10 @@ struct SeamRules {
     for (const SeamKind& k : *seams) {
       shapes.insert({{k.class_a, k.edges_a}, {k.class_b, k.edges_b}});
       classes.insert({k.class_a, k.class_b});
+      shape_classes.insert({{k.class_a, k.edges_a}, k.class_b});
+      shape_classes.insert({{k.class_b, k.edges_b}, k.class_a});
+      edge_classes.insert({k.class_a, k.edge_a, k.edges_a, k.class_b});
+      edge_classes.insert({k.class_b, k.edge_b, k.edges_b, k.class_a});
     }
   }
   bool refused(const Pattern& pattern, const EdgePair& pair) const {
@@ -199,6 +206,12 @@ struct SeamRules {
   }
   // Some training garment sews a panel of shape a to one of shape b.
   bool sews(const Shape& a, const Shape& b) const { return shapes.count({a, b}) || shapes.count({b, a}); }
+  // Some training garment sews a panel of shape a to one of class d, of any shape.
+  bool sews(const Shape& a, const std::string& d) const { return shape_classes.count({a, d}) > 0; }
+  // Some training garment sews edge `edge` of shape a to a panel of class d.
+  bool sews(const Shape& a, int edge, const std::string& d) const {
+    return edge_classes.count({a.first, edge, a.second, d}) > 0;
+  }
 };
 
 }  // namespace
@@ -330,8 +343,8 @@ StitchModelInfo carried_over(const StitchModelInfo& info, const std::set<std::st
   // seams only they make are not the n-edge shape's to carry over.
   std::set<SeamKind> split_already, whole;
   for (const auto& [garment, kinds] : info.garment_seams) {
-    const bool partnered = std::any_of(garment.begin(), garment.end(),
-                                       [&](const std::string& d) { return partners.count(d) > 0; });
+    const bool partnered =
+        std::any_of(garment.begin(), garment.end(), [&](const std::string& d) { return partners.count(d) > 0; });
     (partnered ? split_already : whole).insert(kinds.begin(), kinds.end());
   }
   std::set<SeamRules::Shape> carried;  // the shapes whose seams with the n-edge shape are carried over
@@ -346,8 +359,8 @@ StitchModelInfo carried_over(const StitchModelInfo& info, const std::set<std::st
     carried.insert(other);
     const int edge = on_a ? k.edge_a : k.edge_b;
     if (edge == split) continue;
-    added.push_back(kind_of({c, edge < split ? edge : edge + 1, n + 1},
-                            {other.first, on_a ? k.edge_b : k.edge_a, other.second}));
+    added.push_back(
+        kind_of({c, edge < split ? edge : edge + 1, n + 1}, {other.first, on_a ? k.edge_b : k.edge_a, other.second}));
   }
   for (auto it = out.seams.begin(); it != out.seams.end();) {
     const bool on_a = it->class_a == c && it->edges_a == n + 1, on_b = it->class_b == c && it->edges_b == n + 1;
@@ -356,6 +369,45 @@ StitchModelInfo carried_over(const StitchModelInfo& info, const std::set<std::st
     it = on_a != on_b && carried.count(other) ? out.seams.erase(it) : std::next(it);
   }
   out.seams.insert(added.begin(), added.end());
+  return out;
+}
+
+// Two edges continue each other where their directions where they meet
+// differ by at most this (radians): the halves of a waist, not an armhole
+// and a shoulder.
+constexpr double kMergeAngle = 25.0 * 3.14159265358979323846 / 180.0;
+
+// A joined seam counts where the model finds it more likely than not (the
+// read-out's threshold is lower: it is tuned for recall).
+constexpr double kMergeSure = 0.5;
+
+// The classes of the pattern that training garments sew to the panel's class
+// with one edge fewer, never with its own count (`fewer`: a waistband, sewn
+// to a bodice whose waist is one edge, beside a bodice read with its waist in
+// two halves), and those they sew to its own count, never to one edge fewer
+// (`own`: trousers, sewn to a sleeveless jumpsuit's bodice of that shape);
+// the partners in any shape (a dress's waistband has one edge fewer than
+// trousers' do). Of every training garment (the rules of all their kinds of
+// seam, not those of seams_of_parts): a hooded tee's back with its neck in
+// two halves has the edge count of a hooded jacket's, which is sewn to
+// sleeves and a front as a tee's back of one edge fewer is. Both empty
+// where training garments have the pattern's classes.
+struct MergeQuestion {
+  std::set<std::string> fewer, own;
+};
+
+MergeQuestion merge_question(const Pattern& pattern, const Panel& panel, const SeamRules& rules) {
+  MergeQuestion out;
+  if (rules.same_garments) return out;
+  const std::string c = class_of(panel);
+  const int n = static_cast<int>(panel.edges.size());
+  for (const Panel& other : pattern.panels) {
+    const std::string d = class_of(other);
+    if (d == c) continue;
+    const bool fewer = rules.sews({c, n - 1}, d), own = rules.sews({c, n}, d);
+    if (fewer && !own) out.fewer.insert(d);
+    if (own && !fewer) out.own.insert(d);
+  }
   return out;
 }
 
@@ -368,13 +420,75 @@ double probability_of(const std::vector<ScoredPair>& scores, const Stitch& st) {
 }  // namespace
 
 std::vector<Stitch> predict_stitches_splitting(const StitchMlp& model, const StitchModelInfo& info, Pattern& pattern,
-                                               double threshold, std::vector<EdgeRef>* splits) {
+                                               double threshold, std::vector<EdgeRef>* splits,
+                                               std::vector<EdgeRef>* merges) {
   const StitchModelInfo parts = seams_of_parts(info, pattern);  // a split changes no panel's class
   std::vector<ScoredPair> scores;
   std::vector<Stitch> stitches = stitches_by(model, parts, pattern, threshold, &scores);
   const SeamRules rules(pattern, parts);
-  StitchModelInfo current = parts;          // with the kinds the splits so far carry over
-  std::set<SeamRules::Shape> split_shapes;  // one panel of a shape is split: the kinds carried are the shape's
+  const SeamRules every_kind(pattern, info);  // what any training garment does, for the merges
+  StitchModelInfo current = parts;            // with the kinds the splits so far carry over
+  std::set<SeamRules::Shape> split_shapes;    // one panel of a shape is split: the kinds carried are the shape's
+  std::set<std::string> split_panels;         // a panel split is not merged
+  // A panel with one edge too many for the classes that want it shorter
+  // (merge_question) has each two neighbouring edges merged in turn
+  // (merge_edges) that continue each other (within kMergeAngle: one line in
+  // two pieces, not a corner). A merge counts where the joined edge is then sewn, more likely
+  // than not (kMergeSure), to a panel of those classes, and is an edge that
+  // training garments sew to that class (the bodice's waist to the
+  // waistband, in whatever shape), and where the panel is then sewn to none
+  // of the classes that want its own count (trousers, which want the halves:
+  // a hooded tee's back whose armhole and side seam meet nearly in line
+  // stays as it is). The most probable joined seam is kept.
+  auto merge = [&](size_t i) {
+    const MergeQuestion question = merge_question(pattern, pattern.panels[i], every_kind);
+    const std::set<std::string>& fewer = question.fewer;
+    const int n = static_cast<int>(pattern.panels[i].edges.size());
+    if (fewer.empty() || n < 4) return false;
+    const std::string panel = pattern.panels[i].name;
+    int chosen = -1;
+    double best = 0;
+    Pattern chosen_pattern;
+    std::vector<Stitch> chosen_stitches;
+    std::vector<ScoredPair> chosen_scores;
+    for (int e = 0; e < n; ++e) {
+      const int next = (e + 1) % n;
+      const Eigen::Vector2d in = edge_tangent(pattern.panels[i], e, 1), out = edge_tangent(pattern.panels[i], next, 0);
+      const bool in_line = in.dot(out) >= std::cos(kMergeAngle) * in.norm() * out.norm();
+      if (!in_line) continue;  // a corner: two edges, not one in two
+      Pattern candidate = pattern;
+      try {
+        merge_edges(candidate.panels[i], e);
+      } catch (const std::invalid_argument&) {
+        continue;  // the two edges close on one point
+      }
+      const int joined = e == n - 1 ? 0 : e;
+      std::vector<ScoredPair> candidate_scores;
+      std::vector<Stitch> found = stitches_by(model, current, candidate, threshold, &candidate_scores);
+      double probability = 0;
+      bool own = false;  // sewn to a class that wants the halves
+      for (const Stitch& st : found)
+        for (const auto& [mine, theirs] : {std::pair{st.a, st.b}, std::pair{st.b, st.a}}) {
+          if (mine.panel != panel) continue;
+          const std::string d = class_of(*candidate.find(theirs.panel));
+          own |= question.own.count(d) > 0;
+          if (mine.edge == joined && fewer.count(d) && rules.sews({class_of(pattern.panels[i]), n - 1}, joined, d))
+            probability = probability_of(candidate_scores, st);
+        }
+      if (own || probability <= std::max(best, kMergeSure)) continue;
+      best = probability;
+      chosen = e;
+      chosen_pattern = std::move(candidate);
+      chosen_stitches = std::move(found);
+      chosen_scores = std::move(candidate_scores);
+    }
+    if (chosen < 0) return false;
+    if (merges) merges->push_back({panel, chosen});
+    pattern = std::move(chosen_pattern);
+    stitches = std::move(chosen_stitches);
+    scores = std::move(chosen_scores);
+    return true;
+  };
   for (size_t i = 0; i < pattern.panels.size(); ++i) {
     const SplitQuestion question = split_question(pattern, pattern.panels[i], rules);
     const std::string panel = pattern.panels[i].name, c = class_of(pattern.panels[i]);
@@ -435,7 +549,8 @@ std::vector<Stitch> predict_stitches_splitting(const StitchMlp& model, const Sti
       if (question.shape_known) {
         double before = 0;
         for (const Stitch& st : stitches)
-          if ((st.a.panel == panel && halves.to.count(st.b.panel)) || (st.b.panel == panel && halves.to.count(st.a.panel)))
+          if ((st.a.panel == panel && halves.to.count(st.b.panel)) ||
+              (st.b.panel == panel && halves.to.count(st.a.panel)))
             before += probability_of(scores, st);
         if (halves.probability <= before) continue;
       }
@@ -448,12 +563,18 @@ std::vector<Stitch> predict_stitches_splitting(const StitchMlp& model, const Sti
     }
     if (chosen < 0) continue;
     if (splits && !question.split_already) splits->push_back({panel, chosen});
+    if (!question.split_already) split_panels.insert(panel);
     split_shapes.insert({c, n});
     pattern = std::move(chosen_pattern);
     stitches = std::move(chosen_stitches);
     scores = std::move(chosen_scores);
     current = std::move(chosen_info);
   }
+  // Merges come after the splits: a waistband read with its bottom in one
+  // edge is split for the trousers first, which then leave the bodice's
+  // halves to it.
+  for (size_t i = 0; i < pattern.panels.size(); ++i)
+    if (!split_panels.count(pattern.panels[i].name)) merge(i);
   pattern.stitches = stitches;
   return stitches;
 }

@@ -114,8 +114,22 @@ std::vector<Stitch> predict_stitches(const StitchMlp& model, const StitchModelIn
 // shape's to carry over (their n-edge shape is split already: a sleeveless
 // jumpsuit's back). The kinds of seam are those of seams_of_parts for the
 // pattern before any split.
+// The reverse, after the splits: a panel of class c with n edges beside
+// classes that training garments sew to c with n - 1 edges, never with n (a
+// waistband jumpsuit's bodice read with its waist in two halves, as a
+// sleeveless jumpsuit's, beside the waistband, which a dress sews to a
+// bodice whose waist is one edge; the partners in any shape), has each two
+// neighbouring edges that continue each other (one line in two pieces, not
+// a corner) merged in turn (merge_edges). A merge counts where the joined
+// edge is then sewn, more probably than not, to a panel of those classes at
+// an edge training garments sew to that class, and the panel to none of the
+// classes that they sew to c with n edges only (trousers, which want a
+// jumpsuit's waist in halves); the most probable is kept. A panel split is
+// not merged. `merges` (optional) receives the first edge of each pair
+// merged, numbered as before.
 std::vector<Stitch> predict_stitches_splitting(const StitchMlp& model, const StitchModelInfo& info, Pattern& pattern,
-                                               double threshold, std::vector<EdgeRef>* splits = nullptr);
+                                               double threshold, std::vector<EdgeRef>* splits = nullptr,
+                                               std::vector<EdgeRef>* merges = nullptr);
 
 // The read-out of predict_stitches from scored pairs: those above the
 // threshold most probable first, each edge in one stitch, within the kinds

@@ -505,6 +505,129 @@ TEST(StitchInference, SeamsOnlyGarmentsWithThePartnersMakeAreNotCarriedOver) {
   EXPECT_FALSE(got.count(SeamKind{"sleeve_lf", 0, 4, "top_front", 3, 5}));
 }
 
+// A waistband 40 x 6 cm under the top of top_over_trousers, its bottom
+// (edge 0) in two halves where `split`, as trousers' waistband has it.
+Panel waistband(bool split) {
+  Panel band = test::rectangle("waistband", 40, 6, {-20, 94, 0});
+  if (split) split_edge(band, 0);
+  return band;
+}
+
+// The training garments of the merge tests: the top over trousers (its
+// bottom in two halves); a dress's top of 4 edges, its bottom (0) sewn to the
+// top (2) of a 4-edge waistband; and trousers' waistband of 5 edges, its
+// bottom halves sewn to the trousers. Their kinds of seam only, not their
+// class sets (as a model of an older format has them): the top with the
+// waistband alone, the dress's set, is not taken for a training garment's.
+StitchModelInfo waistband_garments() {
+  const Pattern over = top_over_trousers(true);
+  const Panel &right = *over.find("pant_front_right"), &left = *over.find("pant_front_left");
+  const Pattern dress = garment({kTop, waistband(false)}, {{{"top_front", 0}, {"waistband", 2}}});
+  const Pattern trousers = garment({waistband(true), right, left}, {{{"waistband", 0}, {"pant_front_right", 2}},
+                                                                    {{"waistband", 1}, {"pant_front_left", 2}}});
+  StitchModelInfo info;
+  info.seams = seam_kinds({over, dress, trousers});
+  return info;
+}
+
+// The top over trousers with its bottom in halves (`bent`: their middle 10 cm
+// lower, a corner of 53 degrees), beside trousers' waistband.
+Pattern top_over_waistband(bool bent) {
+  Panel top = *top_over_trousers(true).find("top_front");
+  if (bent) top.vertices[1].y() -= 10;
+  return garment({top, waistband(true)}, {});
+}
+
+TEST(StitchInference, AnEdgeTooManyForTheSeamsOfItsClassesIsMerged) {
+  const StitchModelInfo info = waistband_garments();
+  // A top read with its bottom in two halves, as over the trousers, beside
+  // the trousers' waistband: the waistband wants the dress's top, whose
+  // bottom is one edge (in whatever shape the waistband is), so the halves
+  // are merged back into the top's bottom, and that is sewn to the waistband.
+  StitchMlp model = constant_stitch_model(3.0);  // every pair sure and equally likely
+  Pattern p = top_over_waistband(false);
+  std::vector<EdgeRef> splits, merges;
+  const auto stitches = predict_stitches_splitting(model, info, p, 0.5, &splits, &merges);
+  ASSERT_EQ(merges.size(), 1u);
+  EXPECT_EQ(merges[0], (EdgeRef{"top_front", 0}));
+  EXPECT_TRUE(splits.empty());
+  const Panel& top = *p.find("top_front");
+  ASSERT_EQ(top.edges.size(), 4u);
+  EXPECT_FALSE(top.edges[0].curved);
+  for (int v = 0; v < 4; ++v) EXPECT_TRUE((top.vertices[size_t(v)] - kTop.vertices[size_t(v)]).norm() < 1e-12) << v;
+  bool bottom_to_band = false;
+  for (const Stitch& st : stitches)
+    bottom_to_band |= (st.a == EdgeRef{"top_front", 0} && st.b.panel == "waistband") ||
+                      (st.b == EdgeRef{"top_front", 0} && st.a.panel == "waistband");
+  EXPECT_TRUE(bottom_to_band);
+  EXPECT_EQ(p.stitches, stitches);  // numbered as the merged pattern's edges
+
+  // Not where the halves meet at a corner (two edges, not one in two), nor
+  // where the model is less sure of the joined seam than not (p = 0.38,
+  // above a threshold of 0.3 but below one half).
+  Pattern bent = top_over_waistband(true);
+  merges.clear();
+  predict_stitches_splitting(model, info, bent, 0.5, &splits, &merges);
+  EXPECT_TRUE(merges.empty());
+  EXPECT_EQ(bent.find("top_front")->edges.size(), 5u);
+  StitchMlp unsure = constant_stitch_model(-0.5);
+  Pattern q = top_over_waistband(false);
+  predict_stitches_splitting(unsure, info, q, 0.3, &splits, &merges);
+  EXPECT_TRUE(merges.empty());
+  EXPECT_EQ(q.find("top_front")->edges.size(), 5u);
+}
+
+// The kinds of seam and the class sets of these training garments.
+StitchModelInfo trained_on(const std::vector<Pattern>& garments) {
+  StitchModelInfo info;
+  info.seams = seam_kinds(garments);
+  info.garment_seams = garment_seam_kinds(garments);
+  return info;
+}
+
+// Sewn by a model sure of every pair, the top of `p` (5 edges) is not merged.
+void expect_top_kept(const StitchModelInfo& info, Pattern p) {
+  StitchMlp model = constant_stitch_model(3.0);
+  std::vector<EdgeRef> splits, merges;
+  predict_stitches_splitting(model, info, p, 0.5, &splits, &merges);
+  EXPECT_TRUE(merges.empty());
+  EXPECT_EQ(p.find("top_front")->edges.size(), 5u);
+}
+
+TEST(StitchInference, APanelStillSewnToClassesThatWantItsHalvesIsNotMerged) {
+  // Training garments: the top over trousers and the dress. A top read with
+  // its bottom in halves, beside the dress's waistband and trousers read
+  // with an edge more than the training garments' (so that the kinds leave
+  // the top and the trousers to the model): merging the halves sews the
+  // joined bottom to the waistband as the dress's, but the model then sews
+  // the top's other edges to the trousers, which training garments sew only
+  // to a top of 5 edges; the halves stay.
+  const Pattern over = top_over_trousers(true);
+  const Pattern dress = garment({kTop, waistband(false)}, {{{"top_front", 0}, {"waistband", 2}}});
+  Panel right = *over.find("pant_front_right"), left = *over.find("pant_front_left");
+  split_edge(right, 0);
+  split_edge(left, 0);
+  expect_top_kept(trained_on({over, dress}), garment({*over.find("top_front"), waistband(false), right, left}, {}));
+}
+
+TEST(StitchInference, APanelOfAShapeTrainingGarmentsSewToTheSameClassesIsNotMerged) {
+  // Training garments: a tee whose sleeve is sewn to its top's bottom (edge
+  // 0), and a jacket (with a left front) whose top of 5 edges, its bottom in
+  // halves, has the sleeve at edge 3. A top read with its bottom in halves,
+  // beside a sleeve and a collar (classes no garment has): the tee, made of
+  // the pattern's classes, decides how the top and the sleeve are sewn, but
+  // the jacket shows a 5-edge top beside a sleeve, so the halves stay (as a
+  // hooded tee's back keeps its neck in halves, the edge count of a hooded
+  // jacket's).
+  Panel halves = kTop;
+  split_edge(halves, 0);
+  const Panel left = test::rectangle("top_front_left", 20, 30, {20, 100, 0});
+  const Pattern tee = tee_sewn_at(0);
+  const Pattern jacket = garment({halves, kSleeve, left}, {{{"top_front", 3}, {"sleeve_lf", 0}}});
+  expect_top_kept(trained_on({tee, jacket}),
+                  garment({halves, kSleeve, test::rectangle("collar", 20, 5, {-10, 130, 0})}, {}));
+}
+
 TEST(StitchInference, PanelsLeftApartAreJoinedIntoOnePiece) {
   const Pattern p = with_classes(test::three_panel_pattern());
   // Every pair equally unlikely (p = sigmoid(-3), below the threshold).
