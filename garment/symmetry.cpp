@@ -275,8 +275,17 @@ SymmetryReport symmetrize(Pattern& pattern, const SymmetryOptions& o) {
         const double la = edge_length(*pa, s.a.edge), lb = edge_length(*pb, s.b.edge);
         if (la <= 0 || lb <= 0) continue;
         const double target = 0.5 * (la + lb);
+        const Panel before_a = *pa, before_b = *pb;
         scale_edge(*pa, s.a.edge, target / la);
         scale_edge(*pb, s.b.edge, target / lb);
+        // Not where a panel's outline would cross itself (a strained seam
+        // pulling a short side past its neighbour): it could not be cut.
+        if ((outline_crosses_itself(*pa) && !outline_crosses_itself(before_a)) ||
+            (outline_crosses_itself(*pb) && !outline_crosses_itself(before_b))) {
+          *pa = before_a;
+          *pb = before_b;
+          continue;
+        }
         if (pass == 0) ++report.stitches_equalized;
       }
     }

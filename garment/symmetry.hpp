@@ -20,7 +20,8 @@ struct SymmetryOptions {
   bool placements = true;        // ... and where they sit in 3D (rotation and centre)
   bool self = true;              // make panels that are their own mirror image symmetric
   bool stitches = true;          // add the mirror image of a stitch where both its edges are free
-  bool stitch_lengths = true;    // make the two edges of every stitch equally long
+  bool stitch_lengths = true;    // make the two edges of every stitch equally long (not where
+                                 // a panel's outline would then cross itself)
   double pair_distance_cm = 15;  // a pair's 3D centres must mirror each other within this
   double self_distance_cm = 3;   // a panel is "nearly symmetric" within this mean vertex distance
 };

@@ -17,7 +17,8 @@ class Symmetry : public Stage {
     p.add("self", &o_.self, true, "Make panels that nearly are their own mirror image (fronts, backs) symmetric");
     p.add("stitches", &o_.stitches, true,
           "Add the mirror image of a stitch (the same seam on the other side) where both its edges are free");
-    p.add("stitch_lengths", &o_.stitch_lengths, true, "Make the two edges of every stitch equally long");
+    p.add("stitch_lengths", &o_.stitch_lengths, true,
+          "Make the two edges of every stitch equally long, but where a panel's outline would then cross itself");
     p.add("pair_distance_cm", &o_.pair_distance_cm, 15.0,
           "A pair's 3D centres must mirror each other within this distance")
         .min(0);

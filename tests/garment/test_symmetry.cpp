@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace nt {
 namespace {
 
@@ -186,6 +188,30 @@ TEST(Symmetry, StitchedEdgesBecomeEquallyLong) {
   EXPECT_NEAR(edge_length(pattern.panels[1], 1), 32.0, 1e-9);
 }
 
+TEST(Symmetry, StitchedEdgesStayUnevenWhereAnOutlineWouldCrossItself) {
+  // A sliver whose slanted top (edge 2, 20.6 cm) is sewn to a 103 cm edge:
+  // made 61.8 cm long about its middle, it would cut through the sliver's
+  // bottom. Both edges keep their lengths, and the stitch is not counted.
+  Pattern pattern;
+  pattern.panels = {loop("wb_front", {{0, 0}, {40, 0}, {30, 6}, {10, 1}}),
+                    loop("top_front", {{0, 0}, {103, 0}, {103, 10}, {0, 10}})};
+  pattern.stitches = {{{"wb_front", 2}, {"top_front", 0}}};
+  const Pattern before = pattern;
+  ASSERT_NEAR(edge_length(before.panels[0], 2), std::sqrt(425.0), 1e-9);
+  ASSERT_FALSE(outline_crosses_itself(before.panels[0]));
+  SymmetryOptions o;
+  o.self = false;
+  o.stitches = false;
+  const SymmetryReport r = symmetrize(pattern, o);
+  EXPECT_EQ(r.stitches_equalized, 0);
+  EXPECT_EQ(pattern.panels, before.panels);
+  // Scaled as the other stitches are, the sliver would cross itself.
+  Panel scaled = before.panels[0];
+  const Eigen::Vector2d mid = 0.5 * (scaled.vertices[2] + scaled.vertices[3]);
+  for (int v : {2, 3}) scaled.vertices[size_t(v)] = mid + 3.0 * (scaled.vertices[size_t(v)] - mid);
+  EXPECT_TRUE(outline_crosses_itself(scaled));
+}
+
 // A tee-like pattern: a symmetric front and back (the back turned to face
 // backwards, as the dataset places it) and a left-right pair of sleeves.
 Pattern tee() {
@@ -308,7 +334,8 @@ TEST(Symmetry, FrontHalvesAreSettledByTheFrontsWidth) {
 
   Pattern doubled = garment(40, true);
   doubled.panel_order = {"top_back", "top_front", "sleeve_lf", "top_front_left"};
-  EXPECT_EQ(settle_front_halves(doubled, 0.75).describe(), "top_front_left dropped (the front 0.91 of the back's width)");
+  EXPECT_EQ(settle_front_halves(doubled, 0.75).describe(),
+            "top_front_left dropped (the front 0.91 of the back's width)");
   EXPECT_EQ(names(doubled), (std::vector<std::string>{"top_back", "top_front", "sleeve_lf"}));
   EXPECT_EQ(doubled.panel_order, (std::vector<std::string>{"top_back", "top_front", "sleeve_lf"}));
   // The front is kept as it was.
